@@ -1,0 +1,63 @@
+// Tangential spring with dashpot and Coulomb limit, shared by all laws (seed eq. 3.4):
+//   s  <- s rotated into the current tangent plane (magnitude kept), then s += v_t dt
+//   F_t = -k_t s - eta_t v_t,   |F_t| <= mu max(F_n, 0)
+// When the limit is reached the contact slides: F_t = mu F_n along the trial direction, the
+// spring is reset to s = -F_t / k_t and the dashpot is inactive; the energy dissipated is
+// |F_t| times the slip length |s_trial - s|.  When only the dashpot takes the trial force over
+// the limit (k_t |s| <= mu F_n) the force is capped the same way but the spring keeps s: the
+// contact does not slip, and the capped dashpot dissipates -(F_t + k_t s) . v_t.
+//
+// State: s, the elastic tangential displacement [m] (3 doubles per contact).
+#pragma once
+#include <cmath>
+
+#include "fragdem/contact/contact_state.hpp"
+
+namespace fragdem::contact {
+
+struct TangentialResult {
+  Vec3 force;          // on the second body [N]
+  double strain;       // k_t |s|^2 / 2 [J]
+  double damping_power;// eta_t |v_t|^2 [W]
+  double slip;         // dissipated by sliding this step [J]
+};
+
+inline TangentialResult coulomb_spring(Vec3& s, const Vec3& n, const Vec3& vt, double dt, double kt,
+                                       double eta_t, double mu, double fn_total) {
+  const double s2 = s.squaredNorm();
+  if (s2 > 0.0) {
+    // Keep the spring in the tangent plane as the contact normal turns (magnitude preserved).
+    Vec3 proj = s - s.dot(n) * n;
+    const double p2 = proj.squaredNorm();
+    s = p2 > 0.0 ? Vec3(proj * std::sqrt(s2 / p2)) : Vec3::Zero();
+  }
+  s += vt * dt;
+  if (kt <= 0.0) {
+    s.setZero();
+    return {Vec3::Zero(), 0.0, 0.0, 0.0};
+  }
+  Vec3 f = -kt * s - eta_t * vt;
+  const double fmax = mu * (fn_total > 0.0 ? fn_total : 0.0);
+  const double f2 = f.squaredNorm();
+  if (f2 > fmax * fmax) {
+    const double fnorm = std::sqrt(f2);
+    f *= fmax / fnorm;
+    if (kt * kt * s.squaredNorm() <= fmax * fmax) {
+      // Verification-suite fix: the dashpot alone takes the trial force over the limit (the
+      // first steps of an impact, where F_n ~ 0 but v_t is large).  The spring itself has not
+      // reached the limit, so nothing slips: keep s and let the dashpot carry the rest of the
+      // capped force; its power is what the reduced dashpot dissipates.  Resetting s to
+      // -F_t/k_t here stretched the spring beyond its trial extension, which created elastic
+      // energy from nothing and booked the same amount again as slip (a 2.7 % KE0 ledger
+      // residual in a 60 deg, e = 0.5, mu = 0.3 impact).
+      return {f, 0.5 * kt * s.squaredNorm(), -(f + kt * s).dot(vt), 0.0};
+    }
+    const Vec3 s_new = -f / kt;
+    const double slip = fmax * (s - s_new).norm();
+    s = s_new;
+    return {f, 0.5 * kt * s.squaredNorm(), 0.0, slip};
+  }
+  return {f, 0.5 * kt * s.squaredNorm(), eta_t * vt.squaredNorm(), 0.0};
+}
+
+}  // namespace fragdem::contact

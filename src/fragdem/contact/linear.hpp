@@ -1,0 +1,25 @@
+// Linear spring-dashpot normal law (seed eq. 3.3; Cundall & Strack 1979):
+//   F_n = k_n delta - eta_n v_n,   eta_n = 2 zeta sqrt(m* k_n)
+//   U_n = k_n delta^2 / 2
+// Tangential: a Coulomb-limited spring k_s (seed eq. 3.4), contact/coulomb_spring.hpp.
+//
+// Parameters: k_n, k_s [N/m] > 0; zeta [-] from the restitution e (contact/restitution.hpp).
+// Per-contact state: the elastic tangential displacement (in coulomb_spring).
+#pragma once
+#include <cmath>
+
+#include "fragdem/contact/contact_state.hpp"
+#include "fragdem/contact/pair_table.hpp"
+
+namespace fragdem::contact {
+
+struct Linear {
+  static NormalResponse normal(const PairParams& p, double overlap, double /*r_eff*/,
+                               double m_eff, double vn) {
+    const double eta_n = 2.0 * p.zeta * std::sqrt(m_eff * p.kn);
+    const double eta_t = 2.0 * p.zeta * std::sqrt(m_eff * p.ks);
+    return {p.kn * overlap, -eta_n * vn, 0.5 * p.kn * overlap * overlap, p.kn, p.ks, eta_t, eta_n};
+  }
+};
+
+}  // namespace fragdem::contact

@@ -1,0 +1,2 @@
+fragdem_module(core error.cpp units.cpp)
+target_link_libraries(fragdem_core PUBLIC Eigen3::Eigen fmt::fmt)

@@ -1,0 +1,5 @@
+fragdem_module(engine engine.cpp engine_state.cpp time_step.cpp)
+target_link_libraries(fragdem_engine PUBLIC fragdem_contact fragdem_neighbor)
+if(FRAGDEM_OPENMP)
+  target_link_libraries(fragdem_engine PUBLIC OpenMP::OpenMP_CXX)
+endif()

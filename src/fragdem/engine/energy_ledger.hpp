@@ -1,0 +1,28 @@
+// The energy ledger: every term of the work-energy balance of the particle system, in J.
+//   residual = boundary_work + gravity_work + initial - (kinetic + strain + dissipated)
+// Work terms and dissipation are cumulative since the start of the run; kinetic and strain
+// are the current values.  A small residual is the evidence that the terms are complete.
+#pragma once
+
+namespace fragdem::engine {
+
+struct EnergyLedger {
+  double kinetic_translational = 0;  // sum m v^2 / 2
+  double kinetic_rotational = 0;     // sum I w^2 / 2
+  double strain = 0;                 // stored in contacts now (normal + tangential springs)
+  double friction = 0;               // dissipated by Coulomb slip
+  double viscous = 0;                // dissipated by normal and tangential dashpots
+  double local_damping = 0;          // dissipated by Cundall's local non-viscous damping
+  double boundary_work = 0;          // done by walls and imposed-velocity particles
+  double gravity_work = 0;           // done by gravity on free particles
+  double initial = 0;                // kinetic + strain at the start
+
+  [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
+  [[nodiscard]] double damping() const { return viscous + local_damping; }
+  [[nodiscard]] double dissipated() const { return friction + viscous + local_damping; }
+  [[nodiscard]] double residual() const {
+    return boundary_work + gravity_work + initial - (kinetic() + strain + dissipated());
+  }
+};
+
+}  // namespace fragdem::engine

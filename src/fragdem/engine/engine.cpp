@@ -1,0 +1,480 @@
+#include "fragdem/engine/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "fragdem/contact/coulomb_spring.hpp"
+#include "fragdem/contact/hertz_mindlin.hpp"
+#include "fragdem/contact/linear.hpp"
+#include "fragdem/core/error.hpp"
+#include "fragdem/engine/time_step.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace fragdem::engine {
+
+using world::LawKind;
+
+int effective_threads(const EngineOptions& o, std::size_t particles) {
+#ifdef _OPENMP
+  const std::size_t per = static_cast<std::size_t>(std::max(1, o.min_particles_per_thread));
+  const int by_size = static_cast<int>(std::max<std::size_t>(1, particles / per));
+  return std::max(1, std::min(o.threads, by_size));
+#else
+  (void)o;
+  (void)particles;
+  return 1;
+#endif
+}
+
+Engine::Engine(world::World& world, const EngineOptions& options) : world_(world), opt_(options) {}
+
+void Engine::refresh_materials() { table_ = contact::PairTable(world_); }
+
+double Engine::critical_time_step() const { return critical_step(world_, table_); }
+
+void Engine::initialise() {
+  auto& p = world_.particles;
+  table_ = contact::PairTable(world_);
+  threads_ = effective_threads(opt_, p.size());
+  rmin_ = std::numeric_limits<double>::max();
+  double rmax = 0;
+  for (double r : p.radius) {
+    rmin_ = std::min(rmin_, r);
+    rmax = std::max(rmax, r);
+  }
+  if (p.size() == 0) rmin_ = rmax = 1.0;
+  // Skin: a fraction of the smallest radius keeps lists short for dense packings while
+  // rebuilds stay rare (LIGGGHTS and LAMMPS users typically pick 0.1-0.5 R).
+  list_.skin = opt_.skin >= 0 ? opt_.skin : 0.2 * rmin_;
+  if (opt_.dt > 0) {
+    dt_ = opt_.dt;
+  } else {
+    dt_ = opt_.dt_safety * critical_time_step();
+    if (opt_.density_scaling) dt_ = 1.0;
+  }
+  // The domain: the initial box of particles and bounded walls, with a generous margin.
+  domain_lo_ = Vec3::Constant(std::numeric_limits<double>::max());
+  domain_hi_ = -domain_lo_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    domain_lo_ = domain_lo_.cwiseMin(p.x[i] - Vec3::Constant(p.radius[i]));
+    domain_hi_ = domain_hi_.cwiseMax(p.x[i] + Vec3::Constant(p.radius[i]));
+  }
+  for (const auto& w : world_.walls) {
+    if (w.shape == world::WallShape::kPlane) continue;
+    const double ext = std::max(w.radius, w.height);
+    domain_lo_ = domain_lo_.cwiseMin(w.point - Vec3::Constant(ext));
+    domain_hi_ = domain_hi_.cwiseMax(w.point + Vec3::Constant(ext));
+  }
+  if (p.size() == 0 && world_.walls.empty()) domain_lo_ = domain_hi_ = Vec3::Zero();
+  const double size = (domain_hi_ - domain_lo_).maxCoeff();
+  const double margin = opt_.domain_margin > 0 ? opt_.domain_margin : std::max(10.0 * size, 100.0 * rmax);
+  domain_lo_ -= Vec3::Constant(margin);
+  domain_hi_ += Vec3::Constant(margin);
+
+  thread_force_.assign(static_cast<std::size_t>(threads_), {});
+  thread_torque_.assign(static_cast<std::size_t>(threads_), {});
+  tally_.assign(static_cast<std::size_t>(threads_), ThreadTally{});
+  list_.rebuild(p, world_.walls, opt_.sort_every > 0, threads_);
+  if (opt_.density_scaling) {
+    scaled_inv_mass_.assign(p.size(), 0.0);
+    scaled_inv_inertia_.assign(p.size(), 0.0);
+  }
+  compute_forces();
+  compute_kinetic();
+  if (!initialised_) ledger_.initial = ledger_.kinetic() + ledger_.strain;
+  initialised_ = true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Integration
+
+void Engine::first_half() {
+  auto& p = world_.particles;
+  const double h = 0.5 * dt_;
+  const std::size_t n = p.size();
+  const double* inv_m = opt_.density_scaling ? scaled_inv_mass_.data() : p.inv_mass.data();
+  const double* inv_i = opt_.density_scaling ? scaled_inv_inertia_.data() : p.inv_inertia.data();
+  const Vec3 g = world_.gravity;
+  double gravity_work = 0, constraint_work = 0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : gravity_work, constraint_work) if (n > 4096)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.fixed[i]) {
+      // The constraint force -F_contact keeps the velocity imposed; its work enters the system.
+      constraint_work -= p.f_contact[i].dot(p.v[i]) * dt_;
+      p.x[i] += dt_ * p.v[i];
+      continue;
+    }
+    p.v[i] += h * inv_m[i] * p.f[i];
+    p.w[i] += h * inv_i[i] * p.torque[i];
+    const Vec3 dx = dt_ * p.v[i];
+    gravity_work += p.mass[i] * g.dot(dx);
+    p.x[i] += dx;
+  }
+  ledger_.gravity_work += gravity_work;
+  ledger_.boundary_work += constraint_work;
+}
+
+void Engine::second_half() {
+  auto& p = world_.particles;
+  const double h = 0.5 * dt_;
+  const std::size_t n = p.size();
+  const double* inv_m = opt_.density_scaling ? scaled_inv_mass_.data() : p.inv_mass.data();
+  const double* inv_i = opt_.density_scaling ? scaled_inv_inertia_.data() : p.inv_inertia.data();
+#pragma omp parallel for num_threads(threads_) schedule(static) if (n > 4096)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.fixed[i]) continue;
+    p.v[i] += h * inv_m[i] * p.f[i];
+    p.w[i] += h * inv_i[i] * p.torque[i];
+  }
+}
+
+void Engine::compute_kinetic() {
+  const auto& p = world_.particles;
+  const double* inv_m = opt_.density_scaling && !scaled_inv_mass_.empty() ? scaled_inv_mass_.data() : nullptr;
+  const double* inv_i = opt_.density_scaling && !scaled_inv_inertia_.empty() ? scaled_inv_inertia_.data() : nullptr;
+  double kt = 0, kr = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double m = inv_m && inv_m[i] > 0 ? 1.0 / inv_m[i] : p.mass[i];
+    const double inertia = inv_i && inv_i[i] > 0 ? 1.0 / inv_i[i] : 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
+    kt += 0.5 * m * p.v[i].squaredNorm();
+    kr += 0.5 * inertia * p.w[i].squaredNorm();
+  }
+  ledger_.kinetic_translational = kt;
+  ledger_.kinetic_rotational = kr;
+}
+
+void Engine::update_walls() {
+  for (auto& w : world_.walls) {
+    if (w.servo && w.servo_active) {
+      // Servo (PFC style): v = gain x (target - measured) along the inward normal, capped.
+      const double measured = -w.force.dot(w.normal);  // compressive force on the wall [N]
+      double target = w.servo->target_force;
+      if (w.servo_target_stress) target = *w.servo_target_stress * w.servo_area;
+      const double speed = std::clamp(w.servo->gain * (target - measured), -w.servo->max_velocity,
+                                      w.servo->max_velocity);
+      w.velocity = speed * w.normal;
+    }
+    w.point += dt_ * w.velocity;
+  }
+}
+
+void Engine::step() {
+  first_half();
+  update_walls();
+  if (list_.needs_rebuild(world_.particles, world_.walls)) {
+    const bool sort = opt_.sort_every > 0 && (list_.builds % opt_.sort_every) == 0;
+    check_stability();
+    list_.rebuild(world_.particles, world_.walls, sort, threads_);
+  }
+  compute_forces();
+  second_half();
+  compute_kinetic();
+  world_.time += dt_;
+  ++world_.step;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Forces
+
+void Engine::compute_forces() {
+  auto& p = world_.particles;
+  const std::size_t n = p.size();
+  for (auto& t : tally_) t = ThreadTally{};
+  for (int t = 1; t < threads_; ++t) {
+    thread_force_[static_cast<std::size_t>(t)].assign(n, Vec3::Zero());
+    thread_torque_[static_cast<std::size_t>(t)].assign(n, Vec3::Zero());
+  }
+  std::fill(p.f.begin(), p.f.end(), Vec3::Zero());
+  std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
+  if (opt_.density_scaling) {
+    stiffness_sum_.assign(static_cast<std::size_t>(threads_) * n, 0.0);
+    rot_stiffness_sum_.assign(static_cast<std::size_t>(threads_) * n, 0.0);
+  }
+  LawKind law{};
+  const bool uniform = table_.uniform_law(&law);
+  if (opt_.density_scaling) {
+    pair_forces<void, true>();
+  } else if (uniform && law == LawKind::kHertzMindlin) {
+    pair_forces<contact::HertzMindlin, false>();
+  } else if (uniform && law == LawKind::kLinear) {
+    pair_forces<contact::Linear, false>();
+  } else {
+    pair_forces<void, false>();
+  }
+  wall_forces();
+  body_forces();
+  if (opt_.density_scaling) update_density_scaling();
+  // Ledger terms from the per-thread tallies, summed in thread order (deterministic).
+  double strain = 0, power = 0, slip = 0, fsum = 0, ratio = 0;
+  std::size_t contacts = 0;
+  for (const auto& t : tally_) {
+    strain += t.strain;
+    power += t.viscous_power;
+    slip += t.slip;
+    fsum += t.force_sum;
+    contacts += t.contacts;
+    ratio = std::max(ratio, t.max_ratio);
+  }
+  ledger_.strain = strain;
+  ledger_.viscous += power * dt_;
+  ledger_.friction += slip;
+  diag_.contacts = contacts;
+  diag_.mean_contact_force = contacts ? fsum / static_cast<double>(contacts) : 0.0;
+  diag_.max_overlap_ratio = ratio;
+  if (ratio > opt_.max_overlap_ratio) {
+    const auto& worst = *std::max_element(tally_.begin(), tally_.end(),
+                                          [](const auto& a, const auto& b) { return a.max_ratio < b.max_ratio; });
+    std::ostringstream msg;
+    msg << "overlap of " << ratio << " x the smaller radius between particle id "
+        << world_.particles.id[worst.worst_i];
+    if (worst.worst_j == std::numeric_limits<std::uint32_t>::max())
+      msg << " and a wall";
+    else
+      msg << " and particle id " << world_.particles.id[worst.worst_j];
+    msg << " at step " << world_.step << " (limit run.max_overlap_ratio = " << opt_.max_overlap_ratio
+        << "): the time step is probably too large for the contact stiffness, or the "
+           "loading too fast";
+    throw InstabilityError(msg.str());
+  }
+}
+
+// Selects the normal law of a pair at run time; used only when materials mix laws.
+struct MixedLaw {
+  static contact::NormalResponse normal(const contact::PairParams& pp, double overlap, double r_eff,
+                                        double m_eff, double vn) {
+    return pp.law == LawKind::kLinear ? contact::Linear::normal(pp, overlap, r_eff, m_eff, vn)
+                                      : contact::HertzMindlin::normal(pp, overlap, r_eff, m_eff, vn);
+  }
+};
+
+template <class Law, bool kScaled>
+void Engine::pair_forces() {
+  using L = std::conditional_t<std::is_void_v<Law>, MixedLaw, Law>;
+  auto& p = world_.particles;
+  const std::size_t n = p.size();
+  const auto& pl = list_.pairs;
+  const std::uint32_t* offset = pl.offset.data();
+  const std::uint32_t* partner = pl.partner.data();
+  Vec3* shear = list_.pairs.shear.data();
+  const double dt = dt_;
+#pragma omp parallel num_threads(threads_)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    Vec3* f = t == 0 ? p.f.data() : thread_force_[static_cast<std::size_t>(t)].data();
+    Vec3* tq = t == 0 ? p.torque.data() : thread_torque_[static_cast<std::size_t>(t)].data();
+    double* ks = kScaled ? stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
+    double* kr = kScaled ? rot_stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
+    ThreadTally tally{};
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 xi = p.x[i];
+      const double ri = p.radius[i];
+      const int mi = p.material[i];
+      const double inv_mi = p.inv_mass[i];
+      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
+        const std::uint32_t j = partner[k];
+        const Vec3 d = p.x[j] - xi;
+        const double rsum = ri + p.radius[j];
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= rsum * rsum) {
+          shear[k].setZero();  // separated: the tangential spring is released
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        const Vec3 nrm = d / dist;  // from i to j
+        const double overlap = rsum - dist;
+        const double rj = p.radius[j];
+        const double r_eff = ri * rj / rsum;
+        const double inv_sum = inv_mi + p.inv_mass[j];
+        const double m_eff = inv_sum > 0 ? 1.0 / inv_sum : 0.0;
+        const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;  // centre to contact point
+        const Vec3 v_rel = p.v[j] - p.v[i] - (aj * p.w[j] + ai * p.w[i]).cross(nrm);
+        const double vn = v_rel.dot(nrm);
+        const Vec3 vt = v_rel - vn * nrm;
+        const auto& pp = table_(mi, p.material[j]);
+        const auto nr = L::normal(pp, overlap, r_eff, m_eff, vn);
+        const double fn = nr.force_elastic + nr.force_damping;
+        const auto tr = contact::coulomb_spring(shear[k], nrm, vt, dt, nr.kt, nr.eta_t, pp.friction, fn);
+        const Vec3 fj = fn * nrm + tr.force;  // force on j
+        const Vec3 nxf = nrm.cross(tr.force);
+        fi -= fj;
+        ti -= ai * nxf;
+        f[j] += fj;
+        tq[j] -= aj * nxf;
+        tally.strain += nr.strain_energy + tr.strain;
+        tally.viscous_power += nr.eta_n * vn * vn + tr.damping_power;
+        tally.slip += tr.slip;
+        tally.force_sum += fj.norm();
+        ++tally.contacts;
+        const double ratio = overlap / std::min(ri, rj);
+        if (ratio > tally.max_ratio) {
+          tally.max_ratio = ratio;
+          tally.worst_i = static_cast<std::uint32_t>(i);
+          tally.worst_j = j;
+        }
+        if constexpr (kScaled) {
+          const double k_sum = nr.stiffness + nr.kt;
+          ks[i] += k_sum;
+          ks[j] += k_sum;
+          kr[i] += nr.kt * ai * ai;
+          kr[j] += nr.kt * aj * aj;
+        }
+      }
+      f[i] += fi;
+      tq[i] += ti;
+    }
+    tally_[static_cast<std::size_t>(t)] = tally;
+  }
+  // Fixed-order reduction of the other threads' buffers.
+  for (int t = 1; t < threads_; ++t) {
+    const auto& bf = thread_force_[static_cast<std::size_t>(t)];
+    const auto& bt = thread_torque_[static_cast<std::size_t>(t)];
+#pragma omp parallel for num_threads(threads_) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      p.f[i] += bf[i];
+      p.torque[i] += bt[i];
+    }
+  }
+}
+
+void Engine::wall_forces() {
+  auto& p = world_.particles;
+  auto& wl = list_.wall_pairs;
+  for (auto& w : world_.walls) {
+    w.force.setZero();
+    w.torque.setZero();
+  }
+  ThreadTally& tally = tally_[0];
+  double boundary_power = 0;
+  for (std::size_t k = 0; k < wl.size(); ++k) {
+    const std::uint32_t i = wl.particle[k];
+    auto& w = world_.walls[wl.wall[k]];
+    const auto geo = w.probe(p.x[i], p.radius[i], 0.0);
+    if (!geo || geo->overlap <= 0.0) {
+      wl.shear[k].setZero();
+      continue;
+    }
+    const Vec3 nrm = geo->normal;  // from the wall to the sphere
+    const double overlap = geo->overlap;
+    const double ri = p.radius[i];
+    const double m_eff = p.inv_mass[i] > 0 ? 1.0 / p.inv_mass[i] : 0.0;
+    const double ai = ri - 0.5 * overlap;
+    // The sphere's contact point is at -ai n from its centre: v_c = v + w x (-ai n) - v_wall.
+    const Vec3 v_c = p.v[i] - ai * p.w[i].cross(nrm) - w.velocity;
+    const double vn = v_c.dot(nrm);
+    const Vec3 vt = v_c - vn * nrm;
+    const auto& pp = table_(p.material[i], w.material);
+    const auto nr = pp.law == LawKind::kLinear ? contact::Linear::normal(pp, overlap, ri, m_eff, vn)
+                                               : contact::HertzMindlin::normal(pp, overlap, ri, m_eff, vn);
+    const double fn = nr.force_elastic + nr.force_damping;
+    const auto tr = contact::coulomb_spring(wl.shear[k], nrm, vt, dt_, nr.kt, nr.eta_t, pp.friction, fn);
+    const Vec3 fs = fn * nrm + tr.force;  // on the sphere
+    p.f[i] += fs;
+    p.torque[i] += (-ai * nrm).cross(fs);
+    w.force -= fs;
+    w.torque += (geo->point - w.point).cross(-fs);
+    boundary_power += fs.dot(w.velocity);
+    tally.strain += nr.strain_energy + tr.strain;
+    tally.viscous_power += nr.eta_n * vn * vn + tr.damping_power;
+    tally.slip += tr.slip;
+    tally.force_sum += fs.norm();
+    ++tally.contacts;
+    const double ratio = overlap / ri;
+    if (ratio > tally.max_ratio) {
+      tally.max_ratio = ratio;
+      tally.worst_i = i;
+      tally.worst_j = std::numeric_limits<std::uint32_t>::max();
+    }
+    if (opt_.density_scaling) {
+      stiffness_sum_[i] += nr.stiffness + nr.kt;
+      rot_stiffness_sum_[i] += nr.kt * ai * ai;
+    }
+  }
+  ledger_.boundary_work += boundary_power * dt_;
+}
+
+void Engine::body_forces() {
+  auto& p = world_.particles;
+  const std::size_t n = p.size();
+  const Vec3 g = world_.gravity;
+  double local_power = 0, unbalanced = 0;
+  std::size_t free_count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    p.f_contact[i] = p.f[i];
+    if (p.fixed[i]) continue;
+    ++free_count;
+    p.f[i] += p.mass[i] * g;
+    unbalanced += p.f[i].norm();
+    const double alpha = world_.materials[static_cast<std::size_t>(p.material[i])].local_damping;
+    if (alpha > 0) {
+      // Cundall's local non-viscous damping (PFC): F_d = -alpha |F| sign(v), per component.
+      for (int c = 0; c < 3; ++c) {
+        const double fd = -alpha * std::abs(p.f[i][c]) * (p.v[i][c] > 0 ? 1.0 : (p.v[i][c] < 0 ? -1.0 : 0.0));
+        const double md = -alpha * std::abs(p.torque[i][c]) * (p.w[i][c] > 0 ? 1.0 : (p.w[i][c] < 0 ? -1.0 : 0.0));
+        p.f[i][c] += fd;
+        p.torque[i][c] += md;
+        local_power -= fd * p.v[i][c] + md * p.w[i][c];
+      }
+    }
+  }
+  ledger_.local_damping += local_power * dt_;
+  diag_.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
+}
+
+void Engine::update_density_scaling() {
+  // Seed ch. 3: a fictitious mass per particle so that the step dt is stable.  The largest
+  // eigenvalue of a particle's stiffness row is bounded by 2 sum k (Gershgorin); the mass
+  // m_i = sum_c (k_n + k_t) dt^2 keeps dt below 2 sqrt(m / (2 sum k)) with a factor sqrt(2)
+  // to spare, and the same for the inertia with the rotational stiffness k_t a^2.
+  auto& p = world_.particles;
+  const std::size_t n = p.size();
+  scaled_inv_mass_.resize(n);
+  scaled_inv_inertia_.resize(n);
+  const double dt2 = dt_ * dt_;
+  for (std::size_t i = 0; i < n; ++i) {
+    double ks = 0, kr = 0;
+    for (int t = 0; t < threads_; ++t) {
+      ks += stiffness_sum_[static_cast<std::size_t>(t) * n + i];
+      kr += rot_stiffness_sum_[static_cast<std::size_t>(t) * n + i];
+    }
+    if (p.fixed[i]) {
+      scaled_inv_mass_[i] = scaled_inv_inertia_[i] = 0;
+      continue;
+    }
+    const double m = std::max(p.mass[i], ks * dt2);
+    const double inertia = std::max(0.4 * p.mass[i] * p.radius[i] * p.radius[i], 2.0 * kr * dt2);
+    scaled_inv_mass_[i] = 1.0 / m;
+    scaled_inv_inertia_[i] = 1.0 / inertia;
+  }
+}
+
+void Engine::check_stability() {
+  const auto& p = world_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.x[i];
+    if (!x.allFinite() || !p.v[i].allFinite()) {
+      std::ostringstream msg;
+      msg << "particle id " << p.id[i] << " has a non-finite position or velocity at step "
+          << world_.step << ": the time step is probably too large for the contact stiffness";
+      throw InstabilityError(msg.str());
+    }
+    if ((x.array() < domain_lo_.array()).any() || (x.array() > domain_hi_.array()).any()) {
+      std::ostringstream msg;
+      msg << "particle id " << p.id[i] << " escaped the domain at (" << x.x() << ", " << x.y()
+          << ", " << x.z() << ") at step " << world_.step
+          << ": a wall is missing or the time step is too large for the contact stiffness";
+      throw InstabilityError(msg.str());
+    }
+  }
+}
+
+}  // namespace fragdem::engine

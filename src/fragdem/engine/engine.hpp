@@ -1,0 +1,122 @@
+// The step loop: neighbour search, contact forces, body forces, integration, walls.
+// The Engine knows nothing of scenario files or lab tests; protocols drive it (lab/).
+//
+// Integration is velocity Verlet (Swope et al. 1982), as in LAMMPS and LIGGGHTS:
+//   v(n+1/2) = v(n) + dt/2 F(n)/m ;  x(n+1) = x(n) + dt v(n+1/2)
+//   F(n+1) from x(n+1), v(n+1/2)  (dashpots use the half-step velocity)
+//   v(n+1) = v(n+1/2) + dt/2 F(n+1)/m ;  the same for w with torque and I = 2/5 m R^2.
+// Spheres have isotropic inertia, so no orientation is needed for the dynamics.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fragdem/contact/pair_table.hpp"
+#include "fragdem/engine/energy_ledger.hpp"
+#include "fragdem/neighbor/verlet_list.hpp"
+#include "fragdem/world/world.hpp"
+
+namespace fragdem::engine {
+
+struct EngineOptions {
+  double dt = 0;              // [s]; <= 0: auto (dt_safety x critical step)
+  double dt_safety = 0.2;
+  double skin = -1;           // Verlet skin [m]; < 0: 0.1 x smallest radius... see engine.cpp
+  int threads = 1;
+  // Below this many particles per thread the run uses fewer threads: fork/join and the
+  // per-thread buffers cost more than they save on small systems.
+  int min_particles_per_thread = 2000;
+  int sort_every = 20;        // spatial sort every N neighbour rebuilds (0 = never)
+  bool density_scaling = false;
+  double max_overlap_ratio = 0.5;  // overlap / smaller radius beyond which the run fails
+  double domain_margin = -1;  // particles farther than this outside the initial box escape [m]
+};
+
+// Per-step diagnostics that the force pass produces anyway.
+struct StepDiagnostics {
+  std::size_t contacts = 0;        // touching sphere-sphere and sphere-wall pairs
+  double mean_contact_force = 0;   // [N]
+  double mean_unbalanced_force = 0;// mean |resultant| over free particles [N]
+  double max_overlap_ratio = 0;    // max delta / min(R_i, R_j)
+  [[nodiscard]] double unbalanced_force_ratio() const {
+    return mean_contact_force > 0 ? mean_unbalanced_force / mean_contact_force : 0.0;
+  }
+};
+
+// Threads actually used for a system of this size (see min_particles_per_thread).
+int effective_threads(const EngineOptions& options, std::size_t particles);
+
+class Engine {
+ public:
+  Engine(world::World& world, const EngineOptions& options);
+
+  // Call once the World is complete or whenever particles/materials changed.
+  void initialise();
+  void step();
+
+  [[nodiscard]] double dt() const { return dt_; }
+  void set_dt(double dt) { dt_ = dt; }
+  [[nodiscard]] double critical_time_step() const;
+  [[nodiscard]] const EnergyLedger& energy() const { return ledger_; }
+  EnergyLedger& energy_mutable() { return ledger_; }
+  [[nodiscard]] const StepDiagnostics& diagnostics() const { return diag_; }
+  [[nodiscard]] const neighbor::VerletList& neighbors() const { return list_; }
+  neighbor::VerletList& neighbors_mutable() { return list_; }
+  [[nodiscard]] const EngineOptions& options() const { return opt_; }
+  [[nodiscard]] world::World& world() { return world_; }
+  [[nodiscard]] int threads() const { return threads_; }
+  // Recompute the pair table (after a `set` changed a material).
+  void refresh_materials();
+
+  // Everything besides the World and the neighbour lists that a bit-identical resume needs.
+  struct State {
+    double dt = 0;
+    EnergyLedger ledger;
+    StepDiagnostics diagnostics;
+    Vec3 domain_lo = Vec3::Zero(), domain_hi = Vec3::Zero();
+    std::vector<double> scaled_inv_mass, scaled_inv_inertia;
+  };
+  [[nodiscard]] State state() const;
+  // Instead of initialise() when resuming: the World and the lists are restored by the caller.
+  void restore(const State& s);
+
+ private:
+  void compute_forces();
+  template <class Law, bool kScaled>
+  void pair_forces();
+  void wall_forces();
+  void body_forces();
+  void update_density_scaling();
+  void check_stability();
+  void first_half();
+  void second_half();
+  void update_walls();
+  void compute_kinetic();
+
+  world::World& world_;
+  EngineOptions opt_;
+  contact::PairTable table_;
+  neighbor::VerletList list_;
+  EnergyLedger ledger_;
+  StepDiagnostics diag_;
+  double dt_ = 0;
+  int threads_ = 1;
+  double rmin_ = 0;
+  Vec3 domain_lo_ = Vec3::Zero(), domain_hi_ = Vec3::Zero();
+  bool initialised_ = false;
+
+  // Per-thread force buffers (thread 0 writes straight into the particle arrays).
+  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  std::vector<double> thread_stiffness_sum_;   // density scaling: sum k per particle, per thread
+  std::vector<double> stiffness_sum_, rot_stiffness_sum_;
+  std::vector<double> scaled_inv_mass_, scaled_inv_inertia_;
+  struct ThreadTally {
+    double strain = 0, viscous_power = 0, slip = 0, force_sum = 0, max_ratio = 0;
+    std::size_t contacts = 0;
+    std::uint32_t worst_i = 0, worst_j = 0;
+    char pad[64];  // keep tallies of different threads on different cache lines
+  };
+  std::vector<ThreadTally> tally_;
+};
+
+}  // namespace fragdem::engine

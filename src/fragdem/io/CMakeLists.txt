@@ -1,0 +1,27 @@
+fragdem_module(io
+  scenario_reader.cpp
+  scenario_keys.cpp
+  scenario_json.cpp
+  scenario_overrides.cpp
+  table_reader.cpp
+  unknown_keys.cpp
+  near_miss.cpp
+  read_materials.cpp
+  read_bodies.cpp
+  read_walls.cpp
+  read_stages.cpp
+  particle_checks.cpp
+  # writers
+  atomic_file.cpp
+  json_file.cpp
+  number_format.cpp
+  csv_writer.cpp
+  history_columns.cpp
+  wall_mesh.cpp
+  vtk_writer.cpp
+  pvd_series.cpp
+  progress.cpp
+)
+target_link_libraries(fragdem_io PUBLIC fragdem_world PkgConfig::TOMLPP nlohmann_json::nlohmann_json fmt::fmt)
+# The history writer reads the engine's ledger and diagnostics.
+target_link_libraries(fragdem_io PUBLIC fragdem_engine)

@@ -1,0 +1,13 @@
+// run.json and other JSON outputs, written atomically so that an interrupted run still
+// leaves a parseable file (see atomic_file.hpp).
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fragdem::io {
+
+// Pretty-prints `value` (2-space indent, trailing newline) to `path` via temp + rename.
+void write_json_atomic(const std::string& path, const nlohmann::json& value);
+
+}  // namespace fragdem::io

@@ -1,0 +1,145 @@
+#include "fragdem/io/scenario_json.hpp"
+
+namespace fragdem::io {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+template <class T>
+json optional(const std::optional<T>& v) {
+  return v ? json(*v) : json(nullptr);
+}
+
+const char* law_name(LawKind law) { return law == LawKind::kLinear ? "linear" : "hertz-mindlin"; }
+
+const char* shape_name(WallShape s) {
+  switch (s) {
+    case WallShape::kPlane: return "plane";
+    case WallShape::kDisk: return "disk";
+    case WallShape::kCylinder: return "cylinder";
+  }
+  return "plane";
+}
+
+json run_json(const RunConfig& r) {
+  return {{"name", r.name},
+          {"seed", r.seed},
+          {"gravity", vec(r.gravity)},
+          {"dt", r.dt ? json(*r.dt) : json("auto")},
+          {"dt_safety", r.dt_safety},
+          {"threads", r.threads},
+          {"density_scaling", r.density_scaling},
+          {"max_overlap_ratio", r.max_overlap_ratio},
+          {"overlap_tolerance", r.overlap_tolerance}};
+}
+
+json material_json(const MaterialConfig& m) {
+  return {{"name", m.name},         {"density", m.density},
+          {"law", law_name(m.law)}, {"young", optional(m.young)},
+          {"shear_modulus", optional(m.shear_modulus)},
+          {"poisson", m.poisson},   {"kn", optional(m.kn)},
+          {"ks", optional(m.ks)},   {"friction", m.friction},
+          {"restitution", m.restitution}, {"local_damping", m.local_damping}};
+}
+
+json interaction_json(const InteractionConfig& x) {
+  return {{"materials", {x.material_a, x.material_b}}, {"friction", optional(x.friction)},
+          {"restitution", optional(x.restitution)},    {"kn", optional(x.kn)},
+          {"ks", optional(x.ks)}};
+}
+
+json particle_json(const ParticleConfig& p) {
+  return {{"material", p.material},          {"radius", p.radius},
+          {"position", vec(p.position)},     {"velocity", vec(p.velocity)},
+          {"angular_velocity", vec(p.angular_velocity)}, {"fixed", p.fixed}};
+}
+
+json generator_json(const GeneratorConfig& g) {
+  if (const auto* l = std::get_if<LatticeGenerator>(&g))
+    return {{"kind", "lattice"},       {"material", l->material}, {"radius", l->radius},
+            {"spacing", l->spacing},   {"count", l->count},       {"origin", vec(l->origin)},
+            {"jitter", l->jitter},     {"velocity", vec(l->velocity)}};
+  const auto& f = std::get<XyzrFileGenerator>(g);
+  return {{"kind", "file"}, {"material", f.material}, {"path", f.path}, {"velocity", vec(f.velocity)}};
+}
+
+json wall_json(const WallConfig& w) {
+  json j = {{"name", w.name}, {"shape", shape_name(w.shape)}, {"material", w.material},
+            {"velocity", vec(w.velocity)}};
+  // The same names as the file: cylinders have center/axis, planes point/normal.
+  if (w.shape == WallShape::kPlane) {
+    j["point"] = vec(w.point);
+    j["normal"] = vec(w.normal);
+  } else {
+    j["center"] = vec(w.point);
+    j[w.shape == WallShape::kCylinder ? "axis" : "normal"] = vec(w.normal);
+    j["radius"] = w.radius;
+  }
+  if (w.shape == WallShape::kCylinder) j["height"] = w.height;
+  if (w.servo)
+    j["servo"] = {{"target_force", optional(w.servo->target_force)},
+                  {"target_stress", optional(w.servo->target_stress)},
+                  {"gain", w.servo->gain},
+                  {"max_velocity", w.servo->max_velocity}};
+  else
+    j["servo"] = nullptr;
+  return j;
+}
+
+json until_json(const StopRule& u) {
+  switch (u.kind) {
+    case StopKind::kTime: return {{"time", u.value}};
+    case StopKind::kSteps: return {{"steps", static_cast<std::int64_t>(u.value)}};
+    case StopKind::kWallDisplacement: return {{"wall_displacement", {{"wall", u.wall}, {"value", u.value}}}};
+    case StopKind::kAxialStrain:
+      return {{"axial_strain", {{"value", u.value}, {"wall", u.wall}, {"base_wall", u.base_wall}}}};
+    case StopKind::kEquilibrium: return {{"equilibrium", u.value}};
+  }
+  return nullptr;
+}
+
+json stage_json(const StageConfig& s) {
+  json set = json::object();
+  for (const auto& a : s.set)
+    set[a.key] = std::visit(
+        [](const auto& v) -> json {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec3>) return vec(v);
+          else return json(v);
+        },
+        a.value);
+  return {{"name", s.name}, {"until", until_json(s.until)}, {"set", set}};
+}
+
+json output_json(const OutputConfig& o) {
+  return {{"history_every", o.history_every},
+          {"probes", o.probes},
+          {"snapshot_every_steps", optional(o.snapshot_every_steps)},
+          {"snapshot_every_time", optional(o.snapshot_every_time)},
+          {"checkpoint_every_steps", optional(o.checkpoint_every_steps)}};
+}
+
+template <class T, class F>
+json list(const std::vector<T>& items, F to_json) {
+  json a = json::array();
+  for (const auto& i : items) a.push_back(to_json(i));
+  return a;
+}
+
+}  // namespace
+
+json scenario_to_json(const Scenario& s) {
+  return {{"file", s.file},
+          {"units", "SI"},
+          {"run", run_json(s.run)},
+          {"materials", list(s.materials, material_json)},
+          {"interactions", list(s.interactions, interaction_json)},
+          {"particles", list(s.particles, particle_json)},
+          {"generators", list(s.generators, generator_json)},
+          {"walls", list(s.walls, wall_json)},
+          {"stages", list(s.stages, stage_json)},
+          {"output", output_json(s.output)}};
+}
+
+}  // namespace fragdem::io

@@ -1,0 +1,354 @@
+#include "fragdem/io/scenario_keys.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+namespace fragdem::io {
+namespace {
+
+using namespace dimension;
+using VT = ValueType;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+constexpr Interval kAny{};
+constexpr Interval kPositive{0, kInf, true, true};
+constexpr Interval kNonNegative{0, kInf, false, true};
+constexpr Interval kAtLeastOne{1, kInf, false, true};
+constexpr Interval kUnitOpenClosed{0, 1, true, false};   // (0, 1]
+constexpr Interval kUnitClosedOpen{0, 1, false, true};   // [0, 1)
+constexpr Interval kUnitOpen{0, 1, true, true};          // (0, 1)
+constexpr Interval kPoisson{-1, 0.5, true, true};        // (-1, 0.5)
+constexpr Interval kJitter{0, 0.5, false, true};         // [0, 0.5)
+
+// Short constructors keep the table below readable as a table.
+KeySpec table(std::string path, std::string description, bool required = false) {
+  return {std::move(path), VT::kTable, {}, kAny, required, "", {}, {}, std::move(description)};
+}
+KeySpec entries(std::string path, std::string description, bool required = false) {
+  return {std::move(path), VT::kTableArray, {}, kAny, required, "", {}, {}, std::move(description)};
+}
+KeySpec text(std::string path, bool required, std::string def, std::string description) {
+  return {std::move(path), VT::kString, {}, kAny, required, std::move(def), {}, {},
+          std::move(description)};
+}
+KeySpec choice(std::string path, bool required, std::string def, std::vector<std::string> choices,
+               std::string description) {
+  return {std::move(path), VT::kString, {}, kAny, required, std::move(def), std::move(choices), {},
+          std::move(description)};
+}
+KeySpec integer(std::string path, Interval range, std::string def, std::string description) {
+  return {std::move(path), VT::kInteger, {}, range, false, std::move(def), {}, {},
+          std::move(description)};
+}
+KeySpec boolean(std::string path, std::string def, std::string description) {
+  return {std::move(path), VT::kBoolean, {}, kAny, false, std::move(def), {}, {},
+          std::move(description)};
+}
+KeySpec quantity(std::string path, Dimension d, Interval range, bool required, std::string def,
+                 std::string description) {
+  return {std::move(path), VT::kQuantity, d, range, required, std::move(def), {}, {},
+          std::move(description)};
+}
+KeySpec vector(std::string path, Dimension d, bool required, std::string def,
+               std::string description) {
+  return {std::move(path), VT::kVector, d, kAny, required, std::move(def), {}, {},
+          std::move(description)};
+}
+KeySpec only_for(KeySpec spec, std::vector<std::string> kinds) {
+  spec.applies_to = std::move(kinds);
+  return spec;
+}
+KeySpec of_type(KeySpec spec, ValueType type) {
+  spec.type = type;
+  return spec;
+}
+
+std::vector<KeySpec> build_keys() {
+  std::vector<KeySpec> k;
+  // [run]
+  k.push_back(table("run", "Global settings."));
+  k.push_back(text("run.name", false, "\"fragdem\"", "Free text, echoed in outputs."));
+  k.push_back(integer("run.seed", kNonNegative, "1", "Every random choice derives from it."));
+  k.push_back(vector("run.gravity", kAcceleration, false, "[0, 0, 0]", "Gravitational acceleration."));
+  k.push_back(of_type(quantity("run.dt", kTime, kPositive, false, "\"auto\"",
+                               "Time step; \"auto\" = dt_safety times the critical step."),
+                      VT::kTimeOrAuto));
+  k.push_back(quantity("run.dt_safety", kDimensionless, kUnitOpenClosed, false, "0.2",
+                       "Fraction of the critical time step used when dt = \"auto\"."));
+  k.push_back(integer("run.threads", kNonNegative, "0", "Worker threads; 0 = all cores."));
+  k.push_back(boolean("run.density_scaling", "false",
+                      "Quasi-static fictitious mass; the dynamics are then not physical."));
+  k.push_back(quantity("run.max_overlap_ratio", kDimensionless, kUnitOpenClosed, false, "0.5",
+                       "Overlap / smaller radius that stops the run as unstable."));
+  k.push_back(quantity("run.overlap_tolerance", kDimensionless, kUnitClosedOpen, false, "0.01",
+                       "Initial overlap of explicit particles accepted, fraction of the smaller radius."));
+
+  // [[material]]
+  k.push_back(entries("material", "Materials: density and contact-law parameters."));
+  k.push_back(text("material[].name", true, "", "Unique name, referenced by particles and walls."));
+  k.push_back(quantity("material[].density", kDensity, kPositive, true, "", "Solid density."));
+  k.push_back(choice("material[].law", false, "\"hertz-mindlin\"", {"hertz-mindlin", "linear"},
+                     "Contact law."));
+  k.push_back(quantity("material[].young", kPressure, kPositive, false, "",
+                       "Young's modulus E (hertz-mindlin: young or shear_modulus required)."));
+  k.push_back(quantity("material[].shear_modulus", kPressure, kPositive, false, "",
+                       "Shear modulus G (hertz-mindlin)."));
+  k.push_back(quantity("material[].poisson", kDimensionless, kPoisson, false, "0.25",
+                       "Poisson's ratio nu."));
+  k.push_back(quantity("material[].kn", kStiffness, kPositive, false, "",
+                       "Normal contact stiffness (linear law: required)."));
+  k.push_back(quantity("material[].ks", kStiffness, kNonNegative, false, "",
+                       "Tangential contact stiffness (linear law)."));
+  k.push_back(quantity("material[].friction", kDimensionless, kNonNegative, false, "0.5",
+                       "Coulomb friction coefficient mu."));
+  k.push_back(quantity("material[].restitution", kDimensionless, kUnitOpenClosed, false, "1.0",
+                       "Normal coefficient of restitution (1 = no viscous damping)."));
+  k.push_back(quantity("material[].local_damping", kDimensionless, kUnitClosedOpen, false, "0.0",
+                       "Cundall's local non-viscous damping coefficient."));
+
+  // [[interaction]]
+  k.push_back(entries("interaction", "Overrides of the mixing rules for one pair of materials."));
+  k.push_back(of_type(text("interaction[].materials", true, "", "The two material names."),
+                      VT::kStringPair));
+  k.push_back(quantity("interaction[].friction", kDimensionless, kNonNegative, false, "mixed",
+                       "Friction coefficient of the pair."));
+  k.push_back(quantity("interaction[].restitution", kDimensionless, kUnitOpenClosed, false, "mixed",
+                       "Coefficient of restitution of the pair."));
+  k.push_back(quantity("interaction[].kn", kStiffness, kPositive, false, "mixed",
+                       "Normal stiffness of the pair (linear law)."));
+  k.push_back(quantity("interaction[].ks", kStiffness, kNonNegative, false, "mixed",
+                       "Tangential stiffness of the pair (linear law)."));
+
+  // [[particle]]
+  k.push_back(entries("particle", "Explicit spheres, particle index 0, 1, ... in file order."));
+  k.push_back(text("particle[].material", true, "", "Material name."));
+  k.push_back(quantity("particle[].radius", kLength, kPositive, true, "", "Sphere radius."));
+  k.push_back(vector("particle[].position", kLength, true, "", "Centre."));
+  k.push_back(vector("particle[].velocity", kVelocity, false, "[0, 0, 0]", "Initial velocity."));
+  k.push_back(vector("particle[].angular_velocity", kAngularVelocity, false, "[0, 0, 0]",
+                     "Initial angular velocity."));
+  k.push_back(boolean("particle[].fixed", "false", "Velocity imposed, never integrated."));
+
+  // [[generate]]
+  const std::vector<std::string> lattice{"lattice"};
+  k.push_back(entries("generate", "Particle generators, appended after explicit particles."));
+  k.push_back(choice("generate[].kind", true, "", {"lattice", "file"},
+                     "\"lattice\": simple cubic lattice; \"file\": \"id x y z r\" rows in SI."));
+  k.push_back(text("generate[].material", true, "", "Material name."));
+  k.push_back(only_for(quantity("generate[].radius", kLength, kPositive, true, "", "Sphere radius."),
+                       lattice));
+  k.push_back(only_for(quantity("generate[].spacing", kLength, kPositive, true, "",
+                                "Centre-to-centre distance."),
+                       lattice));
+  k.push_back(only_for(of_type(integer("generate[].count", kAtLeastOne, "",
+                                       "Spheres along x, y, z (required)."),
+                               VT::kIntegerTriple),
+                       lattice));
+  k.push_back(only_for(vector("generate[].origin", kLength, false, "[0, 0, 0]",
+                              "Centre of the first sphere."),
+                       lattice));
+  k.push_back(only_for(quantity("generate[].jitter", kDimensionless, kJitter, false, "0",
+                                "Random offset, fraction of spacing, drawn from run.seed."),
+                       lattice));
+  k.push_back(only_for(text("generate[].path", true, "",
+                            "Text file of \"id x y z r\" rows (SI), relative to the scenario file."),
+                       {"file"}));
+  k.push_back(vector("generate[].velocity", kVelocity, false, "[0, 0, 0]", "Initial velocity."));
+
+  // [[wall]]
+  const std::vector<std::string> flat{"plane", "disk"};
+  const std::vector<std::string> round{"disk", "cylinder"};
+  k.push_back(entries("wall", "Rigid walls."));
+  k.push_back(text("wall[].name", true, "", "Unique name, used by stages and output columns."));
+  k.push_back(choice("wall[].shape", true, "", {"plane", "disk", "cylinder"},
+                     "Plane (point, normal), disk (center, normal, radius) or cylinder "
+                     "(center, axis, radius, height; contact on the inside)."));
+  k.push_back(vector("wall[].point", kLength, false, "",
+                     "Plane point, disk centre or cylinder base centre (one of point/center required)."));
+  k.push_back(only_for(vector("wall[].center", kLength, false, "", "Alias of point."), round));
+  k.push_back(only_for(vector("wall[].normal", kDimensionless, true, "",
+                              "Normal, pointing towards the particles; normalised."),
+                       flat));
+  k.push_back(only_for(vector("wall[].axis", kDimensionless, true, "", "Cylinder axis; normalised."),
+                       {"cylinder"}));
+  k.push_back(only_for(quantity("wall[].radius", kLength, kPositive, true, "", "Disk or cylinder radius."),
+                       round));
+  k.push_back(only_for(quantity("wall[].height", kLength, kPositive, true, "",
+                                "Cylinder height along the axis from its base centre."),
+                       {"cylinder"}));
+  k.push_back(text("wall[].material", true, "", "Material name."));
+  k.push_back(vector("wall[].velocity", kVelocity, false, "[0, 0, 0]", "Imposed translation velocity."));
+  k.push_back(only_for(table("wall[].servo", "Force-controlled motion along the normal."), flat));
+  k.push_back(quantity("wall[].servo.target_force", kForce, kNonNegative, false, "",
+                       "Compressive force to reach (exactly one of target_force/target_stress)."));
+  k.push_back(quantity("wall[].servo.target_stress", kPressure, kNonNegative, false, "",
+                       "Compressive stress over the wall's loaded area."));
+  k.push_back(quantity("wall[].servo.gain", kServoGain, kPositive, true, "",
+                       "Velocity per unit force error."));
+  k.push_back(quantity("wall[].servo.max_velocity", kVelocity, kPositive, true, "",
+                       "Speed limit of the servo."));
+
+  // [[stage]]
+  k.push_back(entries("stage", "Stages, run in order; at least one.", true));
+  k.push_back(text("stage[].name", false, "\"stage-N\"", "Unique name, reported in run.json."));
+  k.push_back(table("stage[].until", "Stop rule: exactly one of the keys below.", true));
+  k.push_back(quantity("stage[].until.time", kTime, kPositive, false, "", "Stage duration."));
+  k.push_back(integer("stage[].until.steps", kAtLeastOne, "", "Number of steps."));
+  k.push_back(table("stage[].until.wall_displacement", "Stop when a wall has moved this far."));
+  k.push_back(text("stage[].until.wall_displacement.wall", true, "", "Wall name."));
+  k.push_back(quantity("stage[].until.wall_displacement.value", kLength, kAny, true, "",
+                       "Distance moved since the stage start (non-zero)."));
+  k.push_back(of_type(quantity("stage[].until.axial_strain", kDimensionless, kUnitOpen, false, "",
+                               "Strain of the gap between two walls, or a table with value, wall, "
+                               "base_wall."),
+                      VT::kQuantityOrTable));
+  k.push_back(quantity("stage[].until.axial_strain.value", kDimensionless, kUnitOpen, true, "",
+                       "Axial strain to reach."));
+  k.push_back(text("stage[].until.axial_strain.wall", false, "\"top\"", "Moving wall."));
+  k.push_back(text("stage[].until.axial_strain.base_wall", false, "\"bottom\"",
+                   "Opposite wall; the gap is the sample height."));
+  k.push_back(quantity("stage[].until.equilibrium", kDimensionless, kPositive, false, "",
+                       "Stop when the mean unbalanced force ratio falls below it."));
+  k.push_back({"stage[].set", VT::kOpenTable, {}, kAny, false, "", {}, {},
+               "Values applied at the stage start, keyed by the strings below."});
+  k.push_back(vector("stage[].set.\"run.gravity\"", kAcceleration, false, "", "Gravity."));
+  k.push_back(quantity("stage[].set.\"run.dt\"", kTime, kPositive, false, "", "Time step."));
+  k.push_back(vector("stage[].set.\"wall.<name>.velocity\"", kVelocity, false, "",
+                     "Imposed wall velocity."));
+  k.push_back({"stage[].set.\"wall.<name>.servo\"", VT::kFalse, {}, kAny, false, "", {}, {},
+               "false: disable the wall's servo."});
+  k.push_back(quantity("stage[].set.\"wall.<name>.servo.target_force\"", kForce, kNonNegative,
+                       false, "", "Servo target force (the wall must define a servo)."));
+  k.push_back(quantity("stage[].set.\"wall.<name>.servo.target_stress\"", kPressure, kNonNegative,
+                       false, "", "Servo target stress (the wall must define a servo)."));
+  k.push_back(quantity("stage[].set.\"material.<name>.friction\"", kDimensionless, kNonNegative,
+                       false, "", "Friction coefficient."));
+  k.push_back(quantity("stage[].set.\"material.<name>.local_damping\"", kDimensionless,
+                       kUnitClosedOpen, false, "", "Local damping coefficient."));
+
+  // [output]
+  k.push_back(table("output", "What is written, and how often."));
+  k.push_back(integer("output.history_every", kAtLeastOne, "10", "Steps between history rows."));
+  k.push_back(of_type(integer("output.probes", kNonNegative, "[]",
+                              "Particle indices whose state is written to history."),
+                      VT::kIntegerArray));
+  k.push_back(of_type(quantity("output.snapshot_every", kTime, kPositive, false, "",
+                               "VTK snapshot interval: integer steps or a time; none if absent."),
+                      VT::kStepsOrTime));
+  k.push_back(integer("output.checkpoint_every", kAtLeastOne, "",
+                      "Steps between periodic checkpoints; none if absent."));
+  return k;
+}
+
+std::string format_bound(double x) { return std::isinf(x) ? (x > 0 ? "inf" : "-inf") : fmt::format("{}", x); }
+
+std::string escape_cell(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string unit_text(const KeySpec& s) {
+  if (s.type != VT::kQuantity && s.type != VT::kVector && s.type != VT::kTimeOrAuto &&
+      s.type != VT::kStepsOrTime && s.type != VT::kQuantityOrTable)
+    return "";
+  if (s.dimension == kDimensionless) return s.type == VT::kVector ? "direction" : "dimensionless";
+  const std::string ex = s.type == VT::kVector ? "0 0 " + example(s.dimension) : example(s.dimension);
+  return fmt::format("{} [{}], e.g. `\"{}\"`", describe(s.dimension).substr(describe(s.dimension).find(' ') + 1),
+                     si_unit(s.dimension), ex);
+}
+
+}  // namespace
+
+bool Interval::contains(double x) const {
+  if (std::isnan(x)) return false;
+  const bool above = lo_open ? x > lo : x >= lo;
+  const bool below = hi_open ? x < hi : x <= hi;
+  return above && below;
+}
+
+bool Interval::is_unbounded() const { return std::isinf(lo) && std::isinf(hi); }
+
+std::string Interval::describe() const {
+  if (is_unbounded()) return "";
+  if (std::isinf(hi)) return fmt::format("{} {}", lo_open ? ">" : ">=", format_bound(lo));
+  if (std::isinf(lo)) return fmt::format("{} {}", hi_open ? "<" : "<=", format_bound(hi));
+  return fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", format_bound(lo), format_bound(hi),
+                     hi_open ? ")" : "]");
+}
+
+const std::vector<KeySpec>& scenario_keys() {
+  static const std::vector<KeySpec> keys = build_keys();
+  return keys;
+}
+
+const KeySpec* find_key_spec(std::string_view pattern) {
+  static const auto index = [] {
+    std::unordered_map<std::string, const KeySpec*> m;
+    for (const auto& s : scenario_keys()) m.emplace(s.path, &s);
+    return m;
+  }();
+  const auto it = index.find(std::string(pattern));
+  return it == index.end() ? nullptr : it->second;
+}
+
+std::string type_text(const KeySpec& s) {
+  switch (s.type) {
+    case VT::kTable: return "table";
+    case VT::kTableArray: return "array of tables";
+    case VT::kOpenTable: return "table of settings";
+    case VT::kString: return s.choices.empty() ? "string" : "string (choice)";
+    case VT::kInteger: return "integer";
+    case VT::kBoolean: return "boolean";
+    case VT::kQuantity: return "quantity";
+    case VT::kVector: return "vector";
+    case VT::kStringPair: return "array of 2 strings";
+    case VT::kIntegerTriple: return "array of 3 integers";
+    case VT::kIntegerArray: return "array of integers";
+    case VT::kTimeOrAuto: return "\"auto\" or quantity";
+    case VT::kStepsOrTime: return "integer or quantity";
+    case VT::kQuantityOrTable: return "quantity or table";
+    case VT::kFalse: return "false";
+  }
+  return "?";
+}
+
+std::string scenario_reference_markdown() {
+  std::string out;
+  std::string section;
+  for (const auto& s : scenario_keys()) {
+    const std::string top = s.path.substr(0, s.path.find_first_of(".["));
+    if (top != section) {
+      section = top;
+      const bool array = s.type == VT::kTableArray;
+      out += fmt::format("{}## `{}{}{}`\n\n{}\n\n", out.empty() ? "" : "\n", array ? "[[" : "[",
+                         top, array ? "]]" : "]", s.description);
+      out += "| Key | Type | Unit | Allowed | Default | Applies to | Description |\n";
+      out += "|---|---|---|---|---|---|---|\n";
+      continue;
+    }
+    std::string allowed = s.range.describe();
+    if (!s.choices.empty()) {
+      for (const auto& c : s.choices) allowed += (allowed.empty() ? "" : ", ") + fmt::format("`\"{}\"`", c);
+    }
+    std::string applies;
+    for (const auto& a : s.applies_to) applies += (applies.empty() ? "" : ", ") + a;
+    std::string def = s.required ? "required" : s.default_value;
+    // Values are code; words ("required", "mixed") are prose.
+    const bool word = !def.empty() && std::isalpha(static_cast<unsigned char>(def[0])) && def != "true" && def != "false";
+    if (!def.empty() && !word) def = fmt::format("`{}`", def);
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", escape_cell(s.path),
+                       type_text(s), escape_cell(unit_text(s)), escape_cell(allowed),
+                       escape_cell(def), applies, escape_cell(s.description));
+  }
+  return out;
+}
+
+}  // namespace fragdem::io

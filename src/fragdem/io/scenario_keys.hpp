@@ -1,0 +1,69 @@
+// Every key a scenario file may contain, in one table.  The reader takes dimensions, allowed
+// ranges and required flags from here and reports any key not listed, and
+// docs/scenario-reference.md is rendered from it, so documentation and parser cannot disagree.
+#pragma once
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fragdem/core/units.hpp"
+
+namespace fragdem::io {
+
+enum class ValueType {
+  kTable,            // a sub-table with the keys listed below it
+  kTableArray,       // [[name]] entries
+  kOpenTable,        // a table whose keys are listed as `path."key"` entries (stage set)
+  kString,           // free text, or one of `choices`
+  kInteger,
+  kBoolean,
+  kQuantity,         // number in SI or "VALUE UNIT"
+  kVector,           // [x, y, z] in SI or "X Y Z UNIT"
+  kStringPair,       // ["a", "b"]
+  kIntegerTriple,    // [nx, ny, nz]
+  kIntegerArray,
+  kTimeOrAuto,       // "auto" or a time
+  kStepsOrTime,      // integer steps or a time string
+  kQuantityOrTable,  // a number, or a table with `value` and more (axial_strain)
+  kFalse,            // only `false` is meaningful (stage set: disable a servo)
+};
+
+// Allowed values of a number: lo < x < hi with each bound open or closed.
+struct Interval {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = true;
+  bool hi_open = true;
+
+  [[nodiscard]] bool contains(double x) const;
+  [[nodiscard]] bool is_unbounded() const;
+  // "> 0", ">= 0", "in (0, 1]"; empty when unbounded.
+  [[nodiscard]] std::string describe() const;
+};
+
+struct KeySpec {
+  std::string path;           // pattern: "material[].young", "stage[].set.\"run.gravity\""
+  ValueType type = ValueType::kString;
+  Dimension dimension;        // quantities and vectors
+  Interval range;             // quantities and integers
+  bool required = false;      // where the key applies (see applies_to)
+  std::string default_value;  // as a user would write it; empty = none
+  std::vector<std::string> choices;     // allowed strings, when a closed set
+  std::vector<std::string> applies_to;  // values of the table's kind/shape; empty = all
+  std::string description;
+};
+
+// The full list, in documentation order.
+const std::vector<KeySpec>& scenario_keys();
+
+// The entry for a pattern, or nullptr.
+const KeySpec* find_key_spec(std::string_view pattern);
+
+// "quantity", "array of tables", ... as shown in the documentation.
+std::string type_text(const KeySpec& spec);
+
+// Markdown tables of every key, grouped by top-level section.
+std::string scenario_reference_markdown();
+
+}  // namespace fragdem::io

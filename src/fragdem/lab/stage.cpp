@@ -1,0 +1,110 @@
+#include "fragdem/lab/stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace fragdem::lab {
+
+static double axial_gap(const io::StopRule& rule, const world::World& w) {
+  const int a = w.wall_index(rule.wall), b = w.wall_index(rule.base_wall);
+  if (a < 0 || b < 0) return 0.0;
+  const auto& top = w.walls[static_cast<std::size_t>(a)];
+  const auto& base = w.walls[static_cast<std::size_t>(b)];
+  return std::abs((top.point - base.point).dot(top.normal));
+}
+
+StageOrigin stage_origin(const io::StopRule& rule, const world::World& world) {
+  StageOrigin o;
+  o.step = world.step;
+  o.time = world.time;
+  for (const auto& w : world.walls) o.wall_points.push_back(w.point);
+  if (rule.kind == io::StopKind::kAxialStrain) o.gap = axial_gap(rule, world);
+  return o;
+}
+
+double unbalanced_force_ratio(const engine::StepDiagnostics& d) {
+  if (d.mean_contact_force > 0) return d.mean_unbalanced_force / d.mean_contact_force;
+  return d.mean_unbalanced_force > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+}
+
+double stop_progress(const io::StopRule& rule, const StageOrigin& o, const world::World& w,
+                     const engine::Engine& engine) {
+  double f = 0;
+  switch (rule.kind) {
+    case io::StopKind::kTime:
+      f = (w.time - o.time) / rule.value;
+      // Accumulated float time may fall short of value by rounding: end within 1e-9 dt.
+      if (w.time - o.time >= rule.value - 1e-9 * engine.dt()) f = 1.0;
+      break;
+    case io::StopKind::kSteps:
+      f = static_cast<double>(w.step - o.step) / rule.value;
+      break;
+    case io::StopKind::kWallDisplacement: {
+      const int k = w.wall_index(rule.wall);
+      f = (w.walls[static_cast<std::size_t>(k)].point - o.wall_points[static_cast<std::size_t>(k)]).norm() / rule.value;
+      break;
+    }
+    case io::StopKind::kAxialStrain:
+      f = o.gap > 0 ? (1.0 - axial_gap(rule, w) / o.gap) / rule.value : 0.0;
+      break;
+    case io::StopKind::kEquilibrium: {
+      if (w.step - o.step < 10) return 0.0;
+      const double r = unbalanced_force_ratio(engine.diagnostics());
+      f = r <= rule.value ? 1.0 : rule.value / r;
+      break;
+    }
+  }
+  return std::clamp(f, 0.0, 1.0);
+}
+
+void apply_set(const io::SetAction& a, world::World& w, engine::Engine& engine) {
+  const std::string& key = a.key;
+  auto vec = [&]() { return std::get<Vec3>(a.value); };
+  auto num = [&]() { return std::get<double>(a.value); };
+  if (key == "run.gravity") {
+    w.gravity = vec();
+    return;
+  }
+  if (key == "run.dt") {
+    engine.set_dt(num());
+    return;
+  }
+  const auto dot1 = key.find('.');
+  const auto dot2 = key.find('.', dot1 + 1);
+  const std::string kind = key.substr(0, dot1);
+  const std::string name = key.substr(dot1 + 1, dot2 - dot1 - 1);
+  const std::string field = dot2 == std::string::npos ? "" : key.substr(dot2 + 1);
+  if (kind == "wall") {
+    auto& wall = w.walls[static_cast<std::size_t>(w.wall_index(name))];
+    // A wall is either velocity- or servo-controlled; setting one switches to it.
+    if (field == "velocity") {
+      wall.velocity = vec();
+      wall.servo_active = false;
+    } else if (field == "servo") {
+      wall.servo_active = false;  // `= false`: the servo is switched off and the wall stops
+      wall.velocity.setZero();
+    } else if (field == "servo.target_force") {
+      if (!wall.servo) throw std::runtime_error(key + ": the wall has no servo");
+      wall.servo->target_force = num();
+      wall.servo_target_stress.reset();
+      wall.servo_active = true;
+    } else if (field == "servo.target_stress") {
+      if (!wall.servo || wall.servo_area <= 0) throw std::runtime_error(key + ": the wall has no stress servo");
+      wall.servo_target_stress = num();
+      wall.servo_active = true;
+    }
+    return;
+  }
+  if (kind == "material") {
+    auto& m = w.materials[static_cast<std::size_t>(w.material_index(name))];
+    if (field == "friction") m.friction = num();
+    if (field == "local_damping") m.local_damping = num();
+    engine.refresh_materials();
+    return;
+  }
+  throw std::runtime_error("unsupported set key " + key);
+}
+
+}  // namespace fragdem::lab

@@ -1,0 +1,189 @@
+#include "fragdem/lab/world_builder.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "fragdem/core/random.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace fragdem::lab {
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+#ifdef _OPENMP
+  return std::max(1, omp_get_num_procs());
+#else
+  return 1;
+#endif
+}
+
+static world::Material to_material(const io::MaterialConfig& m) {
+  world::Material out;
+  out.name = m.name;
+  out.density = m.density;
+  out.law = m.law;
+  out.poisson = m.poisson;
+  // Either modulus defines the other through G = E / (2 (1 + nu)).
+  if (m.young) {
+    out.young = *m.young;
+    out.shear_modulus = m.shear_modulus ? *m.shear_modulus : *m.young / (2.0 * (1.0 + m.poisson));
+  } else if (m.shear_modulus) {
+    out.shear_modulus = *m.shear_modulus;
+    out.young = 2.0 * (1.0 + m.poisson) * *m.shear_modulus;
+  }
+  out.kn = m.kn.value_or(0.0);
+  out.ks = m.ks.value_or(out.kn);
+  out.friction = m.friction;
+  out.restitution = m.restitution;
+  out.local_damping = m.local_damping;
+  return out;
+}
+
+static void add_lattice(world::World& w, const io::LatticeGenerator& g, std::uint64_t seed, int index) {
+  const int mat = w.material_index(g.material);
+  const double density = w.materials[static_cast<std::size_t>(mat)].density;
+  auto rng = random_stream(seed, "generate." + std::to_string(index));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < g.count[2]; ++k)
+    for (int j = 0; j < g.count[1]; ++j)
+      for (int i = 0; i < g.count[0]; ++i) {
+        Vec3 pos = g.origin + g.spacing * Vec3(i, j, k);
+        if (g.jitter > 0) pos += g.jitter * g.spacing * Vec3(u(rng), u(rng), u(rng));
+        w.particles.add({g.radius, pos, g.velocity, Vec3::Zero(), mat, false, density});
+      }
+}
+
+static void add_xyzr_file(world::World& w, const io::XyzrFileGenerator& g, const std::string& scenario_file) {
+  namespace fs = std::filesystem;
+  fs::path path = g.path;
+  if (path.is_relative()) path = fs::path(scenario_file).parent_path() / path;
+  std::ifstream in(path);
+  if (!in) throw ScenarioError({{g.where, "generate.path", "cannot open " + path.string()}});
+  const int mat = w.material_index(g.material);
+  const double density = w.materials[static_cast<std::size_t>(mat)].density;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    double id, x, y, z, r;
+    if (!(ls >> id >> x >> y >> z >> r) || r <= 0) {
+      SourcePosition where{path.string(), line_no, 1};
+      throw ScenarioError({{where, "generate.path", "expected 'id x y z r' with r > 0 (SI units)"}});
+    }
+    w.particles.add({r, Vec3(x, y, z), g.velocity, Vec3::Zero(), mat, false, density});
+  }
+}
+
+// Generated particles are checked here, where they exist (the reader checks explicit ones):
+// a sphere poking through an oedometer cell would be expelled violently at the first step.
+static void check_generated_inside_cylinders(const io::Scenario& s, const world::World& w,
+                                             std::vector<ScenarioIssue>& issues) {
+  const std::size_t first_generated = s.particles.size();
+  for (const auto& cyl : w.walls) {
+    if (cyl.shape != world::WallShape::kCylinder) continue;
+    const auto& wc = s.walls[static_cast<std::size_t>(w.wall_index(cyl.name))];
+    int reported = 0;
+    for (std::size_t i = first_generated; i < w.particles.size() && reported < 3; ++i) {
+      const Vec3 rel = w.particles.x[i] - cyl.point;
+      const double h = rel.dot(cyl.normal);
+      if (h < 0 || h > cyl.height) continue;
+      const double rho = (rel - h * cyl.normal).norm();
+      if (rho + w.particles.radius[i] > cyl.radius * (1 + 1e-9)) {
+        issues.push_back({wc.where, "wall." + cyl.name,
+                          "generated particle " + std::to_string(i) + " reaches " +
+                              std::to_string(rho + w.particles.radius[i]) + " m from the axis, outside the cylinder radius " +
+                              std::to_string(cyl.radius) + " m; move the generator or widen the cell"});
+        ++reported;
+      }
+    }
+  }
+}
+
+BuiltWorld build_world(const io::Scenario& s, int threads_override) {
+  BuiltWorld out;
+  world::World& w = out.world;
+  for (const auto& m : s.materials) w.materials.push_back(to_material(m));
+  for (const auto& ic : s.interactions) {
+    world::InteractionOverride o;
+    o.material_a = w.material_index(ic.material_a);
+    o.material_b = w.material_index(ic.material_b);
+    o.friction = ic.friction.value_or(-1);
+    o.restitution = ic.restitution.value_or(-1);
+    o.kn = ic.kn.value_or(-1);
+    o.ks = ic.ks.value_or(-1);
+    w.overrides.push_back(o);
+  }
+  std::size_t total = s.particles.size();
+  for (const auto& g : s.generators)
+    if (const auto* l = std::get_if<io::LatticeGenerator>(&g))
+      total += static_cast<std::size_t>(l->count[0]) * l->count[1] * l->count[2];
+  w.particles.reserve(total);
+  for (const auto& p : s.particles) {
+    const int mat = w.material_index(p.material);
+    w.particles.add({p.radius, p.position, p.velocity, p.angular_velocity, mat, p.fixed,
+                     w.materials[static_cast<std::size_t>(mat)].density});
+  }
+  for (std::size_t k = 0; k < s.generators.size(); ++k) {
+    if (const auto* l = std::get_if<io::LatticeGenerator>(&s.generators[k]))
+      add_lattice(w, *l, s.run.seed, static_cast<int>(k));
+    else
+      add_xyzr_file(w, std::get<io::XyzrFileGenerator>(s.generators[k]), s.file);
+  }
+  double cylinder_area = 0;
+  for (const auto& wc : s.walls)
+    if (wc.shape == world::WallShape::kCylinder) cylinder_area = std::numbers::pi * wc.radius * wc.radius;
+  std::vector<ScenarioIssue> issues;
+  for (const auto& wc : s.walls) {
+    world::Wall wall;
+    wall.name = wc.name;
+    wall.shape = wc.shape;
+    wall.point = wall.start_point = wc.point;
+    wall.normal = wc.normal.normalized();
+    wall.radius = wc.radius;
+    wall.height = wc.height;
+    wall.material = w.material_index(wc.material);
+    wall.velocity = wc.velocity;
+    if (wc.servo) {
+      world::WallServo servo;
+      servo.gain = wc.servo->gain;
+      servo.max_velocity = wc.servo->max_velocity;
+      servo.target_force = wc.servo->target_force.value_or(0.0);
+      if (wc.servo->target_stress) {
+        wall.servo_target_stress = wc.servo->target_stress;
+        if (wc.servo->area)
+          wall.servo_area = *wc.servo->area;
+        else if (wc.shape == world::WallShape::kDisk)
+          wall.servo_area = std::numbers::pi * wc.radius * wc.radius;
+        else if (cylinder_area > 0)
+          wall.servo_area = cylinder_area;
+        else
+          issues.push_back({wc.where, "wall." + wc.name + ".servo",
+                            "target_stress on a plane needs `area` (no cylinder cell to take it from)"});
+      }
+      wall.servo = servo;
+    }
+    w.walls.push_back(wall);
+  }
+  check_generated_inside_cylinders(s, w, issues);
+  if (!issues.empty()) throw ScenarioError(issues);
+  w.gravity = s.run.gravity;
+
+  auto& o = out.options;
+  o.dt = s.run.dt.value_or(0.0);
+  o.dt_safety = s.run.dt_safety;
+  o.threads = resolve_threads(threads_override > 0 ? threads_override : s.run.threads);
+  o.density_scaling = s.run.density_scaling;
+  o.max_overlap_ratio = s.run.max_overlap_ratio;
+  return out;
+}
+
+}  // namespace fragdem::lab

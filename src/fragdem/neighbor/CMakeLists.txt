@@ -1,0 +1,5 @@
+fragdem_module(neighbor cell_grid.cpp verlet_list.cpp)
+target_link_libraries(fragdem_neighbor PUBLIC fragdem_world)
+if(FRAGDEM_OPENMP)
+  target_link_libraries(fragdem_neighbor PUBLIC OpenMP::OpenMP_CXX)
+endif()

@@ -1,0 +1,4 @@
+# run/: drives a scenario end to end (build, stages, outputs, checkpoints).  A module of its
+# own so that the Engine stays ignorant of files and the command-line app stays thin.
+fragdem_module(run run_driver.cpp checkpoint.cpp run_units.cpp)
+target_link_libraries(fragdem_run PUBLIC fragdem_lab fragdem_io)

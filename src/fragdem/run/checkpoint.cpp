@@ -1,0 +1,158 @@
+#include "fragdem/run/checkpoint.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "fragdem/run/binary_stream.hpp"
+
+namespace fragdem::run {
+
+namespace fs = std::filesystem;
+static constexpr std::uint64_t kMagic = 0x4652414744454d31ULL;  // "FRAGDEM1"
+static constexpr std::uint32_t kVersion = 1;
+
+static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
+  w.pod<std::uint32_t>(p.next_id());
+  w.vec(p.id); w.vec(p.x); w.vec(p.v); w.vec(p.w); w.vec(p.f); w.vec(p.torque);
+  w.vec(p.f_contact); w.vec(p.radius); w.vec(p.mass); w.vec(p.inv_mass); w.vec(p.inv_inertia);
+  w.vec(p.material); w.vec(p.fixed); w.vec(p.cluster); w.vec(p.generation);
+}
+
+static void read_particles(BinaryReader& r, world::ParticleStore& p) {
+  const auto next_id = r.pod<std::uint32_t>();
+  r.vec(p.id); r.vec(p.x); r.vec(p.v); r.vec(p.w); r.vec(p.f); r.vec(p.torque);
+  r.vec(p.f_contact); r.vec(p.radius); r.vec(p.mass); r.vec(p.inv_mass); r.vec(p.inv_inertia);
+  r.vec(p.material); r.vec(p.fixed); r.vec(p.cluster); r.vec(p.generation);
+  if (next_id != p.next_id()) throw std::runtime_error("checkpoint does not match the scenario (particle ids)");
+  p.restore_slot_map();
+}
+
+static void write_walls(BinaryWriter& w, const std::vector<world::Wall>& walls) {
+  w.pod<std::uint64_t>(walls.size());
+  for (const auto& wall : walls) {
+    w.pod(wall.point); w.pod(wall.normal); w.pod(wall.velocity); w.pod(wall.start_point);
+    w.pod(wall.force); w.pod(wall.torque);
+    w.pod<std::uint8_t>(wall.servo ? 1 : 0);
+    if (wall.servo) w.pod(*wall.servo);
+    w.pod<std::uint8_t>(wall.servo_target_stress ? 1 : 0);
+    w.pod(wall.servo_target_stress.value_or(0.0));
+    w.pod(wall.servo_area);
+    w.pod<std::uint8_t>(wall.servo_active ? 1 : 0);
+  }
+}
+
+static void read_walls(BinaryReader& r, std::vector<world::Wall>& walls) {
+  if (r.pod<std::uint64_t>() != walls.size()) throw std::runtime_error("checkpoint does not match the scenario (walls)");
+  for (auto& wall : walls) {
+    wall.point = r.pod<Vec3>(); wall.normal = r.pod<Vec3>(); wall.velocity = r.pod<Vec3>();
+    wall.start_point = r.pod<Vec3>(); wall.force = r.pod<Vec3>(); wall.torque = r.pod<Vec3>();
+    if (r.pod<std::uint8_t>()) wall.servo = r.pod<world::WallServo>(); else wall.servo.reset();
+    const bool has_stress = r.pod<std::uint8_t>();
+    const double stress = r.pod<double>();
+    if (has_stress) wall.servo_target_stress = stress; else wall.servo_target_stress.reset();
+    wall.servo_area = r.pod<double>();
+    wall.servo_active = r.pod<std::uint8_t>() != 0;
+  }
+}
+
+void write_checkpoint(const std::string& dir, const world::World& world, engine::Engine& engine,
+                      const DriverState& d, const CheckpointMeta& meta, const std::string& scenario_text) {
+  const fs::path cdir = fs::path(dir) / "checkpoint";
+  fs::create_directories(cdir);
+  const fs::path tmp = cdir / "state.bin.tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    BinaryWriter w(out);
+    w.pod(kMagic);
+    w.pod(kVersion);
+    write_particles(w, world.particles);
+    write_walls(w, world.walls);
+    w.pod<std::uint64_t>(world.materials.size());
+    for (const auto& m : world.materials) {  // `set` actions may have changed these
+      w.pod(m.friction); w.pod(m.local_damping);
+    }
+    w.pod(world.gravity); w.pod(world.time); w.pod(world.step);
+    const auto s = engine.state();
+    w.pod(s.dt); w.pod(s.ledger); w.pod(s.diagnostics); w.pod(s.domain_lo); w.pod(s.domain_hi);
+    w.vec(s.scaled_inv_mass); w.vec(s.scaled_inv_inertia);
+    auto& list = engine.neighbors_mutable();
+    w.pod(list.skin); w.pod(list.builds);
+    w.vec(list.pairs.offset); w.vec(list.pairs.partner); w.vec(list.pairs.shear);
+    w.vec(list.wall_pairs.particle); w.vec(list.wall_pairs.wall); w.vec(list.wall_pairs.shear);
+    w.vec(list.built_positions()); w.vec(list.built_wall_points());
+    w.pod(d.stage); w.pod(d.origin.step); w.pod(d.origin.time); w.vec(d.origin.wall_points);
+    w.pod(d.origin.gap); w.pod(d.history_rows); w.pod(d.snapshots); w.pod(d.next_snapshot_time);
+    w.vec(d.snapshot_times); w.vec(d.stage_wall_seconds); w.vec(d.stage_steps); w.pod(d.wall_seconds);
+    w.pod(kMagic);
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write checkpoint " + tmp.string());
+  }
+  fs::rename(tmp, cdir / "state.bin");
+  {
+    std::ofstream out(cdir / "scenario.toml.tmp", std::ios::trunc);
+    out << scenario_text;
+  }
+  fs::rename(cdir / "scenario.toml.tmp", cdir / "scenario.toml");
+  nlohmann::json j = {{"scenario_file", meta.scenario_file}, {"overrides", meta.overrides},
+                      {"threads", meta.threads}, {"step", world.step}, {"time", world.time}};
+  {
+    std::ofstream out(cdir / "meta.json.tmp", std::ios::trunc);
+    out << j.dump(2) << "\n";
+  }
+  fs::rename(cdir / "meta.json.tmp", cdir / "meta.json");
+}
+
+CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenario_text) {
+  const fs::path cdir = fs::path(dir) / "checkpoint";
+  std::ifstream in(cdir / "meta.json");
+  if (!in) throw std::runtime_error("no checkpoint in " + dir + " (missing checkpoint/meta.json)");
+  const auto j = nlohmann::json::parse(in);
+  CheckpointMeta m;
+  m.scenario_file = j.at("scenario_file").get<std::string>();
+  m.overrides = j.at("overrides").get<std::vector<std::string>>();
+  m.threads = j.at("threads").get<int>();
+  std::ifstream st(cdir / "scenario.toml");
+  if (!st) throw std::runtime_error("checkpoint/scenario.toml missing in " + dir);
+  scenario_text->assign(std::istreambuf_iterator<char>(st), std::istreambuf_iterator<char>());
+  return m;
+}
+
+DriverState read_checkpoint_state(const std::string& dir, world::World& world, engine::Engine& engine) {
+  std::ifstream in(fs::path(dir) / "checkpoint" / "state.bin", std::ios::binary);
+  if (!in) throw std::runtime_error("no checkpoint/state.bin in " + dir);
+  BinaryReader r(in);
+  if (r.pod<std::uint64_t>() != kMagic || r.pod<std::uint32_t>() != kVersion)
+    throw std::runtime_error("checkpoint/state.bin is not a fragdem checkpoint of this version");
+  read_particles(r, world.particles);
+  read_walls(r, world.walls);
+  if (r.pod<std::uint64_t>() != world.materials.size()) throw std::runtime_error("checkpoint does not match the scenario (materials)");
+  for (auto& m : world.materials) {
+    m.friction = r.pod<double>();
+    m.local_damping = r.pod<double>();
+  }
+  world.gravity = r.pod<Vec3>();
+  world.time = r.pod<double>();
+  world.step = r.pod<long long>();
+  engine::Engine::State s;
+  s.dt = r.pod<double>(); s.ledger = r.pod<engine::EnergyLedger>();
+  s.diagnostics = r.pod<engine::StepDiagnostics>();
+  s.domain_lo = r.pod<Vec3>(); s.domain_hi = r.pod<Vec3>();
+  r.vec(s.scaled_inv_mass); r.vec(s.scaled_inv_inertia);
+  auto& list = engine.neighbors_mutable();
+  list.skin = r.pod<double>(); list.builds = r.pod<long long>();
+  r.vec(list.pairs.offset); r.vec(list.pairs.partner); r.vec(list.pairs.shear);
+  r.vec(list.wall_pairs.particle); r.vec(list.wall_pairs.wall); r.vec(list.wall_pairs.shear);
+  r.vec(list.built_positions()); r.vec(list.built_wall_points());
+  engine.restore(s);
+  DriverState d;
+  d.stage = r.pod<int>(); d.origin.step = r.pod<long long>(); d.origin.time = r.pod<double>();
+  r.vec(d.origin.wall_points); d.origin.gap = r.pod<double>(); d.history_rows = r.pod<long long>();
+  d.snapshots = r.pod<long long>(); d.next_snapshot_time = r.pod<double>();
+  r.vec(d.snapshot_times); r.vec(d.stage_wall_seconds); r.vec(d.stage_steps); d.wall_seconds = r.pod<double>();
+  if (r.pod<std::uint64_t>() != kMagic) throw std::runtime_error("checkpoint/state.bin is corrupt (trailer)");
+  return d;
+}
+
+}  // namespace fragdem::run

@@ -1,0 +1,45 @@
+// Checkpoints: the complete state of a run (World, Engine, neighbour lists with contact
+// history, and the driver's position in its stages) so that `fragdem resume DIR` continues
+// bit-identically to an uninterrupted run with the same thread count.
+// Layout in DIR/checkpoint/: state.bin (binary, versioned), scenario.toml (the scenario text
+// the run was started from) and meta.json (file name, overrides, threads), written atomically.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "fragdem/engine/engine.hpp"
+#include "fragdem/lab/stage.hpp"
+#include "fragdem/world/world.hpp"
+
+namespace fragdem::run {
+
+// Where the driver stands: enough to re-enter the stage loop.
+struct DriverState {
+  int stage = 0;
+  lab::StageOrigin origin;
+  long long history_rows = 0;       // data rows in history.csv at the checkpoint
+  long long snapshots = 0;          // snapshot files written
+  double next_snapshot_time = 0;    // [s]
+  std::vector<double> snapshot_times;
+  std::vector<double> stage_wall_seconds;
+  std::vector<long long> stage_steps;
+  double wall_seconds = 0;          // run wall time before the checkpoint
+};
+
+struct CheckpointMeta {
+  std::string scenario_file;
+  std::vector<std::string> overrides;
+  int threads = 1;
+};
+
+void write_checkpoint(const std::string& dir, const world::World& world, engine::Engine& engine,
+                      const DriverState& driver, const CheckpointMeta& meta,
+                      const std::string& scenario_text);
+
+// Reads meta and scenario text only (to rebuild the configuration first).
+CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenario_text);
+
+// Restores World state, Engine state and lists into an already built World/Engine.
+DriverState read_checkpoint_state(const std::string& dir, world::World& world, engine::Engine& engine);
+
+}  // namespace fragdem::run

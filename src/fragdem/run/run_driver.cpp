@@ -1,0 +1,301 @@
+#include "fragdem/run/run_driver.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "fragdem/core/error.hpp"
+#include "fragdem/io/csv_writer.hpp"
+#include "fragdem/io/history_columns.hpp"
+#include "fragdem/io/json_file.hpp"
+#include "fragdem/io/progress.hpp"
+#include "fragdem/io/pvd_series.hpp"
+#include "fragdem/io/wall_mesh.hpp"
+#include "fragdem/io/scenario_json.hpp"
+#include "fragdem/io/scenario_reader.hpp"
+#include "fragdem/io/vtk_writer.hpp"
+#include "fragdem/lab/stage.hpp"
+#include "fragdem/lab/world_builder.hpp"
+#include "fragdem/run/checkpoint.hpp"
+#include "fragdem/run/run_units.hpp"
+
+namespace fragdem::run {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+std::atomic<long long> g_interrupt_at_step{-1};
+
+extern "C" void on_signal(int) { g_interrupted = 1; }
+
+bool interrupt_pending(long long step) {
+  const long long at = g_interrupt_at_step.load();
+  return g_interrupted != 0 || (at >= 0 && step >= at);
+}
+
+// Everything one run holds while it walks its stages.
+struct Session {
+  io::Scenario scenario;
+  lab::BuiltWorld built;
+  std::unique_ptr<engine::Engine> engine;
+  std::string out;
+  DriverState d;
+  CheckpointMeta meta;
+  std::unique_ptr<io::CsvWriter> history;
+  std::unique_ptr<io::PvdSeries> pvd;
+  std::vector<std::string> material_names;
+  std::vector<double> row;
+  double dt_critical = 0;
+  Clock::time_point started = Clock::now();
+  long long steps_at_start = 0;
+
+  world::World& world() { return built.world; }
+  [[nodiscard]] double wall_seconds() const {
+    return d.wall_seconds + std::chrono::duration<double>(Clock::now() - started).count();
+  }
+};
+
+void write_history_row(Session& s) {
+  io::history_row(s.world(), *s.engine, s.scenario.output.probes, s.row);
+  s.history->write_row(s.row);
+  s.d.history_rows = static_cast<long long>(s.history->rows());
+}
+
+void write_snapshot(Session& s) {
+  const fs::path dir = fs::path(s.out) / "snapshots";
+  fs::create_directories(dir);
+  char name[64];
+  std::snprintf(name, sizeof name, "particles_%06lld.vtu", s.d.snapshots);
+  io::write_particles_vtu((dir / name).string(), s.world().particles, s.material_names);
+  char wname[64];
+  std::snprintf(wname, sizeof wname, "walls_%06lld.vtp", s.d.snapshots);
+  io::write_walls_vtp((dir / wname).string(), s.world().walls,
+                      io::plane_patch_half_size(s.world().particles, s.world().walls));
+  s.pvd->add(s.world().time, (dir / name).string(), (dir / wname).string());
+  s.d.snapshot_times.push_back(s.world().time);
+  ++s.d.snapshots;
+}
+
+bool snapshot_due(Session& s) {
+  const auto& o = s.scenario.output;
+  if (o.snapshot_every_steps) return s.world().step % *o.snapshot_every_steps == 0;
+  if (o.snapshot_every_time) {
+    if (s.world().time + 1e-9 * s.engine->dt() >= s.d.next_snapshot_time) {
+      while (s.d.next_snapshot_time <= s.world().time + 1e-9 * s.engine->dt())
+        s.d.next_snapshot_time += *o.snapshot_every_time;
+      return true;
+    }
+  }
+  return false;
+}
+
+nlohmann::json run_json(Session& s, const std::string& status, const std::string& message) {
+  const auto& e = s.engine->energy();
+  const double wall = s.wall_seconds();
+  const long long steps = s.world().step;
+  nlohmann::json stages = nlohmann::json::array();
+  for (std::size_t k = 0; k < s.d.stage_steps.size(); ++k)
+    stages.push_back({{"name", s.scenario.stages[k].name}, {"steps", s.d.stage_steps[k]},
+                      {"wall_seconds", s.d.stage_wall_seconds[k]}});
+  const double particle_steps = static_cast<double>(s.world().particles.size()) * static_cast<double>(steps);
+  nlohmann::json j = {
+      {"status", status},
+      {"program", "fragdem"},
+      {"version", FRAGDEM_VERSION},
+      {"name", s.scenario.run.name},
+      {"seed", s.scenario.run.seed},
+      {"threads", s.built.options.threads},
+      {"wall_seconds", wall},
+      {"steps", steps},
+      {"particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0},
+      {"dt", s.engine->dt()},
+      {"dt_critical", s.dt_critical},
+      {"density_scaling", s.scenario.run.density_scaling},
+      {"stages", stages},
+      {"final",
+       {{"time", s.world().time},
+        {"particles", s.world().particles.size()},
+        {"contacts", s.engine->diagnostics().contacts},
+        {"kinetic_energy", e.kinetic()},
+        {"strain_energy", e.strain},
+        {"friction_dissipated", e.friction},
+        {"damping_dissipated", e.damping()},
+        {"boundary_work", e.boundary_work},
+        {"gravity_work", e.gravity_work},
+        {"energy_residual", e.residual()},
+        {"unbalanced_force_ratio", lab::unbalanced_force_ratio(s.engine->diagnostics())}}},
+      {"history_units", history_units(s.history->columns())},
+      {"scenario", io::scenario_to_json(s.scenario)},
+  };
+  if (s.scenario.run.density_scaling)
+    j["density_scaling_note"] = "masses are fictitious (seed ch. 3 density scaling): dynamics and kinetic energy are not physical";
+  if (!message.empty()) j["message"] = message;
+  return j;
+}
+
+void write_run_json(Session& s, const std::string& status, const std::string& message = "") {
+  io::write_json_atomic((fs::path(s.out) / "run.json").string(), run_json(s, status, message));
+}
+
+void checkpoint(Session& s) {
+  s.d.wall_seconds = s.wall_seconds();
+  s.started = Clock::now();
+  s.history->flush();
+  write_checkpoint(s.out, s.world(), *s.engine, s.d, s.meta, s.scenario.source_text);
+}
+
+// The stage loop.  `mid_stage`: resuming inside stage d.stage (its `set` was already applied).
+int drive(Session& s, bool mid_stage, bool quiet) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> null_sink(quiet ? std::fopen("/dev/null", "w") : nullptr, &std::fclose);
+  io::ProgressReporter progress(!quiet && isatty(STDERR_FILENO), quiet && null_sink ? null_sink.get() : stderr);
+  const auto& out_cfg = s.scenario.output;
+  auto& world = s.world();
+  for (; s.d.stage < static_cast<int>(s.scenario.stages.size()); ++s.d.stage) {
+    const auto& stage = s.scenario.stages[static_cast<std::size_t>(s.d.stage)];
+    if (!mid_stage) {
+      for (const auto& a : stage.set) lab::apply_set(a, world, *s.engine);
+      s.d.origin = lab::stage_origin(stage.until, world);
+      s.d.stage_steps.push_back(0);
+      s.d.stage_wall_seconds.push_back(0);
+    }
+    mid_stage = false;
+    const auto stage_clock = Clock::now();
+    const double stage_wall_before = s.d.stage_wall_seconds.back();
+    progress.begin_stage(stage.name);
+    for (;;) {
+      const double f = lab::stop_progress(stage.until, s.d.origin, world, *s.engine);
+      if (f >= 1.0) break;
+      if (interrupt_pending(world.step)) {
+        s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+        progress.end_stage();
+        checkpoint(s);
+        write_run_json(s, "interrupted", "interrupted at step " + std::to_string(world.step) +
+                                             "; continue with: fragdem resume " + s.out);
+        std::cerr << "fragdem: interrupted at step " << world.step << "; checkpoint written, resume with `fragdem resume "
+                  << s.out << "`\n";
+        return 130;
+      }
+      s.engine->step();
+      ++s.d.stage_steps.back();
+      if (world.step % out_cfg.history_every == 0) write_history_row(s);
+      if (snapshot_due(s)) write_snapshot(s);
+      if (out_cfg.checkpoint_every_steps && world.step % *out_cfg.checkpoint_every_steps == 0) checkpoint(s);
+      progress.update(f, world.step - s.d.origin.step, world.step);
+    }
+    s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+    progress.end_stage();
+  }
+  if (world.step % out_cfg.history_every != 0) write_history_row(s);
+  if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
+  s.history->flush();
+  write_run_json(s, "completed");
+  return 0;
+}
+
+// Removes outputs of an earlier run in the same directory, so nothing stale looks current.
+void clear_outputs(const std::string& out) {
+  for (const char* name : {"run.json", "history.csv", "snapshots.pvd"}) fs::remove(fs::path(out) / name);
+  fs::remove_all(fs::path(out) / "snapshots");
+  fs::remove_all(fs::path(out) / "checkpoint");
+}
+
+int guarded(Session& s, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InstabilityError& e) {
+    std::cerr << "fragdem: run failed: " << e.what() << "\n";
+    if (s.history) s.history->flush();
+    if (s.history) write_run_json(s, "failed", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+void request_interrupt_at_step(long long step) {
+  g_interrupted = 0;
+  g_interrupt_at_step = step;
+}
+
+static void open_session(Session& s) {
+  s.built = lab::build_world(s.scenario, s.meta.threads);
+  s.meta.threads = s.built.options.threads;
+  s.engine = std::make_unique<engine::Engine>(s.built.world, s.built.options);
+  for (const auto& m : s.built.world.materials) s.material_names.push_back(m.name);
+}
+
+int run_scenario(const RunRequest& r) {
+  Session s;
+  try {
+    s.scenario = io::read_scenario_file(r.scenario_file, r.overrides);
+    s.meta = {fs::absolute(r.scenario_file).string(), r.overrides, r.threads};
+    open_session(s);  // may report issues found only once the world is assembled
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what();
+    return 2;
+  }
+  s.out = r.out_dir;
+  fs::create_directories(s.out);
+  clear_outputs(s.out);
+  return guarded(s, [&] {
+    s.engine->initialise();
+    s.dt_critical = s.engine->critical_time_step();
+    s.history = std::make_unique<io::CsvWriter>((fs::path(s.out) / "history.csv").string(),
+                                                io::history_columns(s.world(), s.scenario.output.probes), 64);
+    s.pvd = std::make_unique<io::PvdSeries>((fs::path(s.out) / "snapshots.pvd").string());
+    write_run_json(s, "running");
+    write_history_row(s);
+    if (s.scenario.output.snapshot_every_steps || s.scenario.output.snapshot_every_time) {
+      write_snapshot(s);
+      if (s.scenario.output.snapshot_every_time) s.d.next_snapshot_time = *s.scenario.output.snapshot_every_time;
+    }
+    return drive(s, false, r.quiet);
+  });
+}
+
+int resume_run(const std::string& out_dir, bool quiet) {
+  Session s;
+  s.out = out_dir;
+  std::string text;
+  try {
+    s.meta = read_checkpoint_meta(out_dir, &text);
+    // The scenario is re-read from the copy saved with the checkpoint, under its original
+    // name so that relative paths (e.g. generator files) still resolve.
+    s.scenario = io::read_scenario_string(text, s.meta.scenario_file, s.meta.overrides);
+    open_session(s);
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what();
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "fragdem: cannot resume: " << e.what() << "\n";
+    return 1;
+  }
+  return guarded(s, [&] {
+    s.d = read_checkpoint_state(out_dir, s.world(), *s.engine);
+    s.dt_critical = s.engine->critical_time_step();
+    s.history = std::make_unique<io::CsvWriter>(io::CsvWriter::resume(
+        (fs::path(out_dir) / "history.csv").string(), io::history_columns(s.world(), s.scenario.output.probes),
+        static_cast<std::size_t>(s.d.history_rows), 64));
+    s.pvd = std::make_unique<io::PvdSeries>(io::PvdSeries::resume(
+        (fs::path(out_dir) / "snapshots.pvd").string(), s.world().time));
+    write_run_json(s, "running");
+    return drive(s, true, quiet);
+  });
+}
+
+}  // namespace fragdem::run

@@ -1,0 +1,2 @@
+fragdem_module(world particle_store.cpp wall.cpp world.cpp)
+target_link_libraries(fragdem_world PUBLIC fragdem_core)

@@ -1,0 +1,53 @@
+// Rigid walls: an infinite plane, a bounded disk (a platen) and a cylinder touched on its
+// inside (an oedometer cell).  A wall acts on a sphere as a sphere of infinite radius and
+// mass would: the contact law sees R2 = inf, m2 = inf (see contact/pair_table.hpp).
+#pragma once
+#include <optional>
+#include <string>
+
+#include "fragdem/core/vec3.hpp"
+
+namespace fragdem::world {
+
+enum class WallShape { kPlane, kDisk, kCylinder };
+
+struct WallServo {
+  double target_force = 0;  // [N] compressive force the wall should exert, along -normal
+  double gain = 0;          // [m/(s N)]
+  double max_velocity = 0;  // [m/s]
+};
+
+// Geometry of a sphere-wall contact: overlap delta > 0 when touching.
+struct WallContactGeometry {
+  double overlap;  // delta [m]
+  Vec3 normal;     // unit, from the wall towards the sphere centre
+  Vec3 point;      // contact point on the wall surface [m]
+};
+
+struct Wall {
+  std::string name;
+  WallShape shape = WallShape::kPlane;
+  Vec3 point = Vec3::Zero();   // plane point / disk centre / cylinder base centre [m]
+  Vec3 normal{0, 0, 1};        // plane/disk normal, cylinder axis; unit
+  double radius = 0;           // disk, cylinder [m]
+  double height = 0;           // cylinder [m]
+  int material = 0;
+  Vec3 velocity = Vec3::Zero();  // current translation velocity [m/s]
+  std::optional<WallServo> servo;
+  bool servo_active = true;    // false: velocity-controlled until a `set` re-targets the servo
+  double servo_area = 0;       // [m^2] area used to turn a target stress into a force
+  std::optional<double> servo_target_stress;  // [Pa], kept to report and re-evaluate area
+
+  Vec3 start_point = Vec3::Zero();  // for the displacement columns
+  Vec3 force = Vec3::Zero();        // force exerted by particles on the wall this step [N]
+  Vec3 torque = Vec3::Zero();       // torque about `point` exerted by particles [N m]
+
+  [[nodiscard]] Vec3 displacement() const { return point - start_point; }
+
+  // Signed separation test for a sphere (centre c, radius r).  Returns the contact geometry
+  // when the sphere surface is within `reach` of the wall surface (reach = 0: touching only).
+  [[nodiscard]] std::optional<WallContactGeometry> probe(const Vec3& c, double r,
+                                                         double reach) const;
+};
+
+}  // namespace fragdem::world
