@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   std::string file, out, dir;
   std::vector<std::string> overrides;
   int threads = 0;
+  long long max_steps = -1;
   bool quiet = false, keys = false;
 
   auto* run = app.add_subcommand("run", "run a scenario file");
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   run->add_option("--threads,-t", threads, "threads (default: run.threads, 0 = all cores)")->check(CLI::NonNegativeNumber);
   run->add_option("--set", overrides, "override a scenario key, e.g. --set run.seed=3")->take_all();
   run->add_flag("--quiet,-q", quiet, "no progress output");
+  run->add_option("--max-steps", max_steps, "stop after N steps with status \"stopped\" (smoke tests)");
 
   auto* chk = app.add_subcommand("check", "validate a scenario file without running it");
   chk->add_option("FILE", file, "scenario file (TOML)")->required()->check(CLI::ExistingFile);
@@ -84,7 +86,7 @@ int main(int argc, char** argv) {
       out = "out/" + stem;
     }
     run::install_interrupt_handlers();
-    return run::run_scenario({file, overrides, out, threads, quiet});
+    return run::run_scenario({file, overrides, out, threads, quiet, max_steps});
   }
   if (*chk) return check(file, overrides);
   if (*res) {

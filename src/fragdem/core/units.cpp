@@ -78,7 +78,11 @@ class UnitParser {
     if (at_end()) return Parsed<Quantity>::success({1.0, kDimensionless});
     auto q = expression(0);
     if (!q) return Parsed<Quantity>::failure(error_);
-    if (!at_end()) return fail(fmt::format("unexpected `{}`", text_.substr(pos_)));
+    if (!at_end()) {
+      const bool digit = std::isdigit(static_cast<unsigned char>(peek()));
+      return fail(fmt::format("unexpected `{}`{}", text_.substr(pos_),
+                              digit ? "; write powers with `^`, e.g. m^3" : ""));
+    }
     if (!std::isfinite(q->value) || q->value == 0) return fail("the unit factor overflows");
     return Parsed<Quantity>::success(*q);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -31,16 +32,30 @@ Cell cell_of(const Vec3& p, double h) {
 
 std::string where_text(const SourcePosition& p) { return fmt::format("line {}", p.line); }
 
+struct CellHash {
+  std::size_t operator()(const Cell& c) const {
+    const auto h = [](std::int64_t v) { return static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ULL; };
+    return static_cast<std::size_t>(h(c.x) ^ (h(c.y) >> 1) ^ (h(c.z) << 1));
+  }
+};
+
 void check_overlaps(ReadContext& c, const std::vector<std::size_t>& valid) {
   const auto& ps = c.scenario.particles;
   if (valid.size() < 2) return;
   double r_max = 0;
   for (auto i : valid) r_max = std::max(r_max, ps[i].radius);
-  const double h = 2 * r_max;
+  const double h = 2 * r_max;  // any touching pair lies in the same or adjacent cells
   std::vector<std::pair<Cell, std::size_t>> sorted;
   sorted.reserve(valid.size());
   for (auto i : valid) sorted.emplace_back(cell_of(ps[i].position, h), i);
   std::sort(sorted.begin(), sorted.end());
+  // Each occupied cell -> its [begin, end) range in `sorted`.
+  std::unordered_map<Cell, std::pair<std::size_t, std::size_t>, CellHash> cells;
+  cells.reserve(sorted.size());
+  for (std::size_t k = 0; k < sorted.size(); ++k) {
+    auto [it, inserted] = cells.try_emplace(sorted[k].first, k, k + 1);
+    if (!inserted) it->second.second = k + 1;
+  }
 
   const double tolerance = c.scenario.run.overlap_tolerance;
   int reports = 0;
@@ -48,10 +63,10 @@ void check_overlaps(ReadContext& c, const std::vector<std::size_t>& valid) {
     for (std::int64_t dx = -1; dx <= 1; ++dx)
       for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dz = -1; dz <= 1; ++dz) {
-          const Cell n{cell.x + dx, cell.y + dy, cell.z + dz};
-          auto it = std::lower_bound(sorted.begin(), sorted.end(), std::pair{n, std::size_t{0}});
-          for (; it != sorted.end() && it->first == n; ++it) {
-            const std::size_t j = it->second;
+          const auto found = cells.find(Cell{cell.x + dx, cell.y + dy, cell.z + dz});
+          if (found == cells.end()) continue;
+          for (std::size_t k = found->second.first; k < found->second.second; ++k) {
+            const std::size_t j = sorted[k].second;
             if (j <= i) continue;  // each pair once, reported on the later particle
             const double r_small = std::min(ps[i].radius, ps[j].radius);
             const double overlap = ps[i].radius + ps[j].radius - (ps[i].position - ps[j].position).norm();

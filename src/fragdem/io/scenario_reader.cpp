@@ -168,8 +168,12 @@ Scenario read_scenario_string(std::string_view toml_text, const std::string& fil
 Scenario read_scenario_file(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec))
-    throw ScenarioError({{{path, 0, 0}, "", "cannot read the scenario file; expected a readable TOML file"}});
+  if (!in || std::filesystem::is_directory(path, ec)) {
+    ScenarioIssue issue;
+    issue.where.file = path;
+    issue.message = "cannot read the scenario file; expected a readable TOML file";
+    throw ScenarioError({issue});
+  }
   std::ostringstream text;
   text << in.rdbuf();
   return read_scenario_string(text.str(), path, overrides);

@@ -57,7 +57,7 @@ struct Session {
   std::vector<double> row;
   double dt_critical = 0;
   Clock::time_point started = Clock::now();
-  long long steps_at_start = 0;
+  long long max_steps = -1;
 
   world::World& world() { return built.world; }
   [[nodiscard]] double wall_seconds() const {
@@ -175,6 +175,14 @@ int drive(Session& s, bool mid_stage, bool quiet) {
     for (;;) {
       const double f = lab::stop_progress(stage.until, s.d.origin, world, *s.engine);
       if (f >= 1.0) break;
+      if (s.max_steps >= 0 && world.step >= s.max_steps) {
+        s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+        progress.end_stage();
+        if (world.step % out_cfg.history_every != 0) write_history_row(s);
+        s.history->flush();
+        write_run_json(s, "stopped", "stopped at --max-steps " + std::to_string(s.max_steps) + " in stage " + stage.name);
+        return kExitCompleted;
+      }
       if (interrupt_pending(world.step)) {
         s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
         progress.end_stage();
@@ -183,7 +191,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
                                              "; continue with: fragdem resume " + s.out);
         std::cerr << "fragdem: interrupted at step " << world.step << "; checkpoint written, resume with `fragdem resume "
                   << s.out << "`\n";
-        return 130;
+        return kExitInterrupted;
       }
       s.engine->step();
       ++s.d.stage_steps.back();
@@ -199,7 +207,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
   s.history->flush();
   write_run_json(s, "completed");
-  return 0;
+  return kExitCompleted;
 }
 
 // Removes outputs of an earlier run in the same directory, so nothing stale looks current.
@@ -216,7 +224,7 @@ int guarded(Session& s, const std::function<int()>& body) {
     std::cerr << "fragdem: run failed: " << e.what() << "\n";
     if (s.history) s.history->flush();
     if (s.history) write_run_json(s, "failed", e.what());
-    return 1;
+    return kExitFailed;
   }
 }
 
@@ -247,9 +255,10 @@ int run_scenario(const RunRequest& r) {
     open_session(s);  // may report issues found only once the world is assembled
   } catch (const ScenarioError& e) {
     std::cerr << e.what();
-    return 2;
+    return kExitInvalid;
   }
   s.out = r.out_dir;
+  s.max_steps = r.max_steps;
   fs::create_directories(s.out);
   clear_outputs(s.out);
   return guarded(s, [&] {
@@ -280,10 +289,10 @@ int resume_run(const std::string& out_dir, bool quiet) {
     open_session(s);
   } catch (const ScenarioError& e) {
     std::cerr << e.what();
-    return 2;
+    return kExitInvalid;
   } catch (const std::exception& e) {
     std::cerr << "fragdem: cannot resume: " << e.what() << "\n";
-    return 1;
+    return kExitFailed;
   }
   return guarded(s, [&] {
     s.d = read_checkpoint_state(out_dir, s.world(), *s.engine);

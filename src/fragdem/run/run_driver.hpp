@@ -1,7 +1,7 @@
 // Runs a scenario end to end: builds the World, walks the stages, writes the outputs of
 // SCENARIO.md (history.csv, run.json, snapshots, checkpoints) and handles Ctrl-C/SIGTERM by
-// checkpointing.  Exit codes: 0 completed, 1 failed (instability or I/O), 2 invalid
-// scenario, 130 interrupted.
+// checkpointing.  Exit codes: 0 completed (or stopped at --max-steps, status "stopped"),
+// 1 failed (instability or I/O), 2 invalid scenario, 130 interrupted.
 #pragma once
 #include <string>
 #include <vector>
@@ -16,10 +16,14 @@ struct RunRequest {
   std::string out_dir;
   int threads = 0;                     // --threads; 0 = from the scenario
   bool quiet = false;                  // no progress output
+  long long max_steps = -1;            // --max-steps: stop early with status "stopped" (smoke tests)
 };
 
 int run_scenario(const RunRequest& request);
 int resume_run(const std::string& out_dir, bool quiet);
+
+// Exit codes of run/resume.
+inline constexpr int kExitCompleted = 0, kExitFailed = 1, kExitInvalid = 2, kExitInterrupted = 130;
 
 // Installs the SIGINT/SIGTERM handlers that ask the running stage loop to checkpoint.
 void install_interrupt_handlers();

@@ -1,0 +1,109 @@
+// The command line as a user meets it: exit codes, error messages, and what is (not) left in
+// the output directory.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string err;
+};
+
+Result run_cli(const std::string& args, const fs::path& dir) {
+  const fs::path err = dir / "stderr.txt";
+  const std::string cmd = std::string(FRAGDEM_BINARY) + " " + args + " 2> " + err.string() + " > /dev/null";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("fragdem_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+const char* kTwoBalls = R"([run]
+name = "two"
+dt = "DT"
+[[material]]
+name = "glass"
+density = "2500 kg/m^3"
+young = "48 GPa"
+poisson = 0.2
+[[particle]]
+material = "glass"
+radius = "1 cm"
+position = [0, 0, 0]
+velocity = "0 0 VEL m/s"
+[[particle]]
+material = "glass"
+radius = "1 cm"
+position = "0 0 2.05 cm"
+[[stage]]
+name = "go"
+until = { time = "1 ms" }
+)";
+
+std::string two_balls(const std::string& dt, const std::string& vel) {
+  std::string s = kTwoBalls;
+  s.replace(s.find("DT"), 2, dt);
+  s.replace(s.find("VEL"), 3, vel);
+  return s;
+}
+
+}  // namespace
+
+TEST(Cli, InvalidScenarioExitsNonZeroWithPositionAndWritesNothing) {
+  const fs::path d = fresh_dir("invalid");
+  std::string text = two_balls("auto", "1");
+  text.replace(text.find("poisson = 0.2"), 13, "poisson = 0.7\nfriciton = 0.3");
+  std::ofstream(d / "bad.toml") << text;
+  const auto r = run_cli("run " + (d / "bad.toml").string() + " --out " + (d / "out").string(), d);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad.toml:8:11: error: material[0].poisson"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("poisson"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean"), std::string::npos) << r.err;      // friciton
+  EXPECT_FALSE(fs::exists(d / "out" / "run.json"));
+  EXPECT_FALSE(fs::exists(d / "out" / "history.csv"));
+  EXPECT_EQ(run_cli("check " + (d / "bad.toml").string(), d).code, 2);
+}
+
+TEST(Cli, ValidScenarioChecksAndCompletes) {
+  const fs::path d = fresh_dir("valid");
+  std::ofstream(d / "ok.toml") << two_balls("auto", "1");
+  EXPECT_EQ(run_cli("check " + (d / "ok.toml").string(), d).code, 0);
+  const auto r = run_cli("run " + (d / "ok.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(d / "out" / "run.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["stages"][0]["name"], "go");
+  EXPECT_GT(j["stages"][0]["steps"].get<long long>(), 0);
+}
+
+TEST(Cli, InstabilityFailsWithCauseAndParticle) {
+  // A time step far above the critical one (~1e-6 s here) lets the spheres pass through each
+  // other: the run must stop with status failed and name the time step as the likely cause.
+  const fs::path d = fresh_dir("unstable");
+  std::ofstream(d / "boom.toml") << two_balls("2e-4 s", "100");
+  const auto r = run_cli("run " + (d / "boom.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("time step"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("particle id"), std::string::npos) << r.err;
+  std::ifstream in(d / "out" / "run.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "failed");
+}

@@ -1,0 +1,131 @@
+// A run interrupted by a signal and resumed from its checkpoint writes exactly the same
+// history (every double, bit for bit) as the same run left alone, with the same threads.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fragdem/run/run_driver.hpp"
+
+namespace fs = std::filesystem;
+using namespace fragdem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Hertz beads with friction, damping and a moving servo platen: every piece of state that a
+// checkpoint must carry (tangential springs, wall servo, ledger, stage origin) is exercised.
+const char* kScenario = R"(
+[run]
+name = "resume"
+gravity = "0 0 -9.81 m/s^2"
+dt = "2e-5 s"
+threads = 1
+[[material]]
+name = "bead"
+density = "2500 kg/m^3"
+young = "10 MPa"
+poisson = 0.25
+friction = 0.4
+restitution = 0.5
+local_damping = 0.05
+[[generate]]
+kind = "lattice"
+material = "bead"
+radius = "1 mm"
+spacing = "2.1 mm"
+count = [5, 5, 6]
+origin = "1.2 1.2 1.2 mm"
+jitter = 0.04
+[[wall]]
+name = "floor"
+shape = "plane"
+point = [0, 0, 0]
+normal = [0, 0, 1]
+material = "bead"
+[[wall]]
+name = "x0"
+shape = "plane"
+point = [0, 0, 0]
+normal = [1, 0, 0]
+material = "bead"
+[[wall]]
+name = "y0"
+shape = "plane"
+point = [0, 0, 0]
+normal = [0, 1, 0]
+material = "bead"
+[[wall]]
+name = "x1"
+shape = "plane"
+point = "11.4 0 0 mm"
+normal = [-1, 0, 0]
+material = "bead"
+[[wall]]
+name = "y1"
+shape = "plane"
+point = "0 11.4 0 mm"
+normal = [0, -1, 0]
+material = "bead"
+[[wall]]
+name = "top"
+shape = "plane"
+point = "0 0 16 mm"
+normal = [0, 0, -1]
+material = "bead"
+servo = { target_force = "0.05 N", gain = 0.5, max_velocity = "0.2 m/s" }
+[[stage]]
+name = "fall"
+until = { steps = 1500 }
+set = { "wall.top.velocity" = "0 0 0 m/s" }
+[[stage]]
+name = "press"
+until = { steps = 1500 }
+set = { "wall.top.servo.target_force" = "0.05 N" }
+[output]
+history_every = 10
+probes = [3]
+)";
+
+fs::path write_scenario(const fs::path& dir) {
+  fs::create_directories(dir);
+  const fs::path file = dir / "resume.toml";
+  std::ofstream(file) << kScenario;
+  return file;
+}
+
+}  // namespace
+
+TEST(Resume, InterruptedAndResumedEqualsUninterrupted) {
+  const fs::path base = fs::temp_directory_path() / "fragdem_test_resume";
+  fs::remove_all(base);
+  const fs::path file = write_scenario(base);
+
+  run::request_interrupt_at_step(-1);
+  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "whole").string(), 1, true}), run::kExitCompleted);
+
+  // Interrupt inside the second stage, then resume.
+  run::request_interrupt_at_step(2137);
+  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "split").string(), 1, true}), run::kExitInterrupted);
+  const auto interrupted = nlohmann::json::parse(slurp(base / "split" / "run.json"));
+  EXPECT_EQ(interrupted["status"], "interrupted");
+  EXPECT_TRUE(fs::exists(base / "split" / "checkpoint" / "state.bin"));
+  run::request_interrupt_at_step(-1);
+  ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
+
+  const std::string whole = slurp(base / "whole" / "history.csv");
+  const std::string split = slurp(base / "split" / "history.csv");
+  ASSERT_GT(whole.size(), 1000u);
+  EXPECT_EQ(whole, split) << "resumed history differs from the uninterrupted one";
+  const auto done = nlohmann::json::parse(slurp(base / "split" / "run.json"));
+  EXPECT_EQ(done["status"], "completed");
+  EXPECT_EQ(done["steps"], 3000);
+}
