@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
 
   try {
     const long long rss_start = proc_status_bytes("VmRSS");
-    const auto spheres = read_xyzr(xyzr);
+    auto spheres = read_xyzr(xyzr);
     const auto b = read_box(box);
     const std::size_t n = spheres.size();
 
@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
       p.density = m.density;
       world.particles.add(p);
     }
+    std::vector<Sphere>().swap(spheres);  // the reader's copy must not count in the peak
     world.walls.push_back(plane("floor", Vec3(0, 0, b[4]), Vec3(0, 0, 1)));
     world.walls.push_back(plane("x0", Vec3(b[0], 0, 0), Vec3(1, 0, 0)));
     world.walls.push_back(plane("x1", Vec3(b[1], 0, 0), Vec3(-1, 0, 0)));

@@ -20,3 +20,15 @@ endfunction()
 fragdem_test_folder(unit unit)
 fragdem_test_folder(verification verification)
 fragdem_test_folder(regression regression)
+
+# Every example scenario validates and runs a few steps, so examples never rot (STYLE.md).
+file(GLOB example_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.toml ${PROJECT_SOURCE_DIR}/examples/*/*.toml)
+foreach(example ${example_files})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/examples ${example})
+  string(REPLACE "/" "." name ${rel})
+  add_test(NAME example.${name}.check COMMAND fragdem_cli check ${example})
+  add_test(NAME example.${name}.run
+           COMMAND fragdem_cli run ${example} --out ${CMAKE_CURRENT_BINARY_DIR}/examples/${name}
+                   --max-steps 200 --quiet --threads 1)
+  set_tests_properties(example.${name}.check example.${name}.run PROPERTIES LABELS regression)
+endforeach()

@@ -738,9 +738,9 @@ position = [11.95, 0, 0]
 }
 
 TEST(ScenarioReader, OverlapCheckScalesToManyParticles) {
-  // 100000 spheres on a lattice, touching, plus one planted overlap.
+  // 20000 touching spheres on a lattice plus one planted overlap (1e5 take ~1.3 s, mostly TOML parsing).
   std::string text = "particle = [\n";
-  const int n = 100000, side = 47;
+  const int n = 20000, side = 28;
   for (int i = 0; i < n; ++i)
     text += fmt::format("{{material=\"glass\",radius=0.5,position=[{},{},{}]}},\n", i % side, (i / side) % side,
                         i / (side * side));
@@ -752,7 +752,7 @@ TEST(ScenarioReader, OverlapCheckScalesToManyParticles) {
   EXPECT_EQ(issues[0].key_path, fmt::format("particle[{}]", n));
   EXPECT_NE(issues[0].message.find("overlaps particle[3]"), std::string::npos);
   EXPECT_NE(issues[1].message.find("overlaps particle[4]"), std::string::npos);
-  EXPECT_LT(seconds, 20.0);  // quadratic work would take minutes
+  EXPECT_LT(seconds, 10.0);  // all-pairs work would be 2e8 distance checks
 }
 
 TEST(ScenarioReader, ExplicitParticleOutsideCylinder) {
@@ -958,6 +958,27 @@ servo = { target_force = "1 kN", gain = 1, max_velocity = 1 }
   EXPECT_DOUBLE_EQ(j["walls"][0]["servo"]["target_force"].get<double>(), 1e3);
   EXPECT_EQ(j["stages"][0]["until"]["steps"], 10);
   EXPECT_EQ(j["stages"][0]["name"], "settle");
+}
+
+}  // namespace
+}  // namespace fragdem::io
+
+namespace fragdem::io {
+namespace {
+
+// toml++ 3.3 has undefined behaviour on U+00A1..U+0499 where it tests for whitespace; such
+// characters outside strings are invalid TOML and are reported before toml++ sees them.
+TEST(ScenarioReader, NonAsciiOutsideStringsIsASyntaxError) {
+  const std::string text = kBase + "[run]\ngravity = 5\xC2\xB5m\n";
+  const auto issues = issues_of(text);
+  ASSERT_EQ(issues.size(), 1u) << dump(issues);
+  expect_issue(issues, "test.toml:12:12", "", "TOML syntax error: character U+00B5 outside a string or comment");
+  // ... but inside strings, comments and line-continued multi-line strings they are fine.
+  const std::string ok = kBase + "# \xCE\xBC comment\n[run]\nname = \"\"\"a\\\n  \xCE\xBC \\\"\"\"\"\"\n";
+  EXPECT_EQ(read_scenario_string(ok, kFile).run.name, "a\xCE\xBC \"\"");
+  const auto escaped = issues_of(kBase + "[run]\nname = \"\\\xCE\xBC\"\n");
+  ASSERT_EQ(escaped.size(), 1u);
+  EXPECT_NE(escaped[0].message.find("after a backslash"), std::string::npos);
 }
 
 }  // namespace

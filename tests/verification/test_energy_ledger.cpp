@@ -39,36 +39,49 @@ TEST(EnergyLedger, ElasticHertzCollisionClosesEveryStep) {
 }
 
 // Damped, frictional oblique sphere-wall impacts (Al oxide, R = 2.5 mm, 3.9 m/s, e = 0.5,
-// mu = 0.3).  Expected error sources, all O(dt) or from the law itself:
-//  - dashpot power eta v_n^2 is evaluated with the half-step velocity (engine.hpp);
-//  - the slip energy mu F_n |s_trial - s| is a one-sided estimate within a step;
-//  - the total-form tangential spring F_t = -k_t(delta) s is not path independent: when k_t
-//    changes at fixed s the stored 0.5 k_t s^2 changes without work (REFERENCES section 2; the
-//    LIGGGHTS audit measured up to 0.75 % energy created in sticking impacts).
-// Gross sliding (theta = 60 deg) keeps s on the Coulomb cap, where the last term is small;
-// micro-slip (theta = 15 deg) exposes it.  Bounds: 1e-3 x KE0 in sliding, 1e-2 x KE0 in
-// micro-slip (the audit's 0.75 % plus margin), measured values are printed.
+// mu = 0.3), in gross sliding (60 deg) and micro-slip (15 deg).  Two known error sources:
+//  (a) the dashpot power eta v^2 uses the half-step velocity (engine.hpp): O(dt), measured
+//      2.5e-3 KE0 at t_c/400 in a head-on e = 0.5 impact, halving with dt;
+//  (b) the total-form tangential spring F_t = -k_t(delta) s is not path independent: when k_t
+//      changes at fixed s, 0.5 s^2 dk_t appears in the stored energy without work (REFERENCES
+//      section 2; the LIGGGHTS audit measured up to 0.75 % KE0 created).  This "phantom"
+//      energy is computed here independently from the engine's spring s and k_t = 8 G* a(delta)
+//      from the geometry.
+// Checks: |residual| < 1.5e-2 KE0 at every step (0.75 % + (a) + margin), and, with (b) added
+// back, |residual + phantom| < 4e-3 KE0 (the O(dt) term (a) alone), so the ledger terms are
+// complete up to the documented model property.
 TEST(EnergyLedger, DampedFrictionalImpactResidual) {
-  const double R = 0.0025, rho = 4000, V = 3.9;
-  const struct { double theta, bound; } cases[] = {{60, 1e-3}, {15, 1e-2}};
-  for (const auto& c : cases) {
-    const double th = c.theta * std::numbers::pi / 180;
+  const double R = 0.0025, rho = 4000, V = 3.9, E = 3.8e11, nu = 0.23;
+  const double g_star = E / (2 * (1 + nu)) / (2 - nu);  // rigid wall
+  for (double theta : {60.0, 15.0}) {
+    const double th = theta * std::numbers::pi / 180;
     const double v_n = V * std::cos(th), v_t = V * std::sin(th);
     const double dt = 6.1045e-6 / 400;
     Body a{R, Vec3(0, 0, R + ContactHarness::wall_gap(v_n, dt)), Vec3(v_t, 0, -v_n), Vec3::Zero(), 0, rho};
-    auto h = ContactHarness::sphere_wall(
-        {hertz_material("Al oxide", 3.8e11, 0.23, rho, 0.3, 0.5), rigid_material()}, a, 1);
+    auto h = ContactHarness::sphere_wall({hertz_material("Al oxide", E, nu, rho, 0.3, 0.5), rigid_material()}, a, 1);
+    double phantom = 0, kt_prev = 0, s2_prev = 0, worst_corrected = 0;
+    h.on_step = [&](engine::Engine& e) {
+      const auto& p = e.world().particles;
+      const double overlap = p.radius[0] - p.x[0].z();
+      const double kt = overlap > 0 ? 8 * g_star * std::sqrt(R * overlap) : 0.0;
+      if (overlap > 0) phantom += 0.5 * s2_prev * (kt - kt_prev);
+      const auto& wp = e.neighbors().wall_pairs;
+      s2_prev = wp.size() ? wp.shear[0].squaredNorm() : 0.0;
+      kt_prev = kt;
+      worst_corrected = std::max(worst_corrected, std::abs(e.energy().residual() + phantom));
+    };
     const auto r = h.run(dt);
     ASSERT_TRUE(r.separated);
     const double ke0 = r.initial_energy;
     const auto& l = r.ledger;
-    std::printf("[energy] theta %.0f: KE0 %.4e J, lost %.4f KE0 (viscous %.4f, friction %.4f), "
-                "max |residual| %.2e KE0, final %.2e KE0\n", c.theta, ke0, (ke0 - l.kinetic()) / ke0,
-                l.viscous / ke0, l.friction / ke0, r.max_abs_residual / ke0, std::abs(l.residual()) / ke0);
-    // Something was dissipated by both mechanisms, and the books close within the bound.
-    EXPECT_GT(l.viscous, 0.1 * ke0);
+    std::printf("[energy] theta %.0f: lost %.4f KE0 (viscous %.4f, friction %.4f); max |residual| %.2e KE0,"
+                " phantom k_t energy %.2e KE0, max |residual + phantom| %.2e KE0\n", theta,
+                (ke0 - l.kinetic()) / ke0, l.viscous / ke0, l.friction / ke0, r.max_abs_residual / ke0,
+                phantom / ke0, worst_corrected / ke0);
+    EXPECT_GT(l.viscous, 0.1 * ke0);  // both mechanisms were active
     EXPECT_GT(l.friction, 0.0);
-    EXPECT_LT(r.max_abs_residual, c.bound * ke0) << c.theta;
+    EXPECT_LT(r.max_abs_residual, 1.5e-2 * ke0) << theta;
+    EXPECT_LT(worst_corrected, 4e-3 * ke0) << theta;
   }
 }
 

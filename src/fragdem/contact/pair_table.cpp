@@ -8,7 +8,7 @@ namespace fragdem::contact {
 
 using world::LawKind;
 
-static double series(double a, double b) { return a * b / (a + b); }
+static double series(double a, double b) { return a + b > 0 ? a * b / (a + b) : 0.0; }
 
 static double damping_ratio(LawKind law, double e) {
   return law == LawKind::kLinear ? linear_damping_ratio(e) : hertz_damping_ratio(e);
@@ -46,8 +46,8 @@ PairTable::PairTable(const world::World& world) : n_(world.materials.size()) {
       PairParams& p = table_[i * n_ + j];
       if (o.friction >= 0) p.friction = o.friction;
       if (o.restitution >= 0) p.restitution = o.restitution;
-      if (o.kn > 0) p.kn = o.kn;
-      if (o.ks > 0) p.ks = o.ks;
+      if (o.kn >= 0) p.kn = o.kn;  // < 0: not overridden
+      if (o.ks >= 0) p.ks = o.ks;
       p.zeta = damping_ratio(p.law, p.restitution);
     }
   }

@@ -100,23 +100,37 @@ void Engine::first_half() {
   const double* inv_m = opt_.density_scaling ? scaled_inv_mass_.data() : p.inv_mass.data();
   const double* inv_i = opt_.density_scaling ? scaled_inv_inertia_.data() : p.inv_inertia.data();
   const Vec3 g = world_.gravity;
-  double gravity_work = 0, constraint_work = 0;
-#pragma omp parallel for num_threads(threads_) schedule(static) reduction(+ : gravity_work, constraint_work) if (n > 4096)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.fixed[i]) {
-      // The constraint force -F_contact keeps the velocity imposed; its work enters the system.
-      constraint_work -= p.f_contact[i].dot(p.v[i]) * dt_;
-      p.x[i] += dt_ * p.v[i];
-      continue;
+  // Per-thread partial sums added in thread order: an OpenMP reduction would combine them in
+  // arrival order and make the ledger differ in the last bits between identical runs.
+  for (auto& t : tally_) t.gravity_work = t.constraint_work = 0;
+#pragma omp parallel num_threads(threads_)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    double gravity_work = 0, constraint_work = 0;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.fixed[i]) {
+        // The constraint force -F_contact keeps the velocity imposed; its work enters the system.
+        constraint_work -= p.f_contact[i].dot(p.v[i]) * dt_;
+        p.x[i] += dt_ * p.v[i];
+        continue;
+      }
+      p.v[i] += h * inv_m[i] * p.f[i];
+      p.w[i] += h * inv_i[i] * p.torque[i];
+      const Vec3 dx = dt_ * p.v[i];
+      gravity_work += p.mass[i] * g.dot(dx);
+      p.x[i] += dx;
     }
-    p.v[i] += h * inv_m[i] * p.f[i];
-    p.w[i] += h * inv_i[i] * p.torque[i];
-    const Vec3 dx = dt_ * p.v[i];
-    gravity_work += p.mass[i] * g.dot(dx);
-    p.x[i] += dx;
+    tally_[static_cast<std::size_t>(t)].gravity_work = gravity_work;
+    tally_[static_cast<std::size_t>(t)].constraint_work = constraint_work;
   }
-  ledger_.gravity_work += gravity_work;
-  ledger_.boundary_work += constraint_work;
+  for (const auto& t : tally_) {
+    ledger_.gravity_work += t.gravity_work;
+    ledger_.boundary_work += t.constraint_work;
+  }
 }
 
 void Engine::second_half() {
@@ -125,7 +139,7 @@ void Engine::second_half() {
   const std::size_t n = p.size();
   const double* inv_m = opt_.density_scaling ? scaled_inv_mass_.data() : p.inv_mass.data();
   const double* inv_i = opt_.density_scaling ? scaled_inv_inertia_.data() : p.inv_inertia.data();
-#pragma omp parallel for num_threads(threads_) schedule(static) if (n > 4096)
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.fixed[i]) continue;
     p.v[i] += h * inv_m[i] * p.f[i];
@@ -236,7 +250,7 @@ void Engine::compute_forces() {
       msg << " and a wall";
     else
       msg << " and particle id " << world_.particles.id[worst.worst_j];
-    msg << " at step " << world_.step << " (limit run.max_overlap_ratio = " << opt_.max_overlap_ratio
+    msg << " at step " << world_.step + 1 << " (limit run.max_overlap_ratio = " << opt_.max_overlap_ratio
         << "): the time step is probably too large for the contact stiffness, or the "
            "loading too fast";
     throw InstabilityError(msg.str());
@@ -464,13 +478,13 @@ void Engine::check_stability() {
     if (!x.allFinite() || !p.v[i].allFinite()) {
       std::ostringstream msg;
       msg << "particle id " << p.id[i] << " has a non-finite position or velocity at step "
-          << world_.step << ": the time step is probably too large for the contact stiffness";
+          << world_.step + 1 << ": the time step is probably too large for the contact stiffness";
       throw InstabilityError(msg.str());
     }
     if ((x.array() < domain_lo_.array()).any() || (x.array() > domain_hi_.array()).any()) {
       std::ostringstream msg;
       msg << "particle id " << p.id[i] << " escaped the domain at (" << x.x() << ", " << x.y()
-          << ", " << x.z() << ") at step " << world_.step
+          << ", " << x.z() << ") at step " << world_.step + 1
           << ": a wall is missing or the time step is too large for the contact stiffness";
       throw InstabilityError(msg.str());
     }

@@ -8,6 +8,7 @@
 // Spheres have isotropic inertia, so no orientation is needed for the dynamics.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ namespace fragdem::engine {
 struct EngineOptions {
   double dt = 0;              // [s]; <= 0: auto (dt_safety x critical step)
   double dt_safety = 0.2;
-  double skin = -1;           // Verlet skin [m]; < 0: 0.1 x smallest radius... see engine.cpp
+  double skin = -1;           // Verlet skin [m]; < 0: 0.2 x the smallest radius
   int threads = 1;
   // Below this many particles per thread the run uses fewer threads: fork/join and the
   // per-thread buffers cost more than they save on small systems.
@@ -38,8 +39,10 @@ struct StepDiagnostics {
   double mean_contact_force = 0;   // [N]
   double mean_unbalanced_force = 0;// mean |resultant| over free particles [N]
   double max_overlap_ratio = 0;    // max delta / min(R_i, R_j)
+  // Infinite when particles feel a force (gravity) but touch nothing: far from equilibrium.
   [[nodiscard]] double unbalanced_force_ratio() const {
-    return mean_contact_force > 0 ? mean_unbalanced_force / mean_contact_force : 0.0;
+    if (mean_contact_force > 0) return mean_unbalanced_force / mean_contact_force;
+    return mean_unbalanced_force > 0 ? std::numeric_limits<double>::infinity() : 0.0;
   }
 };
 
@@ -112,6 +115,7 @@ class Engine {
   std::vector<double> scaled_inv_mass_, scaled_inv_inertia_;
   struct ThreadTally {
     double strain = 0, viscous_power = 0, slip = 0, force_sum = 0, max_ratio = 0;
+    double gravity_work = 0, constraint_work = 0;  // integrator partial sums
     std::size_t contacts = 0;
     std::uint32_t worst_i = 0, worst_j = 0;
     char pad[64];  // keep tallies of different threads on different cache lines

@@ -11,6 +11,7 @@ fragdem_module(io
   read_walls.cpp
   read_stages.cpp
   particle_checks.cpp
+  toml_precheck.cpp
   # writers
   atomic_file.cpp
   json_file.cpp

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "fragdem/io/near_miss.hpp"
+#include "fragdem/io/toml_precheck.hpp"
 #include "fragdem/io/unknown_keys.hpp"
 
 namespace fragdem::io {
@@ -69,10 +70,12 @@ toml::table parse_value(const Override& o, std::size_t equals) {
   // Padding places the value at its own line and column in the error positions.
   const std::string snippet = std::string(static_cast<std::size_t>(o.line - 1), '\n') + "x" +
                               std::string(equals > 0 ? equals - 1 : 0, ' ') + "=" + value;
-  try {
-    auto t = toml::parse(snippet, std::string(kCommandLine));
-    if (t.size() == 1 && t.contains("x")) return t;
-  } catch (const toml::parse_error&) {
+  if (!precheck_toml(snippet)) {
+    try {
+      auto t = toml::parse(snippet, std::string(kCommandLine));
+      if (t.size() == 1 && t.contains("x")) return t;
+    } catch (const toml::parse_error&) {
+    }
   }
   toml::table t;
   t.insert("x", value);

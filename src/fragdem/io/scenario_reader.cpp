@@ -8,6 +8,7 @@
 #include "fragdem/io/near_miss.hpp"
 #include "fragdem/io/scenario_overrides.hpp"
 #include "fragdem/io/scenario_sections.hpp"
+#include "fragdem/io/toml_precheck.hpp"
 #include "fragdem/io/unknown_keys.hpp"
 
 namespace fragdem::io {
@@ -138,6 +139,10 @@ Scenario read_scenario_string(std::string_view toml_text, const std::string& fil
   Scenario scenario;
   scenario.file = file_name;
   scenario.source_text = std::string(toml_text);
+  if (const auto hazard = precheck_toml(toml_text)) {
+    issues.add({file_name, hazard->line, hazard->column}, "", "TOML syntax error: " + hazard->message);
+    throw ScenarioError(issues.take());
+  }
   toml::table document;
   try {
     document = toml::parse(toml_text, file_name);

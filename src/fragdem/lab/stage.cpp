@@ -24,10 +24,7 @@ StageOrigin stage_origin(const io::StopRule& rule, const world::World& world) {
   return o;
 }
 
-double unbalanced_force_ratio(const engine::StepDiagnostics& d) {
-  if (d.mean_contact_force > 0) return d.mean_unbalanced_force / d.mean_contact_force;
-  return d.mean_unbalanced_force > 0 ? std::numeric_limits<double>::infinity() : 0.0;
-}
+double unbalanced_force_ratio(const engine::StepDiagnostics& d) { return d.unbalanced_force_ratio(); }
 
 double stop_progress(const io::StopRule& rule, const StageOrigin& o, const world::World& w,
                      const engine::Engine& engine) {
@@ -43,7 +40,7 @@ double stop_progress(const io::StopRule& rule, const StageOrigin& o, const world
       break;
     case io::StopKind::kWallDisplacement: {
       const int k = w.wall_index(rule.wall);
-      f = (w.walls[static_cast<std::size_t>(k)].point - o.wall_points[static_cast<std::size_t>(k)]).norm() / rule.value;
+      f = (w.walls[static_cast<std::size_t>(k)].point - o.wall_points[static_cast<std::size_t>(k)]).norm() / std::abs(rule.value);
       break;
     }
     case io::StopKind::kAxialStrain:

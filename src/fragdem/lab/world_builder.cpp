@@ -1,5 +1,6 @@
 #include "fragdem/lab/world_builder.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -157,18 +158,23 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override) {
       servo.gain = wc.servo->gain;
       servo.max_velocity = wc.servo->max_velocity;
       servo.target_force = wc.servo->target_force.value_or(0.0);
-      if (wc.servo->target_stress) {
-        wall.servo_target_stress = wc.servo->target_stress;
-        if (wc.servo->area)
-          wall.servo_area = *wc.servo->area;
-        else if (wc.shape == world::WallShape::kDisk)
-          wall.servo_area = std::numbers::pi * wc.radius * wc.radius;
-        else if (cylinder_area > 0)
-          wall.servo_area = cylinder_area;
-        else
-          issues.push_back({wc.where, "wall." + wc.name + ".servo",
-                            "target_stress on a plane needs `area` (no cylinder cell to take it from)"});
-      }
+      // The loaded area, known for every servo so that a later stage may switch a force
+      // servo to a stress target.
+      if (wc.servo->area)
+        wall.servo_area = *wc.servo->area;
+      else if (wc.shape == world::WallShape::kDisk)
+        wall.servo_area = std::numbers::pi * wc.radius * wc.radius;
+      else if (cylinder_area > 0)
+        wall.servo_area = cylinder_area;
+      const bool stress_later = std::any_of(s.stages.begin(), s.stages.end(), [&](const io::StageConfig& st) {
+        return std::any_of(st.set.begin(), st.set.end(), [&](const io::SetAction& a) {
+          return a.key == "wall." + wc.name + ".servo.target_stress";
+        });
+      });
+      if ((wc.servo->target_stress || stress_later) && wall.servo_area <= 0)
+        issues.push_back({wc.where, "wall." + wc.name + ".servo",
+                          "a stress target on a plane needs `area` (there is no cylinder cell to take it from)"});
+      if (wc.servo->target_stress) wall.servo_target_stress = wc.servo->target_stress;
       wall.servo = servo;
     }
     w.walls.push_back(wall);

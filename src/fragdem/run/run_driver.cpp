@@ -114,7 +114,8 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
       {"version", FRAGDEM_VERSION},
       {"name", s.scenario.run.name},
       {"seed", s.scenario.run.seed},
-      {"threads", s.built.options.threads},
+      {"threads", s.engine->threads()},
+      {"threads_requested", s.built.options.threads},
       {"wall_seconds", wall},
       {"steps", steps},
       {"particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0},
@@ -220,10 +221,16 @@ void clear_outputs(const std::string& out) {
 int guarded(Session& s, const std::function<int()>& body) {
   try {
     return body();
-  } catch (const InstabilityError& e) {
+  } catch (const std::exception& e) {
+    // Instabilities, and anything else that stops a run midway (disk full, unwritable
+    // directory): status failed with the reason, never a run.json that says "running".
     std::cerr << "fragdem: run failed: " << e.what() << "\n";
-    if (s.history) s.history->flush();
-    if (s.history) write_run_json(s, "failed", e.what());
+    try {
+      if (s.history) s.history->flush();
+      if (s.history) write_run_json(s, "failed", e.what());
+    } catch (const std::exception& e2) {
+      std::cerr << "fragdem: could not record the failure: " << e2.what() << "\n";
+    }
     return kExitFailed;
   }
 }
@@ -259,9 +266,9 @@ int run_scenario(const RunRequest& r) {
   }
   s.out = r.out_dir;
   s.max_steps = r.max_steps;
-  fs::create_directories(s.out);
-  clear_outputs(s.out);
   return guarded(s, [&] {
+    fs::create_directories(s.out);
+    clear_outputs(s.out);
     s.engine->initialise();
     s.dt_critical = s.engine->critical_time_step();
     s.history = std::make_unique<io::CsvWriter>((fs::path(s.out) / "history.csv").string(),
