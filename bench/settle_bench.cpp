@@ -163,7 +163,9 @@ int main(int argc, char** argv) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     engine.initialise();
-    for (int s = 0; s < settle; ++s) engine.step();
+    // Diagnostics (strain/kinetic energy, mean forces) only on the last step of each phase,
+    // as the peers print thermo output only every 1000 steps.
+    for (int s = 0; s < settle; ++s) engine.step(s + 1 == settle);
     const auto t1 = clock::now();
     const std::size_t contacts_settled = engine.diagnostics().contacts;
     const double ke_settled = engine.energy().kinetic();
@@ -171,7 +173,7 @@ int main(int argc, char** argv) {
     const std::size_t pairs_settled = engine.neighbors().pairs.size();
 
     const auto t2 = clock::now();
-    for (int s = 0; s < steps; ++s) engine.step();
+    for (int s = 0; s < steps; ++s) engine.step(s + 1 == steps);
     const auto t3 = clock::now();
 
     const double settle_s = std::chrono::duration<double>(t1 - t0).count();

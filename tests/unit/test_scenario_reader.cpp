@@ -28,7 +28,8 @@ name = "settle"
 until = { steps = 10 }
 )toml";
 
-std::vector<ScenarioIssue> issues_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+std::vector<ScenarioIssue> issues_of(const std::string& text,
+                                     const std::vector<std::string>& overrides = {}) {
   try {
     read_scenario_string(text, kFile, overrides);
   } catch (const ScenarioError& e) {
@@ -66,7 +67,8 @@ void expect_issue(const std::vector<ScenarioIssue>& issues, const std::string& p
                   const std::string& key_path, const std::string& text) {
   for (const auto& i : issues) {
     const std::string pos = fmt::format("{}:{}:{}", i.where.file, i.where.line, i.where.column);
-    if (pos == position && i.key_path == key_path && i.message.find(text) != std::string::npos) return;
+    if (pos == position && i.key_path == key_path && i.message.find(text) != std::string::npos)
+      return;
   }
   ADD_FAILURE() << "no issue at " << position << " for `" << key_path << "` containing \"" << text
                 << "\"; issues were:\n"
@@ -260,10 +262,14 @@ checkpoint_every = 1000
   EXPECT_DOUBLE_EQ(s.stages[0].until.value, 2e-4);
   ASSERT_EQ(s.stages[0].set.size(), 3u);
   for (const auto& a : s.stages[0].set) {
-    if (a.key == "wall.top.velocity") EXPECT_DOUBLE_EQ(std::get<Vec3>(a.value).z(), -0.1);
-    else if (a.key == "run.gravity") EXPECT_DOUBLE_EQ(std::get<Vec3>(a.value).z(), -9.81);
-    else if (a.key == "run.dt") EXPECT_DOUBLE_EQ(std::get<double>(a.value), 2e-8);
-    else ADD_FAILURE() << a.key;
+    if (a.key == "wall.top.velocity")
+      EXPECT_DOUBLE_EQ(std::get<Vec3>(a.value).z(), -0.1);
+    else if (a.key == "run.gravity")
+      EXPECT_DOUBLE_EQ(std::get<Vec3>(a.value).z(), -9.81);
+    else if (a.key == "run.dt")
+      EXPECT_DOUBLE_EQ(std::get<double>(a.value), 2e-8);
+    else
+      ADD_FAILURE() << a.key;
   }
   EXPECT_EQ(s.stages[1].until.kind, StopKind::kWallDisplacement);
   EXPECT_EQ(s.stages[1].until.wall, "top");
@@ -337,7 +343,8 @@ servo = { target_force = 1, gian = 1, max_velocity = 1 }
   expect_issue(issues, at(text, "gian"), "wall[0].servo.gian", "did you mean `gain`?");
   expect_issue(issues, at(text, "youngs"), "material[1].youngs", "did you mean `young`?");
   // gain is still required: the typo leaves it missing.
-  expect_issue(issues, at(text, "{ target_force"), "wall[0].servo.gain", "missing required key `gain`");
+  expect_issue(issues, at(text, "{ target_force"), "wall[0].servo.gain",
+               "missing required key `gain`");
 }
 
 TEST(ScenarioReader, UnknownKeyFarFromAnyListsTheValidKeys) {
@@ -359,16 +366,20 @@ position = [1, 2]
 fixed = "yes"
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "\"abc\""), "run.seed", "expected an integer, got a string \"abc\"");
+  expect_issue(issues, at(text, "\"abc\""), "run.seed",
+               "expected an integer, got a string \"abc\"");
   expect_issue(issues, at(text, "1\n\n[[particle"), "run.density_scaling", "expected a boolean");
-  expect_issue(issues, at(text, "true"), "particle[0].radius", "expected a length (a number in m, or a string like \"1.36 mm\"), got a boolean");
+  expect_issue(issues, at(text, "true"), "particle[0].radius",
+               "expected a length (a number in m, or a string like \"1.36 mm\"), got a boolean");
   expect_issue(issues, at(text, "[1, 2]"), "particle[0].position", "expected a vector of length");
-  expect_issue(issues, at(text, "\"yes\""), "particle[0].fixed", "expected a boolean (true or false)");
+  expect_issue(issues, at(text, "\"yes\""), "particle[0].fixed",
+               "expected a boolean (true or false)");
 }
 
 TEST(ScenarioReader, PlainTableWhereEntriesBelong) {
   const std::string text = kBase + "[particle]\nmaterial = \"glass\"\n";
-  expect_issue(issues_of(text), at(text, "[particle]"), "particle", "write [[particle]] instead of [particle]");
+  expect_issue(issues_of(text), at(text, "[particle]"), "particle",
+               "write [[particle]] instead of [particle]");
 }
 
 TEST(ScenarioReader, MissingRequiredKeys) {
@@ -382,18 +393,22 @@ material = "glass"
 position = [0, 0, 0]
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "[[material]]"), "material[0].density", "missing required key `density`; expected a density");
-  expect_issue(issues, at(text, "[[particle]]"), "particle[0].radius", "missing required key `radius`; expected a length");
+  expect_issue(issues, at(text, "[[material]]"), "material[0].density",
+               "missing required key `density`; expected a density");
+  expect_issue(issues, at(text, "[[particle]]"), "particle[0].radius",
+               "missing required key `radius`; expected a length");
   expect_issue(issues, "test.toml:1:1", "stage", "missing required key `stage`");
 }
 
 TEST(ScenarioReader, EmptyStageList) {
   const std::string text = "stage = []\n[[material]]\nname = \"g\"\ndensity = 1\nyoung = 1\n";
-  expect_issue(issues_of(text), at(text, "[]"), "stage", "no stages; expected at least one [[stage]]");
+  expect_issue(issues_of(text), at(text, "[]"), "stage",
+               "no stages; expected at least one [[stage]]");
 }
 
 TEST(ScenarioReader, IncompatibleUnitNamesBothDimensions) {
-  const std::string text = kBase + "[[particle]]\nmaterial = \"glass\"\nradius = \"3 MPa\"\nposition = [0, 0, 0]\n";
+  const std::string text =
+      kBase + "[[particle]]\nmaterial = \"glass\"\nradius = \"3 MPa\"\nposition = [0, 0, 0]\n";
   expect_issue(issues_of(text), at(text, "\"3 MPa\""), "particle[0].radius",
                "expected a length (e.g. \"1.36 mm\"), got a pressure \"3 MPa\"");
 }
@@ -432,16 +447,24 @@ position = [1, 0, 0]
 until = { steps = 0 }
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "1.5"), "run.dt_safety", "out of range: expected a value in (0, 1], got 1.5");
+  expect_issue(issues, at(text, "1.5"), "run.dt_safety",
+               "out of range: expected a value in (0, 1], got 1.5");
   expect_issue(issues, at(text, "0\nyoung"), "material[0].density", "expected a value > 0, got 0");
-  expect_issue(issues, at(text, "0.5\nfriction"), "material[0].poisson", "expected a value in (-1, 0.5)");
+  expect_issue(issues, at(text, "0.5\nfriction"), "material[0].poisson",
+               "expected a value in (-1, 0.5)");
   expect_issue(issues, at(text, "-0.1"), "material[0].friction", "expected a value >= 0, got -0.1");
-  expect_issue(issues, at(text, "0\nlocal"), "material[0].restitution", "expected a value in (0, 1]");
-  expect_issue(issues, at(text, "1\n\n[[material]]"), "material[0].local_damping", "expected a value in [0, 1)");
-  expect_issue(issues, at(text, "\"-1 kg/m^3\""), "material[1].density", "expected a value > 0, got \"-1 kg/m^3\"");
-  expect_issue(issues, at(text, "-1\n"), "material[1].poisson", "expected a value in (-1, 0.5), got -1");
-  expect_issue(issues, at(text, "\"-1 mm\""), "particle[0].radius", "expected a value > 0, got \"-1 mm\" (= -0.001 m)");
-  expect_issue(issues, at(text, "0\nposition = [1"), "particle[1].radius", "expected a value > 0, got 0");
+  expect_issue(issues, at(text, "0\nlocal"), "material[0].restitution",
+               "expected a value in (0, 1]");
+  expect_issue(issues, at(text, "1\n\n[[material]]"), "material[0].local_damping",
+               "expected a value in [0, 1)");
+  expect_issue(issues, at(text, "\"-1 kg/m^3\""), "material[1].density",
+               "expected a value > 0, got \"-1 kg/m^3\"");
+  expect_issue(issues, at(text, "-1\n"), "material[1].poisson",
+               "expected a value in (-1, 0.5), got -1");
+  expect_issue(issues, at(text, "\"-1 mm\""), "particle[0].radius",
+               "expected a value > 0, got \"-1 mm\" (= -0.001 m)");
+  expect_issue(issues, at(text, "0\nposition = [1"), "particle[1].radius",
+               "expected a value > 0, got 0");
   expect_issue(issues, at(text, "0 }"), "stage[0].until.steps", "expected a value >= 1, got 0");
 }
 
@@ -467,9 +490,11 @@ law = "hertz_mindlin"
 until = { steps = 1 }
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "[[material]]"), "material[0].young", "law \"hertz-mindlin\" needs `young` or `shear_modulus`");
+  expect_issue(issues, at(text, "[[material]]"), "material[0].young",
+               "law \"hertz-mindlin\" needs `young` or `shear_modulus`");
   expect_issue(issues, at(text, "[[material]]", 1), "material[1].kn", "law \"linear\" needs `kn`");
-  expect_issue(issues, at(text, "\"hertz_mindlin\""), "material[2].law", "did you mean \"hertz-mindlin\"?");
+  expect_issue(issues, at(text, "\"hertz_mindlin\""), "material[2].law",
+               "did you mean \"hertz-mindlin\"?");
   EXPECT_EQ(issues.size(), 3u) << dump(issues);  // no knock-on error for the misspelt law
 }
 
@@ -496,7 +521,9 @@ position = [0, 0, 0]
 materials = ["glass", "rubber"]
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "\"glas\""), "particle[0].material", "no material named \"glas\"; expected one of the defined materials: glass; did you mean `glass`?");
+  expect_issue(issues, at(text, "\"glas\""), "particle[0].material",
+               "no material named \"glas\"; expected one of the defined materials: glass; did you "
+               "mean `glass`?");
   expect_issue(issues, at(text, "[\"glass\", \"rubber\"]"), "interaction[0].materials",
                "no material named \"rubber\"; expected one of the defined materials: glass");
 }
@@ -535,8 +562,10 @@ materials = ["glass", "glass"]
   expect_issue(issues, at(text, "\"glass\"", 1), "material[1].name",
                "duplicate material name \"glass\"; first defined at " + at(text, "\"glass\""));
   expect_issue(issues, at(text, "\"w\"", 1), "wall[1].name", "duplicate wall name \"w\"");
-  expect_issue(issues, at(text, "\"settle\"", 1), "stage[1].name", "duplicate stage name \"settle\"");
-  expect_issue(issues, at(text, "[\"glass\", \"glass\"]", 1), "interaction[1].materials", "duplicate interaction");
+  expect_issue(issues, at(text, "\"settle\"", 1), "stage[1].name",
+               "duplicate stage name \"settle\"");
+  expect_issue(issues, at(text, "[\"glass\", \"glass\"]", 1), "interaction[1].materials",
+               "duplicate interaction");
 }
 
 TEST(ScenarioReader, ZeroLengthNormalAndAxis) {
@@ -558,7 +587,8 @@ height = 1
 material = "glass"
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "[0, 0, 0]\nmaterial"), "wall[0].normal", "zero-length normal; expected a non-zero direction");
+  expect_issue(issues, at(text, "[0, 0, 0]\nmaterial"), "wall[0].normal",
+               "zero-length normal; expected a non-zero direction");
   expect_issue(issues, at(text, "\"0 0 0\""), "wall[1].axis", "zero-length axis");
 }
 
@@ -589,12 +619,14 @@ radius = 1
 material = "glass"
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "height"), "wall[0].height", "does not apply to \"plane\"; it is used with \"cylinder\"");
+  expect_issue(issues, at(text, "height"), "wall[0].height",
+               "does not apply to \"plane\"; it is used with \"cylinder\"");
   expect_issue(issues, at(text, "servo"), "wall[1].servo", "does not apply to \"cylinder\"");
   expect_issue(issues, at(text, "[[wall]]", 1), "wall[1].axis", "missing required key `axis`");
   expect_issue(issues, at(text, "[[wall]]", 1), "wall[1].radius", "missing required key `radius`");
   expect_issue(issues, at(text, "[[wall]]", 1), "wall[1].height", "missing required key `height`");
-  expect_issue(issues, at(text, "[0, 0, 0]", 3), "wall[2].center", "both `center` and `point` given");
+  expect_issue(issues, at(text, "[0, 0, 0]", 3), "wall[2].center",
+               "both `center` and `point` given");
 }
 
 TEST(ScenarioReader, ServoNeedsExactlyOneTarget) {
@@ -616,9 +648,12 @@ material = "glass"
 servo = { gain = 1, max_velocity = 1 }
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "\"1 kPa\""), "wall[0].servo.target_stress", "expected exactly one");
-  expect_issue(issues, at(text, "\"1 MPa\""), "wall[0].servo.max_velocity", "expected a velocity (e.g. \"0.1 m/s\"), got a pressure");
-  expect_issue(issues, at(text, "{ gain"), "wall[1].servo", "no target; expected exactly one of `target_force`");
+  expect_issue(issues, at(text, "\"1 kPa\""), "wall[0].servo.target_stress",
+               "expected exactly one");
+  expect_issue(issues, at(text, "\"1 MPa\""), "wall[0].servo.max_velocity",
+               "expected a velocity (e.g. \"0.1 m/s\"), got a pressure");
+  expect_issue(issues, at(text, "{ gain"), "wall[1].servo",
+               "no target; expected exactly one of `target_force`");
 }
 
 TEST(ScenarioReader, BadUntilTables) {
@@ -653,15 +688,21 @@ until = { time = "1 m" }
 name = "no-until"
 )toml";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "{}"), "stage[0].until", "empty stop rule; expected one of time, steps, wall_displacement");
-  expect_issue(issues, at(text, "{ time = \"1 s\", steps"), "stage[1].until", "2 stop rules given (time, steps); expected exactly one");
+  expect_issue(issues, at(text, "{}"), "stage[0].until",
+               "empty stop rule; expected one of time, steps, wall_displacement");
+  expect_issue(issues, at(text, "{ time = \"1 s\", steps"), "stage[1].until",
+               "2 stop rules given (time, steps); expected exactly one");
   expect_issue(issues, at(text, "5"), "stage[2].until", "expected a table, got an integer 5");
   expect_issue(issues, at(text, "tme"), "stage[3].until.tme", "did you mean `time`?");
-  expect_issue(issues, at(text, "0.1"), "stage[4].until.axial_strain",
-               "no wall named \"bottom\"; expected one of the defined walls: top (the default base wall");
-  expect_issue(issues, at(text, "\"tpo\""), "stage[5].until.wall_displacement.wall", "did you mean `top`?");
-  expect_issue(issues, at(text, "\"0 mm\""), "stage[5].until.wall_displacement.value", "zero displacement");
-  expect_issue(issues, at(text, "\"1 m\""), "stage[6].until.time", "expected a time (e.g. \"1e-8 s\"), got a length \"1 m\"");
+  expect_issue(
+      issues, at(text, "0.1"), "stage[4].until.axial_strain",
+      "no wall named \"bottom\"; expected one of the defined walls: top (the default base wall");
+  expect_issue(issues, at(text, "\"tpo\""), "stage[5].until.wall_displacement.wall",
+               "did you mean `top`?");
+  expect_issue(issues, at(text, "\"0 mm\""), "stage[5].until.wall_displacement.value",
+               "zero displacement");
+  expect_issue(issues, at(text, "\"1 m\""), "stage[6].until.time",
+               "expected a time (e.g. \"1e-8 s\"), got a length \"1 m\"");
   expect_issue(issues, at(text, "[[stage]]", 7), "stage[7].until", "missing required key `until`");
 }
 
@@ -690,14 +731,21 @@ set = { material.glas.local_damping = 0.1 }
   const std::string set0 = "stage[0].set.";
   expect_issue(issues, at(text, "\"0 0 1 m/s\""), set0 + "\"wall.top.velocty\"",
                "unknown `set` key \"wall.top.velocty\"; did you mean `wall.top.velocity`?");
-  expect_issue(issues, at(text, "\"0 0 1 m/s\"", 1), set0 + "\"wall.lid.velocity\"", "no wall named \"lid\"");
+  expect_issue(issues, at(text, "\"0 0 1 m/s\"", 1), set0 + "\"wall.lid.velocity\"",
+               "no wall named \"lid\"");
   expect_issue(issues, at(text, "\"0 0 -9.81 m/s\""), set0 + "\"run.gravity\"", "got a velocity");
-  expect_issue(issues, at(text, "true"), set0 + "\"wall.top.servo\"", "expected false (disable the servo)");
-  expect_issue(issues, at(text, "\"1 N\""), set0 + "\"wall.top.servo.target_force\"", "wall `top` has no servo");
-  expect_issue(issues, at(text, "\"30 deg\""), set0 + "\"material.glass.friction\"", "got an angle");
-  expect_issue(issues, at(text, "1 }\n[[stage]]"), set0 + "\"foo.bar\"", "expected one of: run.gravity run.dt wall.<name>.velocity");
+  expect_issue(issues, at(text, "true"), set0 + "\"wall.top.servo\"",
+               "expected false (disable the servo)");
+  expect_issue(issues, at(text, "\"1 N\""), set0 + "\"wall.top.servo.target_force\"",
+               "wall `top` has no servo");
+  expect_issue(issues, at(text, "\"30 deg\""), set0 + "\"material.glass.friction\"",
+               "got an angle");
+  expect_issue(issues, at(text, "1 }\n[[stage]]"), set0 + "\"foo.bar\"",
+               "expected one of: run.gravity run.dt wall.<name>.velocity");
   // Unquoted dotted keys make nested tables; they are read as the same set keys.
-  expect_issue(issues, at(text, "0.1 }"), "stage[1].set.\"material.glas.local_damping\"", "no material named \"glas\"; expected one of the defined materials: glass; did you mean `glass`?");
+  expect_issue(issues, at(text, "0.1 }"), "stage[1].set.\"material.glas.local_damping\"",
+               "no material named \"glas\"; expected one of the defined materials: glass; did you "
+               "mean `glass`?");
 }
 
 TEST(ScenarioReader, ExplicitParticlesMustNotOverlap) {
@@ -732,22 +780,25 @@ position = [11.95, 0, 0]
 )toml";
   const auto issues = issues_of(text);
   ASSERT_EQ(issues.size(), 1u) << dump(issues);  // 0.05 of r is within the 0.1 tolerance
-  expect_issue(issues, at(text, "[[particle]]", 2), "particle[2]",
-               "overlaps particle[0] (line 15) by 0.5 m = 100 % of the smaller radius; expected at most "
-               "run.overlap_tolerance = 10 %");
+  expect_issue(
+      issues, at(text, "[[particle]]", 2), "particle[2]",
+      "overlaps particle[0] (line 15) by 0.5 m = 100 % of the smaller radius; expected at most "
+      "run.overlap_tolerance = 10 %");
 }
 
 TEST(ScenarioReader, OverlapCheckScalesToManyParticles) {
-  // 20000 touching spheres on a lattice plus one planted overlap (1e5 take ~1.3 s, mostly TOML parsing).
+  // 20000 touching spheres on a lattice plus one planted overlap (1e5 take ~1.3 s, mostly TOML
+  // parsing).
   std::string text = "particle = [\n";
   const int n = 20000, side = 28;
   for (int i = 0; i < n; ++i)
-    text += fmt::format("{{material=\"glass\",radius=0.5,position=[{},{},{}]}},\n", i % side, (i / side) % side,
-                        i / (side * side));
+    text += fmt::format("{{material=\"glass\",radius=0.5,position=[{},{},{}]}},\n", i % side,
+                        (i / side) % side, i / (side * side));
   text += "{material=\"glass\",radius=0.5,position=[3.5,0,0]}]\n" + kBase;
   const auto start = std::chrono::steady_clock::now();
   const auto issues = issues_of(text);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(issues.size(), 2u) << dump(issues);
   EXPECT_EQ(issues[0].key_path, fmt::format("particle[{}]", n));
   EXPECT_NE(issues[0].message.find("overlaps particle[3]"), std::string::npos);
@@ -783,9 +834,10 @@ position = "0 7.9 5 mm"
 )toml";
   const auto issues = issues_of(text);
   ASSERT_EQ(issues.size(), 1u) << dump(issues);  // above its height, or inside: fine
-  expect_issue(issues, at(text, "[[particle]]"), "particle[0]",
-               "lies outside cylinder wall \"cell\" (line 12): radial distance 0.009 m + radius 0.002 m > "
-               "cylinder radius 0.01 m");
+  expect_issue(
+      issues, at(text, "[[particle]]"), "particle[0]",
+      "lies outside cylinder wall \"cell\" (line 12): radial distance 0.009 m + radius 0.002 m > "
+      "cylinder radius 0.01 m");
 }
 
 TEST(ScenarioReader, GeneratorsLatticeAndFile) {
@@ -798,6 +850,7 @@ kind = "file"
 material = "glass"
 path = "grains.xyzr"
 spacing = 1
+spasing = 1
 
 [[generate]]
 kind = "file"
@@ -824,31 +877,44 @@ kind = "grid"
   const auto pos = [&](const std::string& needle, int nth = 0) {
     return file + at(text, needle, nth).substr(std::string(kFile).size());
   };
-  expect_issue(issues, pos("spacing"), "generate[0].spacing", "does not apply to \"file\"; it is used with \"lattice\"");
+  expect_issue(issues, pos("spacing"), "generate[0].spacing",
+               "does not apply to \"file\"; it is used with \"lattice\"");
   expect_issue(issues, pos("\"missing.xyzr\""), "generate[1].path", "cannot read \"missing.xyzr\"");
   expect_issue(issues, pos("0, 2]"), "generate[2].count[1]", "expected a value >= 1, got 0");
   expect_issue(issues, pos("\"1.5 mm\""), "generate[2].spacing", "expected spacing >= 2 * radius");
-  expect_issue(issues, pos("\"grid\""), "generate[3].kind", "expected one of \"lattice\", \"file\"");
+  expect_issue(issues, pos("\"grid\""), "generate[3].kind",
+               "expected one of \"lattice\", \"file\"");
+  expect_issue(issues, pos("spasing"), "generate[0].spasing",
+               "did you mean `spacing`?");  // found by fuzzing
   for (const auto& i : issues) EXPECT_NE(i.key_path, "generate[0].path") << i.format();
 
-  const Scenario ok = read_scenario_string(kBase + "[[generate]]\nkind = \"file\"\nmaterial = \"glass\"\npath = \"grains.xyzr\"\n", file);
+  const Scenario ok = read_scenario_string(
+      kBase + "[[generate]]\nkind = \"file\"\nmaterial = \"glass\"\npath = \"grains.xyzr\"\n",
+      file);
   ASSERT_EQ(ok.generators.size(), 1u);
   EXPECT_EQ(std::get<XyzrFileGenerator>(ok.generators[0]).path, (dir / "grains.xyzr").string());
   std::filesystem::remove_all(dir);
 }
 
 TEST(ScenarioReader, OutputKeys) {
-  const std::string particle = "[[particle]]\nmaterial = \"glass\"\nradius = 1\nposition = [0, 0, 0]\n";
-  const std::string text = kBase + particle + "[output]\nprobes = [0, 1]\nsnapshot_every = 0.5\nhistory_every = 0\n";
+  const std::string particle =
+      "[[particle]]\nmaterial = \"glass\"\nradius = 1\nposition = [0, 0, 0]\n";
+  const std::string text =
+      kBase + particle + "[output]\nprobes = [0, 1]\nsnapshot_every = 0.5\nhistory_every = 0\n";
   const auto issues = issues_of(text);
-  expect_issue(issues, at(text, "1]"), "output.probes[1]", "probe 1 is out of range: expected a particle index from 0 to 0");
-  expect_issue(issues, at(text, "0.5"), "output.snapshot_every", "expected an integer number of steps or a time string");
+  expect_issue(issues, at(text, "1]"), "output.probes[1]",
+               "probe 1 is out of range: expected a particle index from 0 to 0");
+  expect_issue(issues, at(text, "0.5"), "output.snapshot_every",
+               "expected an integer number of steps or a time string");
   expect_issue(issues, at(text, "0\n"), "output.history_every", "expected a value >= 1, got 0");
   EXPECT_EQ(issues.size(), 3u) << dump(issues);
 
   // Steps or a time; probes are not checked against a count that generators would change.
-  const std::string lattice = "[[generate]]\nkind = \"lattice\"\nmaterial = \"glass\"\nradius = 1\nspacing = 2\ncount = [2, 2, 2]\n";
-  const Scenario s = read_scenario_string(kBase + particle + lattice + "[output]\nprobes = [0, 8]\nsnapshot_every = 100\n", kFile);
+  const std::string lattice =
+      "[[generate]]\nkind = \"lattice\"\nmaterial = \"glass\"\nradius = 1\nspacing = 2\ncount = "
+      "[2, 2, 2]\n";
+  const Scenario s = read_scenario_string(
+      kBase + particle + lattice + "[output]\nprobes = [0, 8]\nsnapshot_every = 100\n", kFile);
   EXPECT_EQ(s.output.probes, (std::vector<int>{0, 8}));
   EXPECT_EQ(*s.output.snapshot_every_steps, 100);
   EXPECT_FALSE(s.output.snapshot_every_time.has_value());
@@ -873,9 +939,16 @@ history_every = "often"
     read_scenario_string(text, kFile);
   } catch (const ScenarioError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("test.toml:3:8: error: run.seed: out of range: expected a value >= 0, got -1"), std::string::npos) << what;
-    EXPECT_NE(what.find("test.toml:6:11: error: material[0].density: expected a density"), std::string::npos) << what;
-    EXPECT_NE(what.find("test.toml:11:17: error: output.history_every: expected an integer"), std::string::npos) << what;
+    EXPECT_NE(
+        what.find("test.toml:3:8: error: run.seed: out of range: expected a value >= 0, got -1"),
+        std::string::npos)
+        << what;
+    EXPECT_NE(what.find("test.toml:6:11: error: material[0].density: expected a density"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("test.toml:11:17: error: output.history_every: expected an integer"),
+              std::string::npos)
+        << what;
   }
 }
 
@@ -895,8 +968,9 @@ material = "steel"
 )toml";
   const Scenario s = read_scenario_string(
       text, kFile,
-      {"run.seed=3", "material.glass.young=\"70 GPa\"", "material[1].friction=0.3", "wall.top.velocity=0 0 -1 m/s",
-       "output.history_every=5", "stage[0].set.wall.top.velocity=0 0 -2 mm/s", "stage.settle.until={ time = \"1 s\" }"});
+      {"run.seed=3", "material.glass.young=\"70 GPa\"", "material[1].friction=0.3",
+       "wall.top.velocity=0 0 -1 m/s", "output.history_every=5",
+       "stage[0].set.wall.top.velocity=0 0 -2 mm/s", "stage.settle.until={ time = \"1 s\" }"});
   EXPECT_EQ(s.run.seed, 3u);
   EXPECT_DOUBLE_EQ(*s.materials[0].young, 70e9);
   EXPECT_DOUBLE_EQ(s.materials[1].friction, 0.3);
@@ -909,14 +983,19 @@ material = "steel"
 }
 
 TEST(ScenarioReader, BadOverridesAreReportedOnTheCommandLine) {
-  const auto issues = issues_of(kBase, {"run.sed=3", "material.glas.young=1", "material[4].young=1", "novalue",
-                                        "material.glass.young=\"3 mm\"", "run.seed.x=1"});
+  const auto issues =
+      issues_of(kBase, {"run.sed=3", "material.glas.young=1", "material[4].young=1", "novalue",
+                        "material.glass.young=\"3 mm\"", "run.seed.x=1"});
   expect_issue(issues, "<command line>:1:5", "run.sed", "unknown key `sed`; did you mean `seed`?");
-  expect_issue(issues, "<command line>:2:10", "material.glas.young", "no material named `glas`; did you mean `glass`?");
-  expect_issue(issues, "<command line>:3:1", "material[4].young", "index 4 is out of range: the scenario has 1 [[material]] entries");
+  expect_issue(issues, "<command line>:2:10", "material.glas.young",
+               "no material named `glas`; did you mean `glass`?");
+  expect_issue(issues, "<command line>:3:1", "material[4].young",
+               "index 4 is out of range: the scenario has 1 [[material]] entries");
   expect_issue(issues, "<command line>:4:1", "novalue", "expected `key=value`");
-  expect_issue(issues, "<command line>:5:22", "material[0].young", "expected a pressure (e.g. \"12 MPa\"), got a length \"3 mm\"");
-  expect_issue(issues, "<command line>:6:5", "run.seed.x", "`run.seed` is not a table; it takes a value of type integer");
+  expect_issue(issues, "<command line>:5:22", "material[0].young",
+               "expected a pressure (e.g. \"12 MPa\"), got a length \"3 mm\"");
+  expect_issue(issues, "<command line>:6:5", "run.seed.x",
+               "`run.seed` is not a table; it takes a value of type integer");
 }
 
 TEST(ScenarioReader, FileErrorsAndRelativePaths) {
@@ -972,9 +1051,11 @@ TEST(ScenarioReader, NonAsciiOutsideStringsIsASyntaxError) {
   const std::string text = kBase + "[run]\ngravity = 5\xC2\xB5m\n";
   const auto issues = issues_of(text);
   ASSERT_EQ(issues.size(), 1u) << dump(issues);
-  expect_issue(issues, "test.toml:12:12", "", "TOML syntax error: character U+00B5 outside a string or comment");
+  expect_issue(issues, "test.toml:12:12", "",
+               "TOML syntax error: character U+00B5 outside a string or comment");
   // ... but inside strings, comments and line-continued multi-line strings they are fine.
-  const std::string ok = kBase + "# \xCE\xBC comment\n[run]\nname = \"\"\"a\\\n  \xCE\xBC \\\"\"\"\"\"\n";
+  const std::string ok =
+      kBase + "# \xCE\xBC comment\n[run]\nname = \"\"\"a\\\n  \xCE\xBC \\\"\"\"\"\"\n";
   EXPECT_EQ(read_scenario_string(ok, kFile).run.name, "a\xCE\xBC \"\"");
   const auto escaped = issues_of(kBase + "[run]\nname = \"\\\xCE\xBC\"\n");
   ASSERT_EQ(escaped.size(), 1u);

@@ -40,7 +40,8 @@ TEST(ScenarioReferenceDoc, MatchesTheKeyList) {
     GTEST_SKIP() << "regenerated " << kDocPath;
   }
   EXPECT_EQ(doc.substr(first, end - first), generated)
-      << kDocPath << " is out of date; rerun this test with FRAGDEM_REGENERATE_DOCS=1 and commit the diff";
+      << kDocPath
+      << " is out of date; rerun this test with FRAGDEM_REGENERATE_DOCS=1 and commit the diff";
 }
 
 TEST(ScenarioReferenceDoc, EveryKeyIsDocumented) {
@@ -50,8 +51,9 @@ TEST(ScenarioReferenceDoc, EveryKeyIsDocumented) {
     EXPECT_NE(generated.find("`" + spec.path + "`"), std::string::npos) << spec.path;
     EXPECT_FALSE(spec.description.empty()) << spec.path;
   }
-  EXPECT_NE(generated.find("| `material[].young` | quantity | pressure [Pa], e.g. `\"12 MPa\"` | > 0 |"),
-            std::string::npos)
+  EXPECT_NE(
+      generated.find("| `material[].young` | quantity | pressure [Pa], e.g. `\"12 MPa\"` | > 0 |"),
+      std::string::npos)
       << generated;
 }
 

@@ -105,15 +105,17 @@ TEST(Units, UnknownAndMalformedUnitsAreErrors) {
     EXPECT_NE(p.error().find("bad unit"), std::string::npos) << bad << ": " << p.error();
     EXPECT_NE(p.error().find("expected a length"), std::string::npos) << bad << ": " << p.error();
   }
-  EXPECT_NE(parse_scalar("3 furlong", kLength).error().find("unknown unit `furlong`"), std::string::npos);
+  EXPECT_NE(parse_scalar("3 furlong", kLength).error().find("unknown unit `furlong`"),
+            std::string::npos);
 }
 
 TEST(Units, NumbersMustBeFinite) {
   for (const char* bad : {"mm", "", "inf m", "nan m", "1e999 m", "abc"}) {
     EXPECT_FALSE(parse_scalar(bad, kLength).ok()) << bad;
   }
-  EXPECT_FALSE(parse_scalar("1e300 Gm^12", kLength).ok());  // also a wrong dimension; must not crash
-  EXPECT_FALSE(parse_quantity("1e300 GPa^12").ok());        // overflows to inf
+  EXPECT_FALSE(
+      parse_scalar("1e300 Gm^12", kLength).ok());     // also a wrong dimension; must not crash
+  EXPECT_FALSE(parse_quantity("1e300 GPa^12").ok());  // overflows to inf
 }
 
 TEST(Units, DeepParenthesesAreRefusedNotRecursedInto) {

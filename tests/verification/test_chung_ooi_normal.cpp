@@ -33,8 +33,10 @@ void check_elastic(const ElasticCase& c, const ContactRun& r, double r_star, dou
   double err_law = 0;
   for (const auto& s : r.samples) {
     const double hertz = 4.0 / 3.0 * c.e_star * std::sqrt(r_star) * std::pow(s.overlap, 1.5);
-    // Relative to the peak so the first and last steps (delta ~ 0) do not divide by ~0.
-    err_law = std::max(err_law, std::abs(s.normal_force - hertz) / c.f_max);
+    // Pointwise, except the first and last steps (delta < 5 % of delta_max, F ~ 0), which are
+    // judged relative to the peak force instead.
+    const double ref = s.overlap > 0.05 * c.delta_max ? hertz : c.f_max;
+    err_law = std::max(err_law, std::abs(s.normal_force - hertz) / ref);
   }
   std::printf("[%s] t_c %.6e (err %.2e)  delta_max %.6e (err %.2e)  F_max %.6e (err %.2e)  "
               "force-law err %.2e  samples %zu\n",

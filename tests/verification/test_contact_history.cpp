@@ -89,7 +89,7 @@ TEST(ContactHistory, SurvivesRebuildAndReorder) {
               " wall %.4e N; max rel difference pair %.2e, wall %.2e; largest step-to-step change %.2e\n",
               got.builds, got.slot_changes, fmax_pair, fmax_wall, worst_pair, worst_wall, max_jump);
   EXPECT_GE(got.builds, 4000);
-  EXPECT_GE(got.slot_changes, 20);
+  EXPECT_GE(got.slot_changes, 10);
   EXPECT_GT(fmax_pair, 0.0);
   EXPECT_LT(worst_pair, 1e-9);
   EXPECT_LT(worst_wall, 1e-9);

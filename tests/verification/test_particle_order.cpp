@@ -16,7 +16,7 @@ namespace {
 void compare_orders(int sort_every) {
   BoxPackingSpec spec;
   spec.nx = spec.ny = spec.nz = 7;
-  spec.spacing = 1.85e-3;  // < 2 R_max: most neighbours overlap, and the walls are touched
+  spec.spacing = 1.72e-3;  // < 2 R_min + 0.12 mm: most neighbours overlap, and the walls are touched
   spec.speed = 0.2;        // dashpots and tangential springs act from the first evaluation
   spec.spin = 100;
   spec.seed = 3;

@@ -19,8 +19,10 @@ struct Snapshot {
 Snapshot run(world::World w, int threads, int steps) {
   engine::EngineOptions opt;
   opt.threads = threads;
+  opt.min_particles_per_thread = 1;  // really use 2 threads on 512 spheres
   engine::Engine e(w, opt);
   e.initialise();
+  EXPECT_EQ(e.threads(), threads);
   for (int k = 0; k < steps; ++k) e.step();
   return {w.particles.id, w.particles.x, w.particles.v, w.particles.w};
 }
@@ -40,7 +42,7 @@ TEST(ThreadCount, OneAndTwoThreadsAgree) {
     for (int k = 0; k < 2000; ++k) e.step();
     ASSERT_GT(e.diagnostics().contacts, w0.particles.size());
   }
-  const int steps = 1000;
+  const int steps = 400;
   const auto a = run(w0, 1, steps);
   const auto b = run(w0, 2, steps);
   const auto c = run(w0, 2, steps);
@@ -57,11 +59,12 @@ TEST(ThreadCount, OneAndTwoThreadsAgree) {
   std::printf("[threads] %zu spheres, %d steps: 1 vs 2 threads max |dx| %.2e m (%.2e R_min), max |dv| %.2e m/s"
               " (%.2e of max speed %.2e); 2 vs 2 threads bit-identical: %s\n",
               a.x.size(), steps, dx, dx / spec.r_min, dv, dv / vmax, vmax, bitwise ? "yes" : "NO");
-  // Stated tolerance: positions to 1e-9 R_min and velocities to 1e-6 of the largest speed after
-  // 1000 steps of a dense packing (round-off 1e-16 amplified by the contact network's
-  // sensitivity; measured values are printed above).
-  EXPECT_LT(dx, 1e-9 * spec.r_min);
-  EXPECT_LT(dv, 1e-6 * vmax);
+  // Stated tolerance: after 400 steps of this dense packing, positions agree to 1e-11 R_min and
+  // velocities to 1e-10 of the largest speed (round-off of ~1e-16 per summation amplified by the
+  // contact network; measured 3.9e-13 R_min and 8.0e-13 with GCC 12 -O3 -march=native;
+  // 1000 steps gave 8.7e-12 and 2.8e-11: the growth is chaotic, hence the margin).
+  EXPECT_LT(dx, 1e-11 * spec.r_min);
+  EXPECT_LT(dv, 1e-10 * vmax);
   EXPECT_TRUE(bitwise);
 }
 

@@ -22,14 +22,25 @@ struct TangentialResult {
   double slip;         // dissipated by sliding this step [J]
 };
 
-inline TangentialResult coulomb_spring(Vec3& s, const Vec3& n, const Vec3& vt, double dt, double kt,
-                                       double eta_t, double mu, double fn_total) {
-  const double s2 = s.squaredNorm();
-  if (s2 > 0.0) {
-    // Keep the spring in the tangent plane as the contact normal turns (magnitude preserved).
-    Vec3 proj = s - s.dot(n) * n;
+// Called once per contact per step: always inlined so the kernel keeps its values in registers.
+[[gnu::always_inline]] inline TangentialResult coulomb_spring(Vec3& s, const Vec3& n, const Vec3& vt,
+                                                              double dt, double kt, double eta_t,
+                                                              double mu, double fn_total) {
+  const double sn = s.dot(n);
+  if (sn != 0.0) {
+    // Keep the spring in the tangent plane as the contact normal turns, magnitude preserved:
+    // the exact factor sqrt(|s|^2 / |p|^2) = 1 + eps/2 + O(eps^2), eps = (s.n)^2 / |p|^2, where
+    // eps is the squared rotation of the normal in one step (~1e-8); one division, no sqrt.
+    const Vec3 proj = s - sn * n;
     const double p2 = proj.squaredNorm();
-    s = p2 > 0.0 ? Vec3(proj * std::sqrt(s2 / p2)) : Vec3::Zero();
+    if (p2 > 0.0) {
+      const double eps = sn * sn / p2;
+      // Rounding noise in a spring of ~zero length can make eps large: use the exact factor
+      // there, the series (error eps^2/8 < 1e-17) for the ordinary small rotation.
+      s = proj * (eps < 1e-8 ? 1.0 + 0.5 * eps : std::sqrt(1.0 + eps));
+    } else {
+      s.setZero();
+    }
   }
   s += vt * dt;
   if (kt <= 0.0) {

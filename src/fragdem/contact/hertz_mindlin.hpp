@@ -23,8 +23,9 @@ struct HertzMindlin {
     const double fe = (4.0 / 3.0) * p.e_star * a * overlap;
     const double sn = 2.0 * p.e_star * a;
     const double kt = 8.0 * p.g_star * a;
-    const double eta_n = 2.0 * p.zeta * std::sqrt(m_eff * sn);
-    const double eta_t = 2.0 * p.zeta * std::sqrt(m_eff * kt);
+    // eta_t / eta_n = sqrt(k_t / S_n) = sqrt(4 G* / E*), a constant of the pair.
+    const double eta_n = p.zeta > 0.0 ? 2.0 * p.zeta * std::sqrt(m_eff * sn) : 0.0;
+    const double eta_t = eta_n * p.damping_ratio_t;
     return {fe, -eta_n * vn, 0.4 * fe * overlap, sn, kt, eta_t, eta_n};
   }
 };

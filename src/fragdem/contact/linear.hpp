@@ -16,8 +16,8 @@ namespace fragdem::contact {
 struct Linear {
   static NormalResponse normal(const PairParams& p, double overlap, double /*r_eff*/,
                                double m_eff, double vn) {
-    const double eta_n = 2.0 * p.zeta * std::sqrt(m_eff * p.kn);
-    const double eta_t = 2.0 * p.zeta * std::sqrt(m_eff * p.ks);
+    const double eta_n = p.zeta > 0.0 ? 2.0 * p.zeta * std::sqrt(m_eff * p.kn) : 0.0;
+    const double eta_t = eta_n * p.damping_ratio_t;
     return {p.kn * overlap, -eta_n * vn, 0.5 * p.kn * overlap * overlap, p.kn, p.ks, eta_t, eta_n};
   }
 };

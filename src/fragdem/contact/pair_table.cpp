@@ -1,6 +1,7 @@
 #include "fragdem/contact/pair_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "fragdem/contact/restitution.hpp"
 
@@ -9,6 +10,11 @@ namespace fragdem::contact {
 using world::LawKind;
 
 static double series(double a, double b) { return a + b > 0 ? a * b / (a + b) : 0.0; }
+
+static double tangential_damping_ratio(const PairParams& p) {
+  if (p.law == LawKind::kHertzMindlin) return p.e_star > 0 ? std::sqrt(4.0 * p.g_star / p.e_star) : 0.0;
+  return p.kn > 0 ? std::sqrt(p.ks / p.kn) : 0.0;
+}
 
 static double damping_ratio(LawKind law, double e) {
   return law == LawKind::kLinear ? linear_damping_ratio(e) : hertz_damping_ratio(e);
@@ -32,6 +38,7 @@ PairParams mix(const world::Material& a, const world::Material& b) {
     p.ks = series(ksa, ksb);
   }
   p.zeta = damping_ratio(p.law, p.restitution);
+  p.damping_ratio_t = tangential_damping_ratio(p);
   return p;
 }
 
@@ -49,6 +56,7 @@ PairTable::PairTable(const world::World& world) : n_(world.materials.size()) {
       if (o.kn >= 0) p.kn = o.kn;  // < 0: not overridden
       if (o.ks >= 0) p.ks = o.ks;
       p.zeta = damping_ratio(p.law, p.restitution);
+      p.damping_ratio_t = tangential_damping_ratio(p);
     }
   }
 }

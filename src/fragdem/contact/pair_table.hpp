@@ -28,6 +28,7 @@ struct PairParams {
   double friction = 0;  // mu [-]
   double restitution = 1;  // e [-]
   double zeta = 0;      // damping ratio that yields e for this law (contact/restitution.hpp)
+  double damping_ratio_t = 0;  // eta_t / eta_n = sqrt(k_t / k_n): sqrt(4 G*/E*) or sqrt(k_s/k_n)
 };
 
 class PairTable {

@@ -40,9 +40,15 @@ struct Prefix {
   double factor;
 };
 constexpr std::array kPrefixes{
-    Prefix{"n", 1e-9}, Prefix{"u", 1e-6}, Prefix{"\xC2\xB5", 1e-6} /* U+00B5 micro sign */,
-    Prefix{"\xCE\xBC", 1e-6} /* U+03BC Greek mu */, Prefix{"m", 1e-3}, Prefix{"c", 1e-2},
-    Prefix{"k", 1e3}, Prefix{"M", 1e6}, Prefix{"G", 1e9},
+    Prefix{"n", 1e-9},
+    Prefix{"u", 1e-6},
+    Prefix{"\xC2\xB5", 1e-6} /* U+00B5 micro sign */,
+    Prefix{"\xCE\xBC", 1e-6} /* U+03BC Greek mu */,
+    Prefix{"m", 1e-3},
+    Prefix{"c", 1e-2},
+    Prefix{"k", 1e3},
+    Prefix{"M", 1e6},
+    Prefix{"G", 1e9},
 };
 
 // Exponents beyond this are typos or fuzz, and would overflow the factor.
@@ -157,7 +163,8 @@ class UnitParser {
     int n = 0;
     const auto [end, ec] = std::from_chars(first, last, n);
     if (ec != std::errc() || std::abs(n) > kMaxExponent)
-      return error(fmt::format("expected an integer exponent (at most {}) after `^`", kMaxExponent));
+      return error(
+          fmt::format("expected an integer exponent (at most {}) after `^`", kMaxExponent));
     pos_ = static_cast<std::size_t>(end - text_.data());
     base->value = std::pow(base->value, n);
     base->dimension = base->dimension.power(n);
@@ -203,8 +210,8 @@ class UnitParser {
 
   static bool within_limits(const Dimension& d) {
     const int limit = 4 * kMaxExponent;
-    return std::abs(d.length) <= limit && std::abs(d.mass) <= limit &&
-           std::abs(d.time) <= limit && std::abs(d.angle) <= limit;
+    return std::abs(d.length) <= limit && std::abs(d.mass) <= limit && std::abs(d.time) <= limit &&
+           std::abs(d.angle) <= limit;
   }
 
   std::string_view text_;
@@ -282,9 +289,8 @@ Parsed<Quantity> parse_quantity(std::string_view text) {
   std::string_view rest = text;
   const auto number = take_number(rest);
   if (!number)
-    return Parsed<Quantity>::failure(
-        fmt::format("expected a finite number followed by a unit, like \"1.36 mm\", got \"{}\"",
-                    text));
+    return Parsed<Quantity>::failure(fmt::format(
+        "expected a finite number followed by a unit, like \"1.36 mm\", got \"{}\"", text));
   const auto unit = parse_unit(rest);
   if (!unit) return Parsed<Quantity>::failure(unit.error());
   const double si = *number * unit.value().value;
@@ -314,16 +320,21 @@ std::string example(Dimension d) {
   return "1 " + generic_si(d);
 }
 
-std::string expectation(Dimension d) { return fmt::format("{} (e.g. \"{}\")", describe(d), example(d)); }
+std::string expectation(Dimension d) {
+  return fmt::format("{} (e.g. \"{}\")", describe(d), example(d));
+}
 
 Parsed<double> parse_scalar(std::string_view text, Dimension expected) {
   const auto q = parse_quantity(text);
-  if (!q) return Parsed<double>::failure(fmt::format("{}; expected {}", q.error(), expectation(expected)));
+  if (!q)
+    return Parsed<double>::failure(
+        fmt::format("{}; expected {}", q.error(), expectation(expected)));
   if (!is_compatible(expected, q.value().dimension)) {
     std::string msg = fmt::format("expected {}, got {} \"{}\"", expectation(expected),
                                   describe(q.value().dimension), trim(text));
     if (q.value().dimension == kDimensionless && expected != kAngle)
-      msg += fmt::format(" (a bare number is read in SI, {}: write it without quotes)", si_unit(expected));
+      msg += fmt::format(" (a bare number is read in SI, {}: write it without quotes)",
+                         si_unit(expected));
     return Parsed<double>::failure(msg);
   }
   return Parsed<double>::success(q.value().value);
@@ -345,10 +356,11 @@ Parsed<Vec3> parse_vector(std::string_view text, Dimension expected) {
   const auto unit = parse_unit(rest);
   if (!unit) return Parsed<Vec3>::failure(fmt::format("{}; {}", unit.error(), wanted));
   if (!is_compatible(expected, unit.value().dimension))
-    return Parsed<Vec3>::failure(fmt::format("{}, got {} \"{}\"", wanted,
-                                             describe(unit.value().dimension), trim(text)));
+    return Parsed<Vec3>::failure(
+        fmt::format("{}, got {} \"{}\"", wanted, describe(unit.value().dimension), trim(text)));
   v *= unit.value().value;
-  if (!v.allFinite()) return Parsed<Vec3>::failure(fmt::format("\"{}\" overflows in SI units", text));
+  if (!v.allFinite())
+    return Parsed<Vec3>::failure(fmt::format("\"{}\" overflows in SI units", text));
   return Parsed<Vec3>::success(v);
 }
 

@@ -149,14 +149,31 @@ void Engine::second_half() {
 
 void Engine::compute_kinetic() {
   const auto& p = world_.particles;
-  const double* inv_m = opt_.density_scaling && !scaled_inv_mass_.empty() ? scaled_inv_mass_.data() : nullptr;
-  const double* inv_i = opt_.density_scaling && !scaled_inv_inertia_.empty() ? scaled_inv_inertia_.data() : nullptr;
+  const std::size_t n = p.size();
+  const bool scaled = opt_.density_scaling && scaled_inv_mass_.size() == n;
+#pragma omp parallel num_threads(threads_)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    double kt = 0, kr = 0;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      // Under density scaling the fictitious masses are the ones the dynamics use.
+      const double m = scaled && scaled_inv_mass_[i] > 0 ? 1.0 / scaled_inv_mass_[i] : p.mass[i];
+      const double inertia = scaled && scaled_inv_inertia_[i] > 0 ? 1.0 / scaled_inv_inertia_[i]
+                                                                  : 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
+      kt += 0.5 * m * p.v[i].squaredNorm();
+      kr += 0.5 * inertia * p.w[i].squaredNorm();
+    }
+    tally_[static_cast<std::size_t>(t)].kinetic_translational = kt;
+    tally_[static_cast<std::size_t>(t)].kinetic_rotational = kr;
+  }
   double kt = 0, kr = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double m = inv_m && inv_m[i] > 0 ? 1.0 / inv_m[i] : p.mass[i];
-    const double inertia = inv_i && inv_i[i] > 0 ? 1.0 / inv_i[i] : 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
-    kt += 0.5 * m * p.v[i].squaredNorm();
-    kr += 0.5 * inertia * p.w[i].squaredNorm();
+  for (const auto& t : tally_) {
+    kt += t.kinetic_translational;
+    kr += t.kinetic_rotational;
   }
   ledger_.kinetic_translational = kt;
   ledger_.kinetic_rotational = kr;
@@ -177,7 +194,8 @@ void Engine::update_walls() {
   }
 }
 
-void Engine::step() {
+void Engine::step(bool diagnostics) {
+  want_diagnostics_ = diagnostics;
   first_half();
   update_walls();
   if (list_.needs_rebuild(world_.particles, world_.walls)) {
@@ -187,7 +205,7 @@ void Engine::step() {
   }
   compute_forces();
   second_half();
-  compute_kinetic();
+  if (diagnostics) compute_kinetic();
   world_.time += dt_;
   ++world_.step;
 }
@@ -209,16 +227,18 @@ void Engine::compute_forces() {
     stiffness_sum_.assign(static_cast<std::size_t>(threads_) * n, 0.0);
     rot_stiffness_sum_.assign(static_cast<std::size_t>(threads_) * n, 0.0);
   }
+  // The law is chosen once here, so each force loop is compiled for one law (STYLE.md).
   LawKind law{};
   const bool uniform = table_.uniform_law(&law);
+  const bool diag = want_diagnostics_;
   if (opt_.density_scaling) {
-    pair_forces<void, true>();
+    diag ? pair_forces<void, true, true>() : pair_forces<void, true, false>();
   } else if (uniform && law == LawKind::kHertzMindlin) {
-    pair_forces<contact::HertzMindlin, false>();
+    diag ? pair_forces<contact::HertzMindlin, false, true>() : pair_forces<contact::HertzMindlin, false, false>();
   } else if (uniform && law == LawKind::kLinear) {
-    pair_forces<contact::Linear, false>();
+    diag ? pair_forces<contact::Linear, false, true>() : pair_forces<contact::Linear, false, false>();
   } else {
-    pair_forces<void, false>();
+    diag ? pair_forces<void, false, true>() : pair_forces<void, false, false>();
   }
   wall_forces();
   body_forces();
@@ -234,11 +254,11 @@ void Engine::compute_forces() {
     contacts += t.contacts;
     ratio = std::max(ratio, t.max_ratio);
   }
-  ledger_.strain = strain;
+  if (diag) ledger_.strain = strain;
   ledger_.viscous += power * dt_;
   ledger_.friction += slip;
   diag_.contacts = contacts;
-  diag_.mean_contact_force = contacts ? fsum / static_cast<double>(contacts) : 0.0;
+  if (diag) diag_.mean_contact_force = contacts ? fsum / static_cast<double>(contacts) : 0.0;
   diag_.max_overlap_ratio = ratio;
   if (ratio > opt_.max_overlap_ratio) {
     const auto& worst = *std::max_element(tally_.begin(), tally_.end(),
@@ -266,7 +286,7 @@ struct MixedLaw {
   }
 };
 
-template <class Law, bool kScaled>
+template <class Law, bool kScaled, bool kDiag>
 void Engine::pair_forces() {
   using L = std::conditional_t<std::is_void_v<Law>, MixedLaw, Law>;
   auto& p = world_.particles;
@@ -275,7 +295,14 @@ void Engine::pair_forces() {
   const std::uint32_t* offset = pl.offset.data();
   const std::uint32_t* partner = pl.partner.data();
   Vec3* shear = list_.pairs.shear.data();
+  const Vec3* x = p.x.data();
+  const Vec3* v = p.v.data();
+  const Vec3* w = p.w.data();
+  const double* radius = p.radius.data();
+  const double* inv_mass = p.inv_mass.data();
+  const int* material = p.material.data();
   const double dt = dt_;
+  const double limit = opt_.max_overlap_ratio;
 #pragma omp parallel num_threads(threads_)
   {
     int t = 0;
@@ -287,34 +314,38 @@ void Engine::pair_forces() {
     double* ks = kScaled ? stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
     double* kr = kScaled ? rot_stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
     ThreadTally tally{};
+    double worst_excess = 0;  // max of delta - limit min(R_i, R_j): > 0 means unstable
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 xi = p.x[i];
-      const double ri = p.radius[i];
-      const int mi = p.material[i];
-      const double inv_mi = p.inv_mass[i];
+      const Vec3 xi = x[i];
+      const Vec3 vi = v[i];
+      const Vec3 wi = w[i];
+      const double ri = radius[i];
+      const int mi = material[i];
+      const double inv_mi = inv_mass[i];
       Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
       for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
-        const Vec3 d = p.x[j] - xi;
-        const double rsum = ri + p.radius[j];
+        const Vec3 d = x[j] - xi;
+        const double rj = radius[j];
+        const double rsum = ri + rj;
         const double dist2 = d.squaredNorm();
         if (dist2 >= rsum * rsum) {
-          shear[k].setZero();  // separated: the tangential spring is released
+          // Separated: the tangential spring is released (written only if it was loaded).
+          if (shear[k].x() != 0.0 || shear[k].y() != 0.0 || shear[k].z() != 0.0) shear[k].setZero();
           continue;
         }
         const double dist = std::sqrt(dist2);
-        const Vec3 nrm = d / dist;  // from i to j
+        const Vec3 nrm = d * (1.0 / dist);  // from i to j
         const double overlap = rsum - dist;
-        const double rj = p.radius[j];
         const double r_eff = ri * rj / rsum;
-        const double inv_sum = inv_mi + p.inv_mass[j];
+        const double inv_sum = inv_mi + inv_mass[j];
         const double m_eff = inv_sum > 0 ? 1.0 / inv_sum : 0.0;
         const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;  // centre to contact point
-        const Vec3 v_rel = p.v[j] - p.v[i] - (aj * p.w[j] + ai * p.w[i]).cross(nrm);
+        const Vec3 v_rel = v[j] - vi - (aj * w[j] + ai * wi).cross(nrm);
         const double vn = v_rel.dot(nrm);
         const Vec3 vt = v_rel - vn * nrm;
-        const auto& pp = table_(mi, p.material[j]);
+        const auto& pp = table_(mi, material[j]);
         const auto nr = L::normal(pp, overlap, r_eff, m_eff, vn);
         const double fn = nr.force_elastic + nr.force_damping;
         const auto tr = contact::coulomb_spring(shear[k], nrm, vt, dt, nr.kt, nr.eta_t, pp.friction, fn);
@@ -324,14 +355,19 @@ void Engine::pair_forces() {
         ti -= ai * nxf;
         f[j] += fj;
         tq[j] -= aj * nxf;
-        tally.strain += nr.strain_energy + tr.strain;
+        // Dissipation is a path integral: accumulated every step.  Stored energy and force
+        // magnitudes are state functions, evaluated only on steps that report them.
         tally.viscous_power += nr.eta_n * vn * vn + tr.damping_power;
         tally.slip += tr.slip;
-        tally.force_sum += fj.norm();
         ++tally.contacts;
-        const double ratio = overlap / std::min(ri, rj);
-        if (ratio > tally.max_ratio) {
-          tally.max_ratio = ratio;
+        if constexpr (kDiag) {
+          tally.strain += nr.strain_energy + tr.strain;
+          tally.force_sum += fj.norm();
+        }
+        const double excess = overlap - limit * std::min(ri, rj);
+        if (excess > worst_excess) {
+          worst_excess = excess;
+          tally.max_ratio = overlap / std::min(ri, rj);
           tally.worst_i = static_cast<std::uint32_t>(i);
           tally.worst_j = j;
         }
@@ -358,6 +394,38 @@ void Engine::pair_forces() {
       p.torque[i] += bt[i];
     }
   }
+}
+
+void Engine::refresh_energies() {
+  const auto& p = world_.particles;
+  const auto& pl = list_.pairs;
+  double strain = 0;
+  // Same formulas as the force pass, on the springs as that pass left them.
+  for (std::size_t i = 0; i + 1 < pl.offset.size(); ++i)
+    for (std::uint32_t k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
+      const std::uint32_t j = pl.partner[k];
+      const double rsum = p.radius[i] + p.radius[j];
+      const double dist = (p.x[j] - p.x[i]).norm();
+      if (dist >= rsum) continue;
+      const auto& pp = table_(p.material[i], p.material[j]);
+      const double r_eff = p.radius[i] * p.radius[j] / rsum;
+      const auto nr = pp.law == LawKind::kLinear ? contact::Linear::normal(pp, rsum - dist, r_eff, 0, 0)
+                                                 : contact::HertzMindlin::normal(pp, rsum - dist, r_eff, 0, 0);
+      strain += nr.strain_energy + 0.5 * nr.kt * pl.shear[k].squaredNorm();
+    }
+  const auto& wl = list_.wall_pairs;
+  for (std::size_t k = 0; k < wl.size(); ++k) {
+    const auto& w = world_.walls[wl.wall[k]];
+    const std::uint32_t i = wl.particle[k];
+    const auto geo = w.probe(p.x[i], p.radius[i], 0.0);
+    if (!geo || geo->overlap <= 0.0) continue;
+    const auto& pp = table_(p.material[i], w.material);
+    const auto nr = pp.law == LawKind::kLinear ? contact::Linear::normal(pp, geo->overlap, p.radius[i], 0, 0)
+                                               : contact::HertzMindlin::normal(pp, geo->overlap, p.radius[i], 0, 0);
+    strain += nr.strain_energy + 0.5 * nr.kt * wl.shear[k].squaredNorm();
+  }
+  ledger_.strain = strain;
+  compute_kinetic();
 }
 
 void Engine::wall_forces() {
@@ -420,28 +488,51 @@ void Engine::body_forces() {
   auto& p = world_.particles;
   const std::size_t n = p.size();
   const Vec3 g = world_.gravity;
-  double local_power = 0, unbalanced = 0;
-  std::size_t free_count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    p.f_contact[i] = p.f[i];
-    if (p.fixed[i]) continue;
-    ++free_count;
-    p.f[i] += p.mass[i] * g;
-    unbalanced += p.f[i].norm();
-    const double alpha = world_.materials[static_cast<std::size_t>(p.material[i])].local_damping;
-    if (alpha > 0) {
-      // Cundall's local non-viscous damping (PFC): F_d = -alpha |F| sign(v), per component.
-      for (int c = 0; c < 3; ++c) {
-        const double fd = -alpha * std::abs(p.f[i][c]) * (p.v[i][c] > 0 ? 1.0 : (p.v[i][c] < 0 ? -1.0 : 0.0));
-        const double md = -alpha * std::abs(p.torque[i][c]) * (p.w[i][c] > 0 ? 1.0 : (p.w[i][c] < 0 ? -1.0 : 0.0));
-        p.f[i][c] += fd;
-        p.torque[i][c] += md;
-        local_power -= fd * p.v[i][c] + md * p.w[i][c];
+  const bool diag = want_diagnostics_;
+  std::vector<double> alpha_of(world_.materials.size());
+  for (std::size_t m = 0; m < alpha_of.size(); ++m) alpha_of[m] = world_.materials[m].local_damping;
+  auto sign = [](double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); };
+#pragma omp parallel num_threads(threads_)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    double local_power = 0, unbalanced = 0;
+    std::size_t free_count = 0;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      p.f_contact[i] = p.f[i];
+      if (p.fixed[i]) continue;
+      ++free_count;
+      p.f[i] += p.mass[i] * g;
+      if (diag) unbalanced += p.f[i].norm();
+      const double alpha = alpha_of[static_cast<std::size_t>(p.material[i])];
+      if (alpha > 0) {
+        // Cundall's local non-viscous damping (PFC): F_d = -alpha |F| sign(v), per component.
+        for (int c = 0; c < 3; ++c) {
+          const double fd = -alpha * std::abs(p.f[i][c]) * sign(p.v[i][c]);
+          const double md = -alpha * std::abs(p.torque[i][c]) * sign(p.w[i][c]);
+          p.f[i][c] += fd;
+          p.torque[i][c] += md;
+          local_power -= fd * p.v[i][c] + md * p.w[i][c];
+        }
       }
     }
+    auto& tally = tally_[static_cast<std::size_t>(t)];
+    tally.local_power = local_power;
+    tally.unbalanced = unbalanced;
+    tally.free_count = free_count;
+  }
+  double local_power = 0, unbalanced = 0;
+  std::size_t free_count = 0;
+  for (const auto& t : tally_) {  // thread order: deterministic
+    local_power += t.local_power;
+    unbalanced += t.unbalanced;
+    free_count += t.free_count;
   }
   ledger_.local_damping += local_power * dt_;
-  diag_.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
+  if (diag) diag_.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
 }
 
 void Engine::update_density_scaling() {

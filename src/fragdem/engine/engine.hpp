@@ -55,7 +55,15 @@ class Engine {
 
   // Call once the World is complete or whenever particles/materials changed.
   void initialise();
-  void step();
+  // One time step.  `diagnostics` = false skips what only reports need (strain energy, kinetic
+  // energy, mean forces): dissipation and work are still integrated, so the ledger of the
+  // next reporting step is exact.  Drivers pass true on steps they write or test.
+  void step(bool diagnostics = true);
+  // True when the last step computed the diagnostics (see step()).
+  [[nodiscard]] bool diagnostics_current() const { return want_diagnostics_; }
+  // Recomputes kinetic and strain energy of the current state without stepping (read-only
+  // over the contacts), for a report after a step that skipped its diagnostics.
+  void refresh_energies();
 
   [[nodiscard]] double dt() const { return dt_; }
   void set_dt(double dt) { dt_ = dt; }
@@ -85,7 +93,7 @@ class Engine {
 
  private:
   void compute_forces();
-  template <class Law, bool kScaled>
+  template <class Law, bool kScaled, bool kDiag>
   void pair_forces();
   void wall_forces();
   void body_forces();
@@ -107,6 +115,7 @@ class Engine {
   double rmin_ = 0;
   Vec3 domain_lo_ = Vec3::Zero(), domain_hi_ = Vec3::Zero();
   bool initialised_ = false;
+  bool want_diagnostics_ = true;
 
   // Per-thread force buffers (thread 0 writes straight into the particle arrays).
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
@@ -116,6 +125,9 @@ class Engine {
   struct ThreadTally {
     double strain = 0, viscous_power = 0, slip = 0, force_sum = 0, max_ratio = 0;
     double gravity_work = 0, constraint_work = 0;  // integrator partial sums
+    double local_power = 0, unbalanced = 0;         // body-force partial sums
+    double kinetic_translational = 0, kinetic_rotational = 0;
+    std::size_t free_count = 0;
     std::size_t contacts = 0;
     std::uint32_t worst_i = 0, worst_j = 0;
     char pad[64];  // keep tallies of different threads on different cache lines

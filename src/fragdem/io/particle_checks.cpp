@@ -34,7 +34,9 @@ std::string where_text(const SourcePosition& p) { return fmt::format("line {}", 
 
 struct CellHash {
   std::size_t operator()(const Cell& c) const {
-    const auto h = [](std::int64_t v) { return static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ULL; };
+    const auto h = [](std::int64_t v) {
+      return static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ULL;
+    };
     return static_cast<std::size_t>(h(c.x) ^ (h(c.y) >> 1) ^ (h(c.z) << 1));
   }
 };
@@ -69,14 +71,18 @@ void check_overlaps(ReadContext& c, const std::vector<std::size_t>& valid) {
             const std::size_t j = sorted[k].second;
             if (j <= i) continue;  // each pair once, reported on the later particle
             const double r_small = std::min(ps[i].radius, ps[j].radius);
-            const double overlap = ps[i].radius + ps[j].radius - (ps[i].position - ps[j].position).norm();
+            const double overlap =
+                ps[i].radius + ps[j].radius - (ps[i].position - ps[j].position).norm();
             if (overlap <= tolerance * r_small) continue;
-            c.issues.add(ps[j].where, fmt::format("particle[{}]", j),
-                         fmt::format("overlaps particle[{}] ({}) by {:.6g} m = {:.3g} % of the smaller radius; "
-                                     "expected at most run.overlap_tolerance = {} %",
-                                     i, where_text(ps[i].where), overlap, 100 * overlap / r_small, 100 * tolerance));
+            c.issues.add(
+                ps[j].where, fmt::format("particle[{}]", j),
+                fmt::format(
+                    "overlaps particle[{}] ({}) by {:.6g} m = {:.3g} % of the smaller radius; "
+                    "expected at most run.overlap_tolerance = {} %",
+                    i, where_text(ps[i].where), overlap, 100 * overlap / r_small, 100 * tolerance));
             if (++reports >= kMaxReports) {
-              c.issues.add(ps[j].where, "particle", fmt::format("stopped after {} overlapping pairs", kMaxReports));
+              c.issues.add(ps[j].where, "particle",
+                           fmt::format("stopped after {} overlapping pairs", kMaxReports));
               return;
             }
           }
@@ -98,10 +104,12 @@ void check_cylinders(ReadContext& c, const std::vector<std::size_t>& valid) {
       const double radial = (d - along * wall.normal).norm();
       const double excess = radial + p.radius - wall.radius;
       if (excess <= tolerance * p.radius) continue;
-      c.issues.add(p.where, fmt::format("particle[{}]", i),
-                   fmt::format("lies outside cylinder wall \"{}\" ({}): radial distance {:.6g} m + radius {:.6g} m "
-                               "> cylinder radius {:.6g} m; expected the sphere inside the cylinder",
-                               wall.name, where_text(wall.where), radial, p.radius, wall.radius));
+      c.issues.add(
+          p.where, fmt::format("particle[{}]", i),
+          fmt::format(
+              "lies outside cylinder wall \"{}\" ({}): radial distance {:.6g} m + radius {:.6g} m "
+              "> cylinder radius {:.6g} m; expected the sphere inside the cylinder",
+              wall.name, where_text(wall.where), radial, p.radius, wall.radius));
       if (++reports >= kMaxReports) break;
     }
   }

@@ -22,17 +22,18 @@ void read_lattice(const TableReader& r, ReadContext& c, const std::string& mater
     g.count = *v;
     const double total = double(g.count[0]) * g.count[1] * g.count[2];
     if (total > std::numeric_limits<int>::max())
-      r.report("count", fmt::format("{} particles is too many; expected at most {} in total",
-                                    total, std::numeric_limits<int>::max()));
+      r.report("count", fmt::format("{} particles is too many; expected at most {} in total", total,
+                                    std::numeric_limits<int>::max()));
   }
   if (auto v = r.vector("origin")) g.origin = *v;
   if (auto v = r.quantity("jitter")) g.jitter = *v;
   if (auto v = r.vector("velocity")) g.velocity = *v;
   // Same rule as for explicit particles: neighbours may overlap by the tolerance at most.
   if (radius && spacing && 2 * *radius - *spacing > c.scenario.run.overlap_tolerance * *radius)
-    r.report("spacing", fmt::format("spacing {} m is less than the diameter {} m, so neighbours would "
-                                    "overlap; expected spacing >= 2 * radius",
-                                    *spacing, 2 * *radius));
+    r.report("spacing",
+             fmt::format("spacing {} m is less than the diameter {} m, so neighbours would "
+                         "overlap; expected spacing >= 2 * radius",
+                         *spacing, 2 * *radius));
   c.scenario.generators.emplace_back(std::move(g));
 }
 
@@ -49,9 +50,10 @@ void read_particle_file(const TableReader& r, ReadContext& c, const std::string&
     std::error_code ec;
     const bool regular = std::filesystem::is_regular_file(resolved, ec);
     if (!regular || !std::ifstream(resolved).good())
-      r.report("path", fmt::format("cannot read \"{}\" (resolved to \"{}\"); expected a readable text "
-                                   "file of \"id x y z r\" rows, relative to the scenario file",
-                                   *p, g.path));
+      r.report("path",
+               fmt::format("cannot read \"{}\" (resolved to \"{}\"); expected a readable text "
+                           "file of \"id x y z r\" rows, relative to the scenario file",
+                           *p, g.path));
   }
   c.scenario.generators.emplace_back(std::move(g));
 }
@@ -85,8 +87,10 @@ void read_generators(const TableReader& root, ReadContext& c) {
     }
     if (!kind) continue;
     r.set_kind(*kind);
-    if (*kind == "lattice") read_lattice(r, c, material);
-    else read_particle_file(r, c, material);
+    if (*kind == "lattice")
+      read_lattice(r, c, material);
+    else
+      read_particle_file(r, c, material);
   }
 }
 

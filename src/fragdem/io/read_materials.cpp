@@ -51,12 +51,15 @@ void read_interactions(const TableReader& root, ReadContext& c) {
       known = c.materials.check(r, "materials", x.material_b) && known;
       auto key = *pair;
       std::sort(key.begin(), key.end());
-      const auto previous = std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == key; });
+      const auto previous =
+          std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == key; });
       if (previous != seen.end())
-        r.report("materials", fmt::format("duplicate interaction for [\"{}\", \"{}\"]; first defined at {}",
-                                          key[0], key[1], previous->second));
+        r.report("materials",
+                 fmt::format("duplicate interaction for [\"{}\", \"{}\"]; first defined at {}",
+                             key[0], key[1], previous->second));
       else if (known)
-        seen.emplace_back(key, fmt::format("{}:{}:{}", r.where().file, r.where().line, r.where().column));
+        seen.emplace_back(
+            key, fmt::format("{}:{}:{}", r.where().file, r.where().line, r.where().column));
     }
     x.friction = r.quantity("friction");
     x.restitution = r.quantity("restitution");

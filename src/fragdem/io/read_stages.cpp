@@ -9,8 +9,8 @@
 namespace fragdem::io {
 namespace {
 
-constexpr std::array<const char*, 5> kStopRules{"time", "steps", "wall_displacement", "axial_strain",
-                                                "equilibrium"};
+constexpr std::array<const char*, 5> kStopRules{"time", "steps", "wall_displacement",
+                                                "axial_strain", "equilibrium"};
 
 std::string stop_rule_list() {
   std::string s;
@@ -36,15 +36,18 @@ void read_axial_strain(const TableReader& u, ReadContext& c, StopRule& rule) {
   const bool explicit_base = t && t->has("base_wall");
   const auto& r = explicit_wall ? *t : u;
   c.walls.check(r, explicit_wall ? "wall" : "axial_strain", rule.wall,
-                explicit_wall ? "" : " (the default moving wall; set `wall` in a table "
-                                     "axial_strain = { value = ..., wall = \"...\" })");
+                explicit_wall ? ""
+                              : " (the default moving wall; set `wall` in a table "
+                                "axial_strain = { value = ..., wall = \"...\" })");
   const auto& rb = explicit_base ? *t : u;
   c.walls.check(rb, explicit_base ? "base_wall" : "axial_strain", rule.base_wall,
-                explicit_base ? "" : " (the default base wall; set `base_wall` in a table "
-                                     "axial_strain = { value = ..., base_wall = \"...\" })");
+                explicit_base ? ""
+                              : " (the default base wall; set `base_wall` in a table "
+                                "axial_strain = { value = ..., base_wall = \"...\" })");
   if (rule.wall == rule.base_wall)
-    walls_from->report(explicit_base ? "base_wall" : "wall",
-                       fmt::format("wall and base_wall are both \"{}\"; expected two different walls", rule.wall));
+    walls_from->report(
+        explicit_base ? "base_wall" : "wall",
+        fmt::format("wall and base_wall are both \"{}\"; expected two different walls", rule.wall));
 }
 
 std::optional<StopRule> read_until(const TableReader& stage, ReadContext& c) {
@@ -63,7 +66,8 @@ std::optional<StopRule> read_until(const TableReader& stage, ReadContext& c) {
   }
   if (given.size() > 1) {
     c.issues.add(u->where(), u->path(),
-                 fmt::format("{} stop rules given ({}, {}); expected exactly one", given.size(), given[0], given[1]));
+                 fmt::format("{} stop rules given ({}, {}); expected exactly one", given.size(),
+                             given[0], given[1]));
     return std::nullopt;
   }
   StopRule rule;
@@ -88,7 +92,8 @@ std::optional<StopRule> read_until(const TableReader& stage, ReadContext& c) {
     }
     if (auto v = t->quantity("value")) {
       rule.value = *v;
-      if (*v == 0) t->report("value", "zero displacement; expected a non-zero distance, e.g. \"0.5 mm\"");
+      if (*v == 0)
+        t->report("value", "zero displacement; expected a non-zero distance, e.g. \"0.5 mm\"");
     }
   } else if (kind == "axial_strain") {
     rule.kind = StopKind::kAxialStrain;
@@ -142,7 +147,8 @@ std::optional<SetMatch> match_set_key(const std::string& key, const ReadContext&
       continue;
     }
     const std::string head = p.collection + ".";
-    if (key.size() <= head.size() + p.suffix.size() || !key.starts_with(head) || !key.ends_with(p.suffix))
+    if (key.size() <= head.size() + p.suffix.size() || !key.starts_with(head) ||
+        !key.ends_with(p.suffix))
       continue;
     SetMatch m{&p, key.substr(head.size(), key.size() - head.size() - p.suffix.size())};
     const auto& names = p.collection == "wall" ? c.walls : c.materials;
@@ -170,22 +176,27 @@ std::vector<std::string> set_key_candidates(const ReadContext& c) {
 void flatten(const toml::table& t, const std::string& prefix,
              std::vector<std::pair<std::string, const toml::node*>>& out) {
   for (auto&& [k, v] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-    if (const auto* sub = v.as_table(); sub && !sub->empty()) flatten(*sub, key, out);
-    else out.emplace_back(key, &v);
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = v.as_table(); sub && !sub->empty())
+      flatten(*sub, key, out);
+    else
+      out.emplace_back(key, &v);
   }
 }
 
-std::optional<SetValue> read_set_value(const SetMatch& m, const toml::node& node, const std::string& path,
-                                       ReadContext& c) {
+std::optional<SetValue> read_set_value(const SetMatch& m, const toml::node& node,
+                                       const std::string& path, ReadContext& c) {
   const KeySpec& spec = *m.pattern->spec;
   if (m.pattern->collection == "wall" && m.pattern->suffix.starts_with(".servo.")) {
     const auto& walls = c.scenario.walls;
-    const auto w = std::find_if(walls.begin(), walls.end(), [&](const WallConfig& x) { return x.name == m.name; });
+    const auto w = std::find_if(walls.begin(), walls.end(),
+                                [&](const WallConfig& x) { return x.name == m.name; });
     if (w != walls.end() && !w->servo) {
       c.issues.add(c.issues.position(node), path,
                    fmt::format("wall `{}` has no servo; expected one defined in its [[wall]] "
-                               "(servo = {{ target_force = ..., gain = ..., max_velocity = ... }})", m.name));
+                               "(servo = {{ target_force = ..., gain = ..., max_velocity = ... }})",
+                               m.name));
       return std::nullopt;
     }
   }
@@ -198,9 +209,11 @@ std::optional<SetValue> read_set_value(const SetMatch& m, const toml::node& node
       return std::nullopt;
     default:  // kFalse
       if (const auto* b = node.as_boolean(); b && !b->get()) return SetValue{false};
-      c.issues.add(c.issues.position(node), path,
-                   fmt::format("expected false (disable the servo), got {}; to change the target set "
-                               "`wall.{}.servo.target_force` or `.target_stress`", describe_node(node), m.name));
+      c.issues.add(
+          c.issues.position(node), path,
+          fmt::format("expected false (disable the servo), got {}; to change the target set "
+                      "`wall.{}.servo.target_force` or `.target_stress`",
+                      describe_node(node), m.name));
       return std::nullopt;
   }
 }
@@ -210,8 +223,10 @@ void read_set(const TableReader& stage, ReadContext& c, StageConfig& out) {
   if (!n) return;
   const auto* t = n->as_table();
   if (!t) {
-    stage.report("set", fmt::format("expected a table, e.g. {{ \"run.gravity\" = \"0 0 -9.81 m/s^2\" }}, got {}",
-                                    describe_node(*n)));
+    stage.report(
+        "set",
+        fmt::format("expected a table, e.g. {{ \"run.gravity\" = \"0 0 -9.81 m/s^2\" }}, got {}",
+                    describe_node(*n)));
     return;
   }
   std::vector<std::pair<std::string, const toml::node*>> items;

@@ -19,7 +19,8 @@ std::optional<Vec3> read_direction(const TableReader& r, std::string_view key) {
   auto v = r.vector(key);
   if (!v) return std::nullopt;
   if (v->norm() == 0 || !std::isfinite(v->norm())) {
-    r.report(key, fmt::format("zero-length {}; expected a non-zero direction such as [0, 0, 1]", key));
+    r.report(key,
+             fmt::format("zero-length {}; expected a non-zero direction such as [0, 0, 1]", key));
     return std::nullopt;
   }
   return v->normalized();
@@ -63,15 +64,18 @@ void read_walls(const TableReader& root, ReadContext& c) {
       r.set_kind(*shape);
     }
     if (r.has("point") && r.has("center")) {
-      r.report("center", "both `center` and `point` given (center is an alias of point); expected one");
+      r.report("center",
+               "both `center` and `point` given (center is an alias of point); expected one");
     } else if (r.has("center")) {
       if (auto v = r.vector("center")) w.point = *v;
     } else if (r.has("point")) {
       if (auto v = r.vector("point")) w.point = *v;
     } else if (shape) {
       const char* key = w.shape == WallShape::kPlane ? "point" : "center";
-      c.issues.add(r.where(), r.key_path(key),
-                   fmt::format("missing required key `{}`; expected a position vector, e.g. [0, 0, 0]", key));
+      c.issues.add(
+          r.where(), r.key_path(key),
+          fmt::format("missing required key `{}`; expected a position vector, e.g. [0, 0, 0]",
+                      key));
     }
     if (!shape) {
       c.scenario.walls.push_back(std::move(w));

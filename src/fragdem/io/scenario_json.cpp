@@ -16,9 +16,12 @@ const char* law_name(LawKind law) { return law == LawKind::kLinear ? "linear" : 
 
 const char* shape_name(WallShape s) {
   switch (s) {
-    case WallShape::kPlane: return "plane";
-    case WallShape::kDisk: return "disk";
-    case WallShape::kCylinder: return "cylinder";
+    case WallShape::kPlane:
+      return "plane";
+    case WallShape::kDisk:
+      return "disk";
+    case WallShape::kCylinder:
+      return "cylinder";
   }
   return "plane";
 }
@@ -36,37 +39,50 @@ json run_json(const RunConfig& r) {
 }
 
 json material_json(const MaterialConfig& m) {
-  return {{"name", m.name},         {"density", m.density},
-          {"law", law_name(m.law)}, {"young", optional(m.young)},
+  return {{"name", m.name},
+          {"density", m.density},
+          {"law", law_name(m.law)},
+          {"young", optional(m.young)},
           {"shear_modulus", optional(m.shear_modulus)},
-          {"poisson", m.poisson},   {"kn", optional(m.kn)},
-          {"ks", optional(m.ks)},   {"friction", m.friction},
-          {"restitution", m.restitution}, {"local_damping", m.local_damping}};
+          {"poisson", m.poisson},
+          {"kn", optional(m.kn)},
+          {"ks", optional(m.ks)},
+          {"friction", m.friction},
+          {"restitution", m.restitution},
+          {"local_damping", m.local_damping}};
 }
 
 json interaction_json(const InteractionConfig& x) {
-  return {{"materials", {x.material_a, x.material_b}}, {"friction", optional(x.friction)},
-          {"restitution", optional(x.restitution)},    {"kn", optional(x.kn)},
+  return {{"materials", {x.material_a, x.material_b}},
+          {"friction", optional(x.friction)},
+          {"restitution", optional(x.restitution)},
+          {"kn", optional(x.kn)},
           {"ks", optional(x.ks)}};
 }
 
 json particle_json(const ParticleConfig& p) {
-  return {{"material", p.material},          {"radius", p.radius},
-          {"position", vec(p.position)},     {"velocity", vec(p.velocity)},
-          {"angular_velocity", vec(p.angular_velocity)}, {"fixed", p.fixed}};
+  return {{"material", p.material},
+          {"radius", p.radius},
+          {"position", vec(p.position)},
+          {"velocity", vec(p.velocity)},
+          {"angular_velocity", vec(p.angular_velocity)},
+          {"fixed", p.fixed}};
 }
 
 json generator_json(const GeneratorConfig& g) {
   if (const auto* l = std::get_if<LatticeGenerator>(&g))
-    return {{"kind", "lattice"},       {"material", l->material}, {"radius", l->radius},
-            {"spacing", l->spacing},   {"count", l->count},       {"origin", vec(l->origin)},
-            {"jitter", l->jitter},     {"velocity", vec(l->velocity)}};
+    return {{"kind", "lattice"},     {"material", l->material},     {"radius", l->radius},
+            {"spacing", l->spacing}, {"count", l->count},           {"origin", vec(l->origin)},
+            {"jitter", l->jitter},   {"velocity", vec(l->velocity)}};
   const auto& f = std::get<XyzrFileGenerator>(g);
-  return {{"kind", "file"}, {"material", f.material}, {"path", f.path}, {"velocity", vec(f.velocity)}};
+  return {
+      {"kind", "file"}, {"material", f.material}, {"path", f.path}, {"velocity", vec(f.velocity)}};
 }
 
 json wall_json(const WallConfig& w) {
-  json j = {{"name", w.name}, {"shape", shape_name(w.shape)}, {"material", w.material},
+  json j = {{"name", w.name},
+            {"shape", shape_name(w.shape)},
+            {"material", w.material},
             {"velocity", vec(w.velocity)}};
   // The same names as the file: cylinders have center/axis, planes point/normal.
   if (w.shape == WallShape::kPlane) {
@@ -90,12 +106,16 @@ json wall_json(const WallConfig& w) {
 
 json until_json(const StopRule& u) {
   switch (u.kind) {
-    case StopKind::kTime: return {{"time", u.value}};
-    case StopKind::kSteps: return {{"steps", static_cast<std::int64_t>(u.value)}};
-    case StopKind::kWallDisplacement: return {{"wall_displacement", {{"wall", u.wall}, {"value", u.value}}}};
+    case StopKind::kTime:
+      return {{"time", u.value}};
+    case StopKind::kSteps:
+      return {{"steps", static_cast<std::int64_t>(u.value)}};
+    case StopKind::kWallDisplacement:
+      return {{"wall_displacement", {{"wall", u.wall}, {"value", u.value}}}};
     case StopKind::kAxialStrain:
       return {{"axial_strain", {{"value", u.value}, {"wall", u.wall}, {"base_wall", u.base_wall}}}};
-    case StopKind::kEquilibrium: return {{"equilibrium", u.value}};
+    case StopKind::kEquilibrium:
+      return {{"equilibrium", u.value}};
   }
   return nullptr;
 }
@@ -105,8 +125,10 @@ json stage_json(const StageConfig& s) {
   for (const auto& a : s.set)
     set[a.key] = std::visit(
         [](const auto& v) -> json {
-          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec3>) return vec(v);
-          else return json(v);
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec3>)
+            return vec(v);
+          else
+            return json(v);
         },
         a.value);
   return {{"name", s.name}, {"until", until_json(s.until)}, {"set", set}};

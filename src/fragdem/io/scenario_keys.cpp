@@ -18,11 +18,11 @@ constexpr Interval kAny{};
 constexpr Interval kPositive{0, kInf, true, true};
 constexpr Interval kNonNegative{0, kInf, false, true};
 constexpr Interval kAtLeastOne{1, kInf, false, true};
-constexpr Interval kUnitOpenClosed{0, 1, true, false};   // (0, 1]
-constexpr Interval kUnitClosedOpen{0, 1, false, true};   // [0, 1)
-constexpr Interval kUnitOpen{0, 1, true, true};          // (0, 1)
-constexpr Interval kPoisson{-1, 0.5, true, true};        // (-1, 0.5)
-constexpr Interval kJitter{0, 0.5, false, true};         // [0, 0.5)
+constexpr Interval kUnitOpenClosed{0, 1, true, false};  // (0, 1]
+constexpr Interval kUnitClosedOpen{0, 1, false, true};  // [0, 1)
+constexpr Interval kUnitOpen{0, 1, true, true};         // (0, 1)
+constexpr Interval kPoisson{-1, 0.5, true, true};       // (-1, 0.5)
+constexpr Interval kJitter{0, 0.5, false, true};        // [0, 0.5)
 
 // Short constructors keep the table below readable as a table.
 KeySpec table(std::string path, std::string description, bool required = false) {
@@ -32,30 +32,37 @@ KeySpec entries(std::string path, std::string description, bool required = false
   return {std::move(path), VT::kTableArray, {}, kAny, required, "", {}, {}, std::move(description)};
 }
 KeySpec text(std::string path, bool required, std::string def, std::string description) {
-  return {std::move(path), VT::kString, {}, kAny, required, std::move(def), {}, {},
+  return {std::move(path),       VT::kString, {}, kAny, required, std::move(def), {}, {},
           std::move(description)};
 }
 KeySpec choice(std::string path, bool required, std::string def, std::vector<std::string> choices,
                std::string description) {
-  return {std::move(path), VT::kString, {}, kAny, required, std::move(def), std::move(choices), {},
+  return {std::move(path),
+          VT::kString,
+          {},
+          kAny,
+          required,
+          std::move(def),
+          std::move(choices),
+          {},
           std::move(description)};
 }
 KeySpec integer(std::string path, Interval range, std::string def, std::string description) {
-  return {std::move(path), VT::kInteger, {}, range, false, std::move(def), {}, {},
+  return {std::move(path),       VT::kInteger, {}, range, false, std::move(def), {}, {},
           std::move(description)};
 }
 KeySpec boolean(std::string path, std::string def, std::string description) {
-  return {std::move(path), VT::kBoolean, {}, kAny, false, std::move(def), {}, {},
+  return {std::move(path),       VT::kBoolean, {}, kAny, false, std::move(def), {}, {},
           std::move(description)};
 }
 KeySpec quantity(std::string path, Dimension d, Interval range, bool required, std::string def,
                  std::string description) {
-  return {std::move(path), VT::kQuantity, d, range, required, std::move(def), {}, {},
+  return {std::move(path),       VT::kQuantity, d, range, required, std::move(def), {}, {},
           std::move(description)};
 }
 KeySpec vector(std::string path, Dimension d, bool required, std::string def,
                std::string description) {
-  return {std::move(path), VT::kVector, d, kAny, required, std::move(def), {}, {},
+  return {std::move(path),       VT::kVector, d, kAny, required, std::move(def), {}, {},
           std::move(description)};
 }
 KeySpec only_for(KeySpec spec, std::vector<std::string> kinds) {
@@ -73,7 +80,8 @@ std::vector<KeySpec> build_keys() {
   k.push_back(table("run", "Global settings."));
   k.push_back(text("run.name", false, "\"fragdem\"", "Free text, echoed in outputs."));
   k.push_back(integer("run.seed", kNonNegative, "1", "Every random choice derives from it."));
-  k.push_back(vector("run.gravity", kAcceleration, false, "[0, 0, 0]", "Gravitational acceleration."));
+  k.push_back(
+      vector("run.gravity", kAcceleration, false, "[0, 0, 0]", "Gravitational acceleration."));
   k.push_back(of_type(quantity("run.dt", kTime, kPositive, false, "\"auto\"",
                                "Time step; \"auto\" = dt_safety times the critical step."),
                       VT::kTimeOrAuto));
@@ -84,8 +92,9 @@ std::vector<KeySpec> build_keys() {
                       "Quasi-static fictitious mass; the dynamics are then not physical."));
   k.push_back(quantity("run.max_overlap_ratio", kDimensionless, kUnitOpenClosed, false, "0.5",
                        "Overlap / smaller radius that stops the run as unstable."));
-  k.push_back(quantity("run.overlap_tolerance", kDimensionless, kUnitClosedOpen, false, "0.01",
-                       "Initial overlap of explicit particles accepted, fraction of the smaller radius."));
+  k.push_back(
+      quantity("run.overlap_tolerance", kDimensionless, kUnitClosedOpen, false, "0.01",
+               "Initial overlap of explicit particles accepted, fraction of the smaller radius."));
 
   // [[material]]
   k.push_back(entries("material", "Materials: density and contact-law parameters."));
@@ -139,24 +148,25 @@ std::vector<KeySpec> build_keys() {
   k.push_back(choice("generate[].kind", true, "", {"lattice", "file"},
                      "\"lattice\": simple cubic lattice; \"file\": \"id x y z r\" rows in SI."));
   k.push_back(text("generate[].material", true, "", "Material name."));
-  k.push_back(only_for(quantity("generate[].radius", kLength, kPositive, true, "", "Sphere radius."),
-                       lattice));
-  k.push_back(only_for(quantity("generate[].spacing", kLength, kPositive, true, "",
-                                "Centre-to-centre distance."),
-                       lattice));
-  k.push_back(only_for(of_type(integer("generate[].count", kAtLeastOne, "",
-                                       "Spheres along x, y, z (required)."),
-                               VT::kIntegerTriple),
-                       lattice));
-  k.push_back(only_for(vector("generate[].origin", kLength, false, "[0, 0, 0]",
-                              "Centre of the first sphere."),
-                       lattice));
+  k.push_back(only_for(
+      quantity("generate[].radius", kLength, kPositive, true, "", "Sphere radius."), lattice));
+  k.push_back(only_for(
+      quantity("generate[].spacing", kLength, kPositive, true, "", "Centre-to-centre distance."),
+      lattice));
+  k.push_back(only_for(
+      of_type(integer("generate[].count", kAtLeastOne, "", "Spheres along x, y, z (required)."),
+              VT::kIntegerTriple),
+      lattice));
+  k.push_back(only_for(
+      vector("generate[].origin", kLength, false, "[0, 0, 0]", "Centre of the first sphere."),
+      lattice));
   k.push_back(only_for(quantity("generate[].jitter", kDimensionless, kJitter, false, "0",
                                 "Random offset, fraction of spacing, drawn from run.seed."),
                        lattice));
-  k.push_back(only_for(text("generate[].path", true, "",
-                            "Text file of \"id x y z r\" rows (SI), relative to the scenario file."),
-                       {"file"}));
+  k.push_back(
+      only_for(text("generate[].path", true, "",
+                    "Text file of \"id x y z r\" rows (SI), relative to the scenario file."),
+               {"file"}));
   k.push_back(vector("generate[].velocity", kVelocity, false, "[0, 0, 0]", "Initial velocity."));
 
   // [[wall]]
@@ -167,21 +177,23 @@ std::vector<KeySpec> build_keys() {
   k.push_back(choice("wall[].shape", true, "", {"plane", "disk", "cylinder"},
                      "Plane (point, normal), disk (center, normal, radius) or cylinder "
                      "(center, axis, radius, height; contact on the inside)."));
-  k.push_back(vector("wall[].point", kLength, false, "",
-                     "Plane point, disk centre or cylinder base centre (one of point/center required)."));
+  k.push_back(
+      vector("wall[].point", kLength, false, "",
+             "Plane point, disk centre or cylinder base centre (one of point/center required)."));
   k.push_back(only_for(vector("wall[].center", kLength, false, "", "Alias of point."), round));
   k.push_back(only_for(vector("wall[].normal", kDimensionless, true, "",
                               "Normal, pointing towards the particles; normalised."),
                        flat));
-  k.push_back(only_for(vector("wall[].axis", kDimensionless, true, "", "Cylinder axis; normalised."),
-                       {"cylinder"}));
-  k.push_back(only_for(quantity("wall[].radius", kLength, kPositive, true, "", "Disk or cylinder radius."),
-                       round));
+  k.push_back(only_for(
+      vector("wall[].axis", kDimensionless, true, "", "Cylinder axis; normalised."), {"cylinder"}));
+  k.push_back(only_for(
+      quantity("wall[].radius", kLength, kPositive, true, "", "Disk or cylinder radius."), round));
   k.push_back(only_for(quantity("wall[].height", kLength, kPositive, true, "",
                                 "Cylinder height along the axis from its base centre."),
                        {"cylinder"}));
   k.push_back(text("wall[].material", true, "", "Material name."));
-  k.push_back(vector("wall[].velocity", kVelocity, false, "[0, 0, 0]", "Imposed translation velocity."));
+  k.push_back(
+      vector("wall[].velocity", kVelocity, false, "[0, 0, 0]", "Imposed translation velocity."));
   k.push_back(only_for(table("wall[].servo", "Force-controlled motion along the normal."), flat));
   k.push_back(quantity("wall[].servo.target_force", kForce, kNonNegative, false, "",
                        "Compressive force to reach (exactly one of target_force/target_stress)."));
@@ -213,13 +225,27 @@ std::vector<KeySpec> build_keys() {
                    "Opposite wall; the gap is the sample height."));
   k.push_back(quantity("stage[].until.equilibrium", kDimensionless, kPositive, false, "",
                        "Stop when the mean unbalanced force ratio falls below it."));
-  k.push_back({"stage[].set", VT::kOpenTable, {}, kAny, false, "", {}, {},
+  k.push_back({"stage[].set",
+               VT::kOpenTable,
+               {},
+               kAny,
+               false,
+               "",
+               {},
+               {},
                "Values applied at the stage start, keyed by the strings below."});
   k.push_back(vector("stage[].set.\"run.gravity\"", kAcceleration, false, "", "Gravity."));
   k.push_back(quantity("stage[].set.\"run.dt\"", kTime, kPositive, false, "", "Time step."));
   k.push_back(vector("stage[].set.\"wall.<name>.velocity\"", kVelocity, false, "",
                      "Imposed wall velocity."));
-  k.push_back({"stage[].set.\"wall.<name>.servo\"", VT::kFalse, {}, kAny, false, "", {}, {},
+  k.push_back({"stage[].set.\"wall.<name>.servo\"",
+               VT::kFalse,
+               {},
+               kAny,
+               false,
+               "",
+               {},
+               {},
                "false: disable the wall's servo."});
   k.push_back(quantity("stage[].set.\"wall.<name>.servo.target_force\"", kForce, kNonNegative,
                        false, "", "Servo target force (the wall must define a servo)."));
@@ -244,7 +270,9 @@ std::vector<KeySpec> build_keys() {
   return k;
 }
 
-std::string format_bound(double x) { return std::isinf(x) ? (x > 0 ? "inf" : "-inf") : fmt::format("{}", x); }
+std::string format_bound(double x) {
+  return std::isinf(x) ? (x > 0 ? "inf" : "-inf") : fmt::format("{}", x);
+}
 
 std::string escape_cell(std::string_view s) {
   std::string out;
@@ -260,8 +288,10 @@ std::string unit_text(const KeySpec& s) {
       s.type != VT::kStepsOrTime && s.type != VT::kQuantityOrTable)
     return "";
   if (s.dimension == kDimensionless) return s.type == VT::kVector ? "direction" : "dimensionless";
-  const std::string ex = s.type == VT::kVector ? "0 0 " + example(s.dimension) : example(s.dimension);
-  return fmt::format("{} [{}], e.g. `\"{}\"`", describe(s.dimension).substr(describe(s.dimension).find(' ') + 1),
+  const std::string ex =
+      s.type == VT::kVector ? "0 0 " + example(s.dimension) : example(s.dimension);
+  return fmt::format("{} [{}], e.g. `\"{}\"`",
+                     describe(s.dimension).substr(describe(s.dimension).find(' ') + 1),
                      si_unit(s.dimension), ex);
 }
 
@@ -301,21 +331,36 @@ const KeySpec* find_key_spec(std::string_view pattern) {
 
 std::string type_text(const KeySpec& s) {
   switch (s.type) {
-    case VT::kTable: return "table";
-    case VT::kTableArray: return "array of tables";
-    case VT::kOpenTable: return "table of settings";
-    case VT::kString: return s.choices.empty() ? "string" : "string (choice)";
-    case VT::kInteger: return "integer";
-    case VT::kBoolean: return "boolean";
-    case VT::kQuantity: return "quantity";
-    case VT::kVector: return "vector";
-    case VT::kStringPair: return "array of 2 strings";
-    case VT::kIntegerTriple: return "array of 3 integers";
-    case VT::kIntegerArray: return "array of integers";
-    case VT::kTimeOrAuto: return "\"auto\" or quantity";
-    case VT::kStepsOrTime: return "integer or quantity";
-    case VT::kQuantityOrTable: return "quantity or table";
-    case VT::kFalse: return "false";
+    case VT::kTable:
+      return "table";
+    case VT::kTableArray:
+      return "array of tables";
+    case VT::kOpenTable:
+      return "table of settings";
+    case VT::kString:
+      return s.choices.empty() ? "string" : "string (choice)";
+    case VT::kInteger:
+      return "integer";
+    case VT::kBoolean:
+      return "boolean";
+    case VT::kQuantity:
+      return "quantity";
+    case VT::kVector:
+      return "vector";
+    case VT::kStringPair:
+      return "array of 2 strings";
+    case VT::kIntegerTriple:
+      return "array of 3 integers";
+    case VT::kIntegerArray:
+      return "array of integers";
+    case VT::kTimeOrAuto:
+      return "\"auto\" or quantity";
+    case VT::kStepsOrTime:
+      return "integer or quantity";
+    case VT::kQuantityOrTable:
+      return "quantity or table";
+    case VT::kFalse:
+      return "false";
   }
   return "?";
 }
@@ -336,13 +381,15 @@ std::string scenario_reference_markdown() {
     }
     std::string allowed = s.range.describe();
     if (!s.choices.empty()) {
-      for (const auto& c : s.choices) allowed += (allowed.empty() ? "" : ", ") + fmt::format("`\"{}\"`", c);
+      for (const auto& c : s.choices)
+        allowed += (allowed.empty() ? "" : ", ") + fmt::format("`\"{}\"`", c);
     }
     std::string applies;
     for (const auto& a : s.applies_to) applies += (applies.empty() ? "" : ", ") + a;
     std::string def = s.required ? "required" : s.default_value;
     // Values are code; words ("required", "mixed") are prose.
-    const bool word = !def.empty() && std::isalpha(static_cast<unsigned char>(def[0])) && def != "true" && def != "false";
+    const bool word = !def.empty() && std::isalpha(static_cast<unsigned char>(def[0])) &&
+                      def != "true" && def != "false";
     if (!def.empty() && !word) def = fmt::format("`{}`", def);
     out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", escape_cell(s.path),
                        type_text(s), escape_cell(unit_text(s)), escape_cell(allowed),

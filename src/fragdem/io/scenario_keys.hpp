@@ -12,16 +12,16 @@
 namespace fragdem::io {
 
 enum class ValueType {
-  kTable,            // a sub-table with the keys listed below it
-  kTableArray,       // [[name]] entries
-  kOpenTable,        // a table whose keys are listed as `path."key"` entries (stage set)
-  kString,           // free text, or one of `choices`
+  kTable,       // a sub-table with the keys listed below it
+  kTableArray,  // [[name]] entries
+  kOpenTable,   // a table whose keys are listed as `path."key"` entries (stage set)
+  kString,      // free text, or one of `choices`
   kInteger,
   kBoolean,
-  kQuantity,         // number in SI or "VALUE UNIT"
-  kVector,           // [x, y, z] in SI or "X Y Z UNIT"
-  kStringPair,       // ["a", "b"]
-  kIntegerTriple,    // [nx, ny, nz]
+  kQuantity,       // number in SI or "VALUE UNIT"
+  kVector,         // [x, y, z] in SI or "X Y Z UNIT"
+  kStringPair,     // ["a", "b"]
+  kIntegerTriple,  // [nx, ny, nz]
   kIntegerArray,
   kTimeOrAuto,       // "auto" or a time
   kStepsOrTime,      // integer steps or a time string
@@ -43,12 +43,12 @@ struct Interval {
 };
 
 struct KeySpec {
-  std::string path;           // pattern: "material[].young", "stage[].set.\"run.gravity\""
+  std::string path;  // pattern: "material[].young", "stage[].set.\"run.gravity\""
   ValueType type = ValueType::kString;
-  Dimension dimension;        // quantities and vectors
-  Interval range;             // quantities and integers
-  bool required = false;      // where the key applies (see applies_to)
-  std::string default_value;  // as a user would write it; empty = none
+  Dimension dimension;                  // quantities and vectors
+  Interval range;                       // quantities and integers
+  bool required = false;                // where the key applies (see applies_to)
+  std::string default_value;            // as a user would write it; empty = none
   std::vector<std::string> choices;     // allowed strings, when a closed set
   std::vector<std::string> applies_to;  // values of the table's kind/shape; empty = all
   std::string description;

@@ -43,7 +43,8 @@ std::optional<std::vector<Segment>> split_path(const Override& o, std::string_vi
       const char* last = key.data() + (close == std::string_view::npos ? i + 1 : close);
       const auto [end, ec] = std::from_chars(first, last, index);
       if (close == std::string_view::npos || ec != std::errc() || end != last) {
-        o.fail(static_cast<int>(i) + 1, std::string(key), "expected `[INDEX]` with a non-negative integer");
+        o.fail(static_cast<int>(i) + 1, std::string(key),
+               "expected `[INDEX]` with a non-negative integer");
         return std::nullopt;
       }
       s.index = index;
@@ -86,7 +87,8 @@ std::string entry_names(const toml::array& array) {
   std::string list;
   for (const auto& e : array)
     if (const auto* t = e.as_table())
-      if (const auto name = (*t)["name"].value<std::string>()) list += (list.empty() ? "" : ", ") + *name;
+      if (const auto name = (*t)["name"].value<std::string>())
+        list += (list.empty() ? "" : ", ") + *name;
   return list;
 }
 
@@ -94,13 +96,15 @@ toml::table* select_entry(const Override& o, const std::string& key, toml::node*
                           const Segment& array_seg, const Segment* name_seg) {
   auto* array = node ? node->as_array() : nullptr;
   if (!array) {
-    o.fail(array_seg.column, key, fmt::format("the scenario has no [[{}]] entries", array_seg.name));
+    o.fail(array_seg.column, key,
+           fmt::format("the scenario has no [[{}]] entries", array_seg.name));
     return nullptr;
   }
   if (array_seg.index) {
     if (*array_seg.index >= array->size() || !(*array)[*array_seg.index].is_table()) {
-      o.fail(array_seg.column, key, fmt::format("index {} is out of range: the scenario has {} [[{}]] entries",
-                                                *array_seg.index, array->size(), array_seg.name));
+      o.fail(array_seg.column, key,
+             fmt::format("index {} is out of range: the scenario has {} [[{}]] entries",
+                         *array_seg.index, array->size(), array_seg.name));
       return nullptr;
     }
     return (*array)[*array_seg.index].as_table();
@@ -124,8 +128,8 @@ toml::table* select_entry(const Override& o, const std::string& key, toml::node*
   return nullptr;
 }
 
-void insert_value(const Override& o, toml::table& target, const std::string& name, toml::table value,
-                  int column) {
+void insert_value(const Override& o, toml::table& target, const std::string& name,
+                  toml::table value, int column) {
   auto [it, inserted] = target.insert_or_assign(name, std::move(*value.get("x")));
   (void)inserted;
   o.issues->place(&it->second, o.at(column));
@@ -166,17 +170,21 @@ void apply_one(toml::table& document, const Override& o) {
       continue;
     }
     if (seg.index) {
-      o.fail(seg.column, key, fmt::format("`{}` is not an array of tables; remove `[{}]`", seg.name, *seg.index));
+      o.fail(seg.column, key,
+             fmt::format("`{}` is not an array of tables; remove `[{}]`", seg.name, *seg.index));
       return;
     }
     if (last) {
       insert_value(o, *table, seg.name, parse_value(o, equals), value_column);
       return;
     }
-    const bool nested = spec->type == ValueType::kTable || spec->type == ValueType::kQuantityOrTable ||
+    const bool nested = spec->type == ValueType::kTable ||
+                        spec->type == ValueType::kQuantityOrTable ||
                         spec->type == ValueType::kOpenTable;
     if (!nested) {
-      o.fail(seg.column, key, fmt::format("`{}` is not a table; it takes a value of type {}", child, type_text(*spec)));
+      o.fail(
+          seg.column, key,
+          fmt::format("`{}` is not a table; it takes a value of type {}", child, type_text(*spec)));
       return;
     }
     if (!node) {
@@ -186,7 +194,8 @@ void apply_one(toml::table& document, const Override& o) {
       o.issues->place(node, o.at(seg.column));
     }
     if (!node->is_table()) {
-      o.fail(seg.column, key, fmt::format("`{}` is {} in the scenario, not a table", child, describe_node(*node)));
+      o.fail(seg.column, key,
+             fmt::format("`{}` is {} in the scenario, not a table", child, describe_node(*node)));
       return;
     }
     table = node->as_table();

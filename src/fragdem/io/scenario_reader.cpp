@@ -14,7 +14,9 @@
 namespace fragdem::io {
 namespace {
 
-std::string position_text(const SourcePosition& p) { return fmt::format("{}:{}:{}", p.file, p.line, p.column); }
+std::string position_text(const SourcePosition& p) {
+  return fmt::format("{}:{}:{}", p.file, p.line, p.column);
+}
 
 }  // namespace
 
@@ -25,8 +27,9 @@ void NameIndex::add(const TableReader& r, std::string_view key, const std::strin
   }
   const auto it = std::find(names_.begin(), names_.end(), name);
   if (it != names_.end()) {
-    r.report(key, fmt::format("duplicate {} name \"{}\"; first defined at {}; expected unique names", what_,
-                              name, position_text(where_[static_cast<std::size_t>(it - names_.begin())])));
+    r.report(key, fmt::format(
+                      "duplicate {} name \"{}\"; first defined at {}; expected unique names", what_,
+                      name, position_text(where_[static_cast<std::size_t>(it - names_.begin())])));
     return;
   }
   names_.push_back(name);
@@ -39,10 +42,11 @@ bool NameIndex::contains(const std::string& name) const {
 
 std::string NameIndex::unknown_message(const std::string& name) const {
   std::string defined;
-  for (std::size_t i = 0; i < names_.size() && i < 20; ++i) defined += (defined.empty() ? "" : ", ") + names_[i];
+  for (std::size_t i = 0; i < names_.size() && i < 20; ++i)
+    defined += (defined.empty() ? "" : ", ") + names_[i];
   if (names_.size() > 20) defined += ", ...";
-  return fmt::format("no {} named \"{}\"; expected one of the defined {}s: {}{}", what_, name, what_,
-                     defined.empty() ? "(none)" : defined, did_you_mean(name, names_));
+  return fmt::format("no {} named \"{}\"; expected one of the defined {}s: {}{}", what_, name,
+                     what_, defined.empty() ? "(none)" : defined, did_you_mean(name, names_));
 }
 
 bool NameIndex::check(const TableReader& r, std::string_view key, const std::string& name,
@@ -58,7 +62,8 @@ std::vector<TableReader> entries(const TableReader& root, std::string_view key) 
   if (!n) return out;
   const auto* array = n->as_array();
   if (!array) {
-    const std::string hint = n->is_table() ? fmt::format("; write [[{}]] instead of [{}]", key, key) : "";
+    const std::string hint =
+        n->is_table() ? fmt::format("; write [[{}]] instead of [{}]", key, key) : "";
     root.report(key, fmt::format("expected [[{}]] entries (an array of tables), got {}{}", key,
                                  describe_node(*n), hint));
     return out;
@@ -88,8 +93,10 @@ void read_run(const TableReader& root, ReadContext& c) {
   }
   if (auto v = r->quantity("dt_safety")) run.dt_safety = *v;
   if (auto v = r->integer("threads")) {
-    if (*v > 4096) r->report("threads", fmt::format("out of range: expected at most 4096 threads, got {}", *v));
-    else run.threads = static_cast<int>(*v);
+    if (*v > 4096)
+      r->report("threads", fmt::format("out of range: expected at most 4096 threads, got {}", *v));
+    else
+      run.threads = static_cast<int>(*v);
   }
   if (auto v = r->boolean("density_scaling")) run.density_scaling = *v;
   if (auto v = r->quantity("max_overlap_ratio")) run.max_overlap_ratio = *v;
@@ -100,7 +107,9 @@ void read_output(const TableReader& root, ReadContext& c) {
   const auto r = root.subtable("output");
   if (!r) return;
   OutputConfig& out = c.scenario.output;
-  const auto as_int = [](std::int64_t v) { return static_cast<int>(std::min<std::int64_t>(v, std::numeric_limits<int>::max())); };
+  const auto as_int = [](std::int64_t v) {
+    return static_cast<int>(std::min<std::int64_t>(v, std::numeric_limits<int>::max()));
+  };
   if (auto v = r->integer("history_every")) out.history_every = as_int(*v);
   if (auto v = r->integer("checkpoint_every")) out.checkpoint_every_steps = as_int(*v);
   if (const auto* n = r->find("snapshot_every")) {
@@ -108,8 +117,10 @@ void read_output(const TableReader& root, ReadContext& c) {
     if (n->is_string()) {
       out.snapshot_every_time = r->quantity("snapshot_every");
     } else if (f && std::trunc(f->get()) != f->get()) {
-      r->report("snapshot_every", fmt::format("expected an integer number of steps or a time string like "
-                                              "\"1e-5 s\", got {}", describe_node(*n)));
+      r->report("snapshot_every",
+                fmt::format("expected an integer number of steps or a time string like "
+                            "\"1e-5 s\", got {}",
+                            describe_node(*n)));
     } else if (auto v = r->integer("snapshot_every")) {
       out.snapshot_every_steps = as_int(*v);
     }
@@ -123,10 +134,12 @@ void read_output(const TableReader& root, ReadContext& c) {
     const auto p = (*probes)[i];
     if (all_explicit && p >= count) {
       const auto* node = r->find("probes")->as_array()->get(i);
-      c.issues.add(c.issues.position(*node), fmt::format("{}[{}]", r->key_path("probes"), i),
-                   count == 0 ? fmt::format("probe {} is out of range: the scenario defines no particles", p)
-                              : fmt::format("probe {} is out of range: expected a particle index from 0 to {}", p,
-                                            count - 1));
+      c.issues.add(
+          c.issues.position(*node), fmt::format("{}[{}]", r->key_path("probes"), i),
+          count == 0
+              ? fmt::format("probe {} is out of range: the scenario defines no particles", p)
+              : fmt::format("probe {} is out of range: expected a particle index from 0 to {}", p,
+                            count - 1));
       continue;
     }
     out.probes.push_back(static_cast<int>(p));
@@ -140,7 +153,8 @@ Scenario read_scenario_string(std::string_view toml_text, const std::string& fil
   scenario.file = file_name;
   scenario.source_text = std::string(toml_text);
   if (const auto hazard = precheck_toml(toml_text)) {
-    issues.add({file_name, hazard->line, hazard->column}, "", "TOML syntax error: " + hazard->message);
+    issues.add({file_name, hazard->line, hazard->column}, "",
+               "TOML syntax error: " + hazard->message);
     throw ScenarioError(issues.take());
   }
   toml::table document;
@@ -148,7 +162,8 @@ Scenario read_scenario_string(std::string_view toml_text, const std::string& fil
     document = toml::parse(toml_text, file_name);
   } catch (const toml::parse_error& e) {
     issues.add(issues.position(e.source()), "",
-               fmt::format("TOML syntax error: {}; expected valid TOML (https://toml.io)", e.description()));
+               fmt::format("TOML syntax error: {}; expected valid TOML (https://toml.io)",
+                           e.description()));
     throw ScenarioError(issues.take());
   }
   apply_overrides(document, overrides, issues);

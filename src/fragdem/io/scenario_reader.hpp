@@ -11,7 +11,8 @@
 namespace fragdem::io {
 
 // `overrides` are `--set key=value` strings applied before validation (see scenario_overrides.hpp).
-Scenario read_scenario_file(const std::string& path, const std::vector<std::string>& overrides = {});
+Scenario read_scenario_file(const std::string& path,
+                            const std::vector<std::string>& overrides = {});
 
 // As above, from text; `file_name` is used in messages and to resolve relative paths.
 Scenario read_scenario_string(std::string_view toml_text, const std::string& file_name,

@@ -19,7 +19,8 @@ std::string shorten(std::string_view s) {
 
 std::string quantity_expectation(Dimension d) {
   if (d == dimension::kDimensionless) return "a dimensionless number (e.g. 0.35 or \"15 %\")";
-  return fmt::format("{} (a number in {}, or a string like \"{}\")", describe(d), si_unit(d), example(d));
+  return fmt::format("{} (a number in {}, or a string like \"{}\")", describe(d), si_unit(d),
+                     example(d));
 }
 
 std::string vector_expectation(Dimension d) {
@@ -57,15 +58,19 @@ std::string describe_node(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::string:
       return fmt::format("a string \"{}\"", shorten(node.as_string()->get()));
-    case toml::node_type::integer: return fmt::format("an integer {}", node.as_integer()->get());
+    case toml::node_type::integer:
+      return fmt::format("an integer {}", node.as_integer()->get());
     case toml::node_type::floating_point:
       return fmt::format("a float {}", number_text(node.as_floating_point()->get()));
-    case toml::node_type::boolean: return node.as_boolean()->get() ? "a boolean true" : "a boolean false";
+    case toml::node_type::boolean:
+      return node.as_boolean()->get() ? "a boolean true" : "a boolean false";
     case toml::node_type::array:
       return fmt::format("an array of {} element{}", node.as_array()->size(),
                          node.as_array()->size() == 1 ? "" : "s");
-    case toml::node_type::table: return "a table";
-    default: return "a date/time";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date/time";
   }
 }
 
@@ -79,15 +84,18 @@ std::optional<double> read_quantity(const toml::node& node, const KeySpec& spec,
   std::string got;
   if (node.is_number()) {
     value = node.value<double>().value_or(0.0);
-    if (!std::isfinite(value)) return fail(fmt::format("expected a finite number, got {}", number_text(value)));
+    if (!std::isfinite(value))
+      return fail(fmt::format("expected a finite number, got {}", number_text(value)));
     got = number_text(value);
   } else if (const auto* s = node.as_string()) {
     const auto parsed = parse_scalar(s->get(), spec.dimension);
     if (!parsed) return fail(parsed.error());
     value = parsed.value();
-    got = fmt::format("\"{}\" (= {} {})", shorten(s->get()), number_text(value), si_unit(spec.dimension));
+    got = fmt::format("\"{}\" (= {} {})", shorten(s->get()), number_text(value),
+                      si_unit(spec.dimension));
   } else {
-    return fail(fmt::format("expected {}, got {}", quantity_expectation(spec.dimension), describe_node(node)));
+    return fail(fmt::format("expected {}, got {}", quantity_expectation(spec.dimension),
+                            describe_node(node)));
   }
   if (!spec.range.contains(value)) return fail(range_message(spec, got));
   return value;
@@ -105,10 +113,13 @@ std::optional<Vec3> read_vector(const toml::node& node, const KeySpec& spec, Iss
     return parsed.value();
   }
   const auto* a = node.as_array();
-  if (!a || a->size() != 3 || !std::all_of(a->begin(), a->end(), [](const toml::node& e) { return e.is_number(); }))
-    return fail(fmt::format("expected {}, got {}", vector_expectation(spec.dimension), describe_node(node)));
+  if (!a || a->size() != 3 ||
+      !std::all_of(a->begin(), a->end(), [](const toml::node& e) { return e.is_number(); }))
+    return fail(fmt::format("expected {}, got {}", vector_expectation(spec.dimension),
+                            describe_node(node)));
   Vec3 v;
-  for (int i = 0; i < 3; ++i) v[i] = (*a)[static_cast<std::size_t>(i)].value<double>().value_or(0.0);
+  for (int i = 0; i < 3; ++i)
+    v[i] = (*a)[static_cast<std::size_t>(i)].value<double>().value_or(0.0);
   if (!v.allFinite()) return fail("expected finite numbers");
   return v;
 }
@@ -127,8 +138,10 @@ const toml::node* TableReader::find(std::string_view key) const { return table_-
 void TableReader::set_kind(std::string kind) {
   kind_ = std::move(kind);
   for (auto&& [k, v] : *table_) {
-    const auto& s = spec(k.str());
-    if (applies(s)) continue;
+    // Unknown keys have been reported by report_unknown_keys already.
+    const KeySpec* listed = find_key_spec(fmt::format("{}.{}", pattern_, k.str()));
+    if (!listed || applies(*listed)) continue;
+    const KeySpec& s = *listed;
     std::string kinds;
     for (const auto& a : s.applies_to) kinds += (kinds.empty() ? "\"" : ", \"") + a + "\"";
     issues_->add(issues_->position(k.source()), key_path(k.str()),
@@ -146,7 +159,8 @@ void TableReader::report(std::string_view key, std::string message) const {
 }
 
 const KeySpec& TableReader::spec(std::string_view key) const {
-  const std::string pattern = pattern_.empty() ? std::string(key) : fmt::format("{}.{}", pattern_, key);
+  const std::string pattern =
+      pattern_.empty() ? std::string(key) : fmt::format("{}.{}", pattern_, key);
   const KeySpec* s = find_key_spec(pattern);
   if (!s) throw std::logic_error("scenario key not listed in scenario_keys(): " + pattern);
   return *s;
@@ -200,11 +214,13 @@ std::optional<std::int64_t> TableReader::to_integer(const toml::node& node, cons
   std::int64_t v = 0;
   if (const auto* i = node.as_integer()) {
     v = i->get();
-  } else if (const auto* f = node.as_floating_point();
-             f && std::isfinite(f->get()) && std::trunc(f->get()) == f->get() && std::abs(f->get()) < 9e15) {
+  } else if (const auto* f = node.as_floating_point(); f && std::isfinite(f->get()) &&
+                                                       std::trunc(f->get()) == f->get() &&
+                                                       std::abs(f->get()) < 9e15) {
     v = static_cast<std::int64_t>(f->get());  // 1e4 steps is an integer written as a float
   } else {
-    issues_->add(issues_->position(node), path, fmt::format("expected an integer, got {}", describe_node(node)));
+    issues_->add(issues_->position(node), path,
+                 fmt::format("expected an integer, got {}", describe_node(node)));
     return std::nullopt;
   }
   if (!s.range.contains(static_cast<double>(v))) {
@@ -252,7 +268,8 @@ std::optional<std::array<int, 3>> TableReader::integer_triple(std::string_view k
   if (!n) return std::nullopt;
   const auto* a = n->as_array();
   if (!a || a->size() != 3) {
-    report(key, fmt::format("expected an array of 3 integers, like [20, 20, 50], got {}", describe_node(*n)));
+    report(key, fmt::format("expected an array of 3 integers, like [20, 20, 50], got {}",
+                            describe_node(*n)));
     return std::nullopt;
   }
   std::array<int, 3> out{};
@@ -260,11 +277,15 @@ std::optional<std::array<int, 3>> TableReader::integer_triple(std::string_view k
   for (std::size_t i = 0; i < 3; ++i) {
     auto v = to_integer((*a)[i], spec(key), fmt::format("{}[{}]", key_path(key), i));
     if (v && *v > std::numeric_limits<int>::max()) {
-      issues_->add(issues_->position((*a)[i]), fmt::format("{}[{}]", key_path(key), i),
-                   fmt::format("out of range: expected at most {}", std::numeric_limits<int>::max()));
+      issues_->add(
+          issues_->position((*a)[i]), fmt::format("{}[{}]", key_path(key), i),
+          fmt::format("out of range: expected at most {}", std::numeric_limits<int>::max()));
       v.reset();
     }
-    if (v) out[i] = static_cast<int>(*v); else ok = false;
+    if (v)
+      out[i] = static_cast<int>(*v);
+    else
+      ok = false;
   }
   return ok ? std::optional(out) : std::nullopt;
 }
@@ -274,14 +295,18 @@ std::optional<std::vector<std::int64_t>> TableReader::integer_array(std::string_
   if (!n) return std::nullopt;
   const auto* a = n->as_array();
   if (!a) {
-    report(key, fmt::format("expected an array of integers, like [0, 1], got {}", describe_node(*n)));
+    report(key,
+           fmt::format("expected an array of integers, like [0, 1], got {}", describe_node(*n)));
     return std::nullopt;
   }
   std::vector<std::int64_t> out;
   bool ok = true;
   for (std::size_t i = 0; i < a->size(); ++i) {
     const auto v = to_integer((*a)[i], spec(key), fmt::format("{}[{}]", key_path(key), i));
-    if (v) out.push_back(*v); else ok = false;
+    if (v)
+      out.push_back(*v);
+    else
+      ok = false;
   }
   return ok ? std::optional(out) : std::nullopt;
 }

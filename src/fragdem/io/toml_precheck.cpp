@@ -30,10 +30,11 @@ std::optional<TomlPrecheckError> precheck_toml(std::string_view text) {
   State state = State::kNormal;
   int line = 1, column = 0;  // column: of the current character once counted
   const auto error = [&](unsigned cp, const char* where) {
-    return TomlPrecheckError{line, column,
-                             fmt::format("character U+{:04X} {}; expected ASCII there (put text in quotes, "
-                                         "e.g. radius = \"5 µm\")",
-                                         cp, where)};
+    return TomlPrecheckError{
+        line, column,
+        fmt::format("character U+{:04X} {}; expected ASCII there (put text in quotes, "
+                    "e.g. radius = \"5 µm\")",
+                    cp, where)};
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -46,16 +47,19 @@ std::optional<TomlPrecheckError> precheck_toml(std::string_view text) {
     if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++column;  // count code points
     switch (state) {
       case State::kNormal:
-        if (c == '#') state = State::kComment;
+        if (c == '#')
+          state = State::kComment;
         else if (c == '"' || c == '\'') {
           const bool multi = quote_run(text, i, c) >= 3;
-          state = c == '"' ? (multi ? State::kMultiBasic : State::kBasic) : (multi ? State::kMultiLiteral : State::kLiteral);
+          state = c == '"' ? (multi ? State::kMultiBasic : State::kBasic)
+                           : (multi ? State::kMultiLiteral : State::kLiteral);
           if (multi) i += 2, column += 2;
         } else if (const auto cp = hazard_at(text, i)) {
           return error(*cp, "outside a string or comment");
         }
         break;
-      case State::kComment: break;
+      case State::kComment:
+        break;
       case State::kLiteral:
         if (c == '\'') state = State::kNormal;
         break;

@@ -65,7 +65,24 @@ struct Session {
   }
 };
 
+// Whether the coming step must compute its diagnostics (strain and kinetic energy, mean
+// forces): when it writes a history row, when the stop rule reads them, or when the stage may
+// end with it (its final row).  Other steps skip them; the ledger's path integrals are exact
+// either way.
+bool needs_diagnostics(const Session& s, const io::StopRule& rule, double fraction) {
+  const long long next = s.built.world.step + 1;
+  if (next % s.scenario.output.history_every == 0) return true;
+  if (s.max_steps >= 0 && next >= s.max_steps) return true;
+  switch (rule.kind) {
+    case io::StopKind::kEquilibrium: return true;
+    case io::StopKind::kSteps: return next - s.d.origin.step >= static_cast<long long>(rule.value);
+    case io::StopKind::kTime: return s.built.world.time + 1.5 * s.engine->dt() >= s.d.origin.time + rule.value;
+    default: return fraction > 0.995;
+  }
+}
+
 void write_history_row(Session& s) {
+  if (!s.engine->diagnostics_current()) s.engine->refresh_energies();
   io::history_row(s.world(), *s.engine, s.scenario.output.probes, s.row);
   s.history->write_row(s.row);
   s.d.history_rows = static_cast<long long>(s.history->rows());
@@ -194,7 +211,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
                   << s.out << "`\n";
         return kExitInterrupted;
       }
-      s.engine->step();
+      s.engine->step(needs_diagnostics(s, stage.until, f));
       ++s.d.stage_steps.back();
       if (world.step % out_cfg.history_every == 0) write_history_row(s);
       if (snapshot_due(s)) write_snapshot(s);
