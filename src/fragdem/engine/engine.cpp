@@ -77,6 +77,7 @@ void Engine::initialise() {
   domain_hi_ += Vec3::Constant(margin);
 
   thread_force_.assign(static_cast<std::size_t>(threads_), {});
+  ranges_build_ = -1;
   thread_torque_.assign(static_cast<std::size_t>(threads_), {});
   tally_.assign(static_cast<std::size_t>(threads_), ThreadTally{});
   list_.rebuild(p, world_.walls, opt_.sort_every > 0, threads_);
@@ -217,12 +218,7 @@ void Engine::compute_forces() {
   auto& p = world_.particles;
   const std::size_t n = p.size();
   for (auto& t : tally_) t = ThreadTally{};
-  for (int t = 1; t < threads_; ++t) {
-    thread_force_[static_cast<std::size_t>(t)].assign(n, Vec3::Zero());
-    thread_torque_[static_cast<std::size_t>(t)].assign(n, Vec3::Zero());
-  }
-  std::fill(p.f.begin(), p.f.end(), Vec3::Zero());
-  std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
+  update_thread_ranges();
   if (opt_.density_scaling) {
     stiffness_sum_.assign(static_cast<std::size_t>(threads_) * n, 0.0);
     rot_stiffness_sum_.assign(static_cast<std::size_t>(threads_) * n, 0.0);
@@ -309,14 +305,22 @@ void Engine::pair_forces() {
 #ifdef _OPENMP
     t = omp_get_thread_num();
 #endif
-    Vec3* f = t == 0 ? p.f.data() : thread_force_[static_cast<std::size_t>(t)].data();
-    Vec3* tq = t == 0 ? p.torque.data() : thread_torque_[static_cast<std::size_t>(t)].data();
+    const ThreadRange range = ranges_[static_cast<std::size_t>(t)];
+    Vec3* f = p.f.data();
+    Vec3* tq = p.torque.data();
+    Vec3* f_over = thread_force_[static_cast<std::size_t>(t)].data() - range.end;  // index by j
+    Vec3* t_over = thread_torque_[static_cast<std::size_t>(t)].data() - range.end;
+    // Each thread clears what it accumulates into: no serial pass, no barrier needed.
+    std::fill(f + range.begin, f + range.end, Vec3::Zero());
+    std::fill(tq + range.begin, tq + range.end, Vec3::Zero());
+    std::fill(thread_force_[static_cast<std::size_t>(t)].begin(), thread_force_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
+    std::fill(thread_torque_[static_cast<std::size_t>(t)].begin(), thread_torque_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
     double* ks = kScaled ? stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
     double* kr = kScaled ? rot_stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
     ThreadTally tally{};
     double worst_excess = 0;  // max of delta - limit min(R_i, R_j): > 0 means unstable
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t i_begin = range.begin, i_end = range.end;
+    for (std::size_t i = i_begin; i < i_end; ++i) {
       const Vec3 xi = x[i];
       const Vec3 vi = v[i];
       const Vec3 wi = w[i];
@@ -353,8 +357,13 @@ void Engine::pair_forces() {
         const Vec3 nxf = nrm.cross(tr.force);
         fi -= fj;
         ti -= ai * nxf;
-        f[j] += fj;
-        tq[j] -= aj * nxf;
+        if (j < i_end) {
+          f[j] += fj;
+          tq[j] -= aj * nxf;
+        } else {
+          f_over[j] += fj;
+          t_over[j] -= aj * nxf;
+        }
         // Dissipation is a path integral: accumulated every step.  Stored energy and force
         // magnitudes are state functions, evaluated only on steps that report them.
         tally.viscous_power += nr.eta_n * vn * vn + tr.damping_power;
@@ -384,15 +393,46 @@ void Engine::pair_forces() {
     }
     tally_[static_cast<std::size_t>(t)] = tally;
   }
-  // Fixed-order reduction of the other threads' buffers.
-  for (int t = 1; t < threads_; ++t) {
+  // Overflow buffers, added in thread order (deterministic for a given thread count).
+  for (int t = 0; t < threads_; ++t) {
+    const auto& r = ranges_[static_cast<std::size_t>(t)];
     const auto& bf = thread_force_[static_cast<std::size_t>(t)];
     const auto& bt = thread_torque_[static_cast<std::size_t>(t)];
-#pragma omp parallel for num_threads(threads_) schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      p.f[i] += bf[i];
-      p.torque[i] += bt[i];
+    for (std::size_t k = 0; k < bf.size(); ++k) {
+      p.f[r.end + k] += bf[k];
+      p.torque[r.end + k] += bt[k];
     }
+  }
+}
+
+void Engine::update_thread_ranges() {
+  const auto& pl = list_.pairs;
+  const std::size_t n = world_.particles.size();
+  if (ranges_build_ == list_.builds && ranges_.size() == static_cast<std::size_t>(threads_) &&
+      (ranges_.empty() || ranges_.back().end == n))
+    return;
+  ranges_build_ = list_.builds;
+  ranges_.assign(static_cast<std::size_t>(threads_), ThreadRange{});
+  thread_force_.resize(static_cast<std::size_t>(threads_));
+  thread_torque_.resize(static_cast<std::size_t>(threads_));
+  const std::size_t total = n ? pl.offset[n] : 0;
+  std::size_t begin = 0;
+  for (int t = 0; t < threads_; ++t) {
+    // Contiguous ranges holding equal numbers of list entries.
+    std::size_t end = n;
+    if (t + 1 < threads_) {
+      const std::size_t target = total / static_cast<std::size_t>(threads_) * static_cast<std::size_t>(t + 1);
+      end = static_cast<std::size_t>(std::lower_bound(pl.offset.begin(), pl.offset.begin() + static_cast<std::ptrdiff_t>(n), target) -
+                                     pl.offset.begin());
+      end = std::max(end, begin);
+    }
+    std::size_t reach = end;
+    for (std::uint32_t k = pl.offset[begin]; k < pl.offset[end]; ++k)
+      reach = std::max<std::size_t>(reach, pl.partner[k] + 1u);
+    ranges_[static_cast<std::size_t>(t)] = {begin, end, reach};
+    thread_force_[static_cast<std::size_t>(t)].assign(reach - end, Vec3::Zero());
+    thread_torque_[static_cast<std::size_t>(t)].assign(reach - end, Vec3::Zero());
+    begin = end;
   }
 }
 

@@ -117,8 +117,17 @@ class Engine {
   bool initialised_ = false;
   bool want_diagnostics_ = true;
 
-  // Per-thread force buffers (thread 0 writes straight into the particle arrays).
-  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;
+  // Threads own contiguous slot ranges [begin, end) of the half list, balanced by list
+  // entries.  A thread adds forces straight into the particle arrays for slots it owns and
+  // into a small overflow buffer for partners j >= end (j > i always), which are added
+  // after the pass in thread order: race-free, deterministic, and no full-size buffers.
+  struct ThreadRange {
+    std::size_t begin = 0, end = 0, overflow_end = 0;
+  };
+  void update_thread_ranges();
+  std::vector<ThreadRange> ranges_;
+  long long ranges_build_ = -1;
+  std::vector<std::vector<Vec3>> thread_force_, thread_torque_;  // overflow buffers
   std::vector<double> thread_stiffness_sum_;   // density scaling: sum k per particle, per thread
   std::vector<double> stiffness_sum_, rot_stiffness_sum_;
   std::vector<double> scaled_inv_mass_, scaled_inv_inertia_;

@@ -25,6 +25,7 @@ void Engine::restore(const State& s) {
   scaled_inv_mass_ = s.scaled_inv_mass;
   scaled_inv_inertia_ = s.scaled_inv_inertia;
   thread_force_.assign(static_cast<std::size_t>(threads_), {});
+  ranges_build_ = -1;
   thread_torque_.assign(static_cast<std::size_t>(threads_), {});
   tally_.assign(static_cast<std::size_t>(threads_), ThreadTally{});
   initialised_ = true;
