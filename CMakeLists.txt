@@ -17,6 +17,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt without the errno branch: fragdem never reads errno, and NaN checks stay valid.
+add_compile_options(-fno-math-errno)
 if(FRAGDEM_NATIVE AND NOT FRAGDEM_FUZZ)
   add_compile_options(-march=native)
 endif()
