@@ -40,6 +40,7 @@ std::optional<ServoConfig> read_servo(const TableReader& wall) {
                     "`target_stress` (a pressure, e.g. \"1 MPa\")");
   if (auto v = s->quantity("gain")) servo.gain = *v;
   if (auto v = s->quantity("max_velocity")) servo.max_velocity = *v;
+  servo.area = s->quantity("area");
   return servo;
 }
 

@@ -203,6 +203,9 @@ std::vector<KeySpec> build_keys() {
                        "Velocity per unit force error."));
   k.push_back(quantity("wall[].servo.max_velocity", kVelocity, kPositive, true, "",
                        "Speed limit of the servo."));
+  k.push_back(quantity("wall[].servo.area", kArea, kPositive, false, "disk area / cell section",
+                       "Loaded area for stress targets (default: the disk's area, or the "
+                       "cylinder cell's cross-section for a plane)."));
 
   // [[stage]]
   k.push_back(entries("stage", "Stages, run in order; at least one.", true));
