@@ -273,6 +273,22 @@ void Engine::compute_forces() {
   }
 }
 
+// Energy dissipated by one contact in this step.  Velocity Verlet evaluates the dashpots with
+// the half-step velocity v(n+1/2), but the force then acts while the velocity moves on to
+// v(n+1) = v(n+1/2) + dt/2 F/m: booking P = -F_d . v(n+1/2) alone over-counts the dissipation
+// at first order in dt (a 5 % ledger residual at dt = 0.2 t_R, e = 0.3).  The contact's own
+// normal force dominates that change in a collision, so the normal dashpot's power is taken at
+//   v_n(n+1) ~ v_n + dt/2 F_n (1/m_i + 1/m_j).
+// The tangential dashpot and the slip keep the half-step velocity: a contact's tangential
+// velocity change also depends on the spins and, in a packing, on the neighbours, and the
+// own-force estimate over-corrected friction in tests (docs/model-reference.md, limitations).
+[[gnu::always_inline]] inline void tally_dissipation(auto& tally, const contact::NormalResponse& nr,
+                                                     const contact::TangentialResult& tr, double vn,
+                                                     double fn, double inv_m, double dt) {
+  tally.viscous_power += nr.eta_n * vn * (vn + fn * inv_m * (0.5 * dt)) + tr.damping_power;
+  tally.slip += tr.slip;
+}
+
 // Selects the normal law of a pair at run time; used only when materials mix laws.
 struct MixedLaw {
   static contact::NormalResponse normal(const contact::PairParams& pp, double overlap, double r_eff,
@@ -366,8 +382,7 @@ void Engine::pair_forces() {
         }
         // Dissipation is a path integral: accumulated every step.  Stored energy and force
         // magnitudes are state functions, evaluated only on steps that report them.
-        tally.viscous_power += nr.eta_n * vn * vn + tr.damping_power;
-        tally.slip += tr.slip;
+        tally_dissipation(tally, nr, tr, vn, fn, inv_sum, dt);
         ++tally.contacts;
         if constexpr (kDiag) {
           tally.strain += nr.strain_energy + tr.strain;
@@ -506,8 +521,7 @@ void Engine::wall_forces() {
     w.torque += (geo->point - w.point).cross(-fs);
     boundary_power += fs.dot(w.velocity);
     tally.strain += nr.strain_energy + tr.strain;
-    tally.viscous_power += nr.eta_n * vn * vn + tr.damping_power;
-    tally.slip += tr.slip;
+    tally_dissipation(tally, nr, tr, vn, fn, p.inv_mass[i], dt_);
     tally.force_sum += fs.norm();
     ++tally.contacts;
     const double ratio = overlap / ri;
@@ -555,7 +569,9 @@ void Engine::body_forces() {
           const double md = -alpha * std::abs(p.torque[i][c]) * sign(p.w[i][c]);
           p.f[i][c] += fd;
           p.torque[i][c] += md;
-          local_power -= fd * p.v[i][c] + md * p.w[i][c];
+          // Power at the velocity estimated for the end of the step (see tally_dissipation).
+          local_power -= fd * (p.v[i][c] + 0.5 * dt_ * p.inv_mass[i] * p.f[i][c]) +
+                         md * (p.w[i][c] + 0.5 * dt_ * p.inv_inertia[i] * p.torque[i][c]);
         }
       }
     }
