@@ -19,6 +19,15 @@ namespace fragdem::engine {
 
 using world::LawKind;
 
+// This thread's number inside a parallel region (0 without OpenMP).
+static int thread_index() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 int effective_threads(const EngineOptions& o, std::size_t particles) {
 #ifdef _OPENMP
   const std::size_t per = static_cast<std::size_t>(std::max(1, o.min_particles_per_thread));
@@ -106,10 +115,7 @@ void Engine::first_half() {
   for (auto& t : tally_) t.gravity_work = t.constraint_work = 0;
 #pragma omp parallel num_threads(threads_)
   {
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    const int t = thread_index();
     double gravity_work = 0, constraint_work = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -154,10 +160,7 @@ void Engine::compute_kinetic() {
   const bool scaled = opt_.density_scaling && scaled_inv_mass_.size() == n;
 #pragma omp parallel num_threads(threads_)
   {
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    const int t = thread_index();
     double kt = 0, kr = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -317,10 +320,7 @@ void Engine::pair_forces() {
   const double limit = opt_.max_overlap_ratio;
 #pragma omp parallel num_threads(threads_)
   {
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    const int t = thread_index();
     const ThreadRange range = ranges_[static_cast<std::size_t>(t)];
     Vec3* f = p.f.data();
     Vec3* tq = p.torque.data();
@@ -548,10 +548,7 @@ void Engine::body_forces() {
   auto sign = [](double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); };
 #pragma omp parallel num_threads(threads_)
   {
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    const int t = thread_index();
     double local_power = 0, unbalanced = 0;
     std::size_t free_count = 0;
 #pragma omp for schedule(static)
