@@ -356,11 +356,23 @@ void Engine::pair_forces() {
           continue;
         }
         const double dist = std::sqrt(dist2);
-        const Vec3 nrm = d * (1.0 / dist);  // from i to j
         const double overlap = rsum - dist;
-        const double r_eff = ri * rj / rsum;
         const double inv_sum = inv_mi + inv_mass[j];
-        const double m_eff = inv_sum > 0 ? 1.0 / inv_sum : 0.0;
+        // 1/dist, R* = R_i R_j / (R_i + R_j) and m* = 1 / (1/m_i + 1/m_j) from one division
+        // (divisions and square roots bound this loop): with D = dist (R_i + R_j) (1/m_i + 1/m_j),
+        // 1/dist = (R_i + R_j)(1/m_i + 1/m_j)/D, 1/(R_i + R_j) = dist (1/m_i + 1/m_j)/D, m* = dist (R_i + R_j)/D.
+        double inv_dist, r_eff, m_eff;
+        if (inv_sum > 0) {
+          const double inv_d = 1.0 / (dist * rsum * inv_sum);
+          inv_dist = rsum * inv_sum * inv_d;
+          r_eff = ri * rj * dist * inv_sum * inv_d;
+          m_eff = dist * rsum * inv_d;
+        } else {  // both bodies fixed: no inertia to damp
+          inv_dist = 1.0 / dist;
+          r_eff = ri * rj / rsum;
+          m_eff = 0.0;
+        }
+        const Vec3 nrm = d * inv_dist;  // from i to j
         const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;  // centre to contact point
         const Vec3 v_rel = v[j] - vi - (aj * w[j] + ai * wi).cross(nrm);
         const double vn = v_rel.dot(nrm);
