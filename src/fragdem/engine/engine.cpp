@@ -292,7 +292,8 @@ void Engine::compute_forces() {
   tally.slip += tr.slip;
 }
 
-// Selects the normal law of a pair at run time; used only when materials mix laws.
+// Selects the normal law of a pair at run time: the force loop uses it only when materials mix
+// laws; wall contacts (few) and the read-only energy pass always do.
 struct MixedLaw {
   static contact::NormalResponse normal(const contact::PairParams& pp, double overlap, double r_eff,
                                         double m_eff, double vn) {
@@ -476,8 +477,7 @@ void Engine::refresh_energies() {
       if (dist >= rsum) continue;
       const auto& pp = table_(p.material[i], p.material[j]);
       const double r_eff = p.radius[i] * p.radius[j] / rsum;
-      const auto nr = pp.law == LawKind::kLinear ? contact::Linear::normal(pp, rsum - dist, r_eff, 0, 0)
-                                                 : contact::HertzMindlin::normal(pp, rsum - dist, r_eff, 0, 0);
+      const auto nr = MixedLaw::normal(pp, rsum - dist, r_eff, 0, 0);
       strain += nr.strain_energy + 0.5 * nr.kt * pl.shear[k].squaredNorm();
     }
   const auto& wl = list_.wall_pairs;
@@ -487,8 +487,7 @@ void Engine::refresh_energies() {
     const auto geo = w.probe(p.x[i], p.radius[i], 0.0);
     if (!geo || geo->overlap <= 0.0) continue;
     const auto& pp = table_(p.material[i], w.material);
-    const auto nr = pp.law == LawKind::kLinear ? contact::Linear::normal(pp, geo->overlap, p.radius[i], 0, 0)
-                                               : contact::HertzMindlin::normal(pp, geo->overlap, p.radius[i], 0, 0);
+    const auto nr = MixedLaw::normal(pp, geo->overlap, p.radius[i], 0, 0);
     strain += nr.strain_energy + 0.5 * nr.kt * wl.shear[k].squaredNorm();
   }
   ledger_.strain = strain;
@@ -522,8 +521,7 @@ void Engine::wall_forces() {
     const double vn = v_c.dot(nrm);
     const Vec3 vt = v_c - vn * nrm;
     const auto& pp = table_(p.material[i], w.material);
-    const auto nr = pp.law == LawKind::kLinear ? contact::Linear::normal(pp, overlap, ri, m_eff, vn)
-                                               : contact::HertzMindlin::normal(pp, overlap, ri, m_eff, vn);
+    const auto nr = MixedLaw::normal(pp, overlap, ri, m_eff, vn);
     const double fn = nr.force_elastic + nr.force_damping;
     const auto tr = contact::coulomb_spring(wl.shear[k], nrm, vt, dt_, nr.kt, nr.eta_t, pp.friction, fn);
     const Vec3 fs = fn * nrm + tr.force;  // on the sphere

@@ -128,7 +128,6 @@ class Engine {
   std::vector<ThreadRange> ranges_;
   long long ranges_build_ = -1;
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;  // overflow buffers
-  std::vector<double> thread_stiffness_sum_;   // density scaling: sum k per particle, per thread
   std::vector<double> stiffness_sum_, rot_stiffness_sum_;
   std::vector<double> scaled_inv_mass_, scaled_inv_inertia_;
   struct ThreadTally {

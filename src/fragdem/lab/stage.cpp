@@ -24,8 +24,6 @@ StageOrigin stage_origin(const io::StopRule& rule, const world::World& world) {
   return o;
 }
 
-double unbalanced_force_ratio(const engine::StepDiagnostics& d) { return d.unbalanced_force_ratio(); }
-
 double stop_progress(const io::StopRule& rule, const StageOrigin& o, const world::World& w,
                      const engine::Engine& engine) {
   double f = 0;
@@ -48,7 +46,7 @@ double stop_progress(const io::StopRule& rule, const StageOrigin& o, const world
       break;
     case io::StopKind::kEquilibrium: {
       if (w.step - o.step < 10) return 0.0;
-      const double r = unbalanced_force_ratio(engine.diagnostics());
+      const double r = engine.diagnostics().unbalanced_force_ratio();
       f = r <= rule.value ? 1.0 : rule.value / r;
       break;
     }

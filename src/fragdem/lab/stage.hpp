@@ -31,8 +31,6 @@ StageOrigin stage_origin(const io::StopRule& rule, const world::World& world);
 double stop_progress(const io::StopRule& rule, const StageOrigin& origin, const world::World& world,
                      const engine::Engine& engine);
 
-// The quasi-static diagnostic, with the no-contact cases made explicit.
-double unbalanced_force_ratio(const engine::StepDiagnostics& d);
 
 // Applies one `set` action at a stage start (keys validated by the reader).
 void apply_set(const io::SetAction& action, world::World& world, engine::Engine& engine);

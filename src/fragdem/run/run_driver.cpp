@@ -151,7 +151,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         {"boundary_work", e.boundary_work},
         {"gravity_work", e.gravity_work},
         {"energy_residual", e.residual()},
-        {"unbalanced_force_ratio", lab::unbalanced_force_ratio(s.engine->diagnostics())}}},
+        {"unbalanced_force_ratio", s.engine->diagnostics().unbalanced_force_ratio()}}},
       {"history_units", history_units(s.history->columns())},
       {"scenario", io::scenario_to_json(s.scenario)},
   };
