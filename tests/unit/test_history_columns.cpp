@@ -49,16 +49,19 @@ TEST(HistoryColumns, ContractColumnsComeFirstInOrder) {
   const world::World w = small_world();
   const std::vector<int> probes = {2, 0};
   const auto cols = io::history_columns(w, probes);
-  ASSERT_EQ(cols.size(), 14u + 4u + 2u * 6u + 2u * 12u);
+  ASSERT_EQ(cols.size(), 14u + 7u + 2u * 6u + 2u * 12u);
   for (std::size_t k = 0; k < contract.size(); ++k) EXPECT_EQ(cols[k], contract[k]) << k;
   EXPECT_EQ(cols[14], "kinetic_translational");
   EXPECT_EQ(cols[17], "local_damping_dissipated");
-  EXPECT_EQ(cols[18], "wall.floor.fx");
-  EXPECT_EQ(cols[23], "wall.floor.uz");
-  EXPECT_EQ(cols[24], "wall.top.fx");
-  EXPECT_EQ(cols[30], "p2.x");
-  EXPECT_EQ(cols[39], "p2.fx");
-  EXPECT_EQ(cols[42], "p0.x");
+  EXPECT_EQ(cols[18], "bond_strain_energy");
+  EXPECT_EQ(cols[19], "bond_breakage_energy");
+  EXPECT_EQ(cols[20], "bonds_broken");
+  EXPECT_EQ(cols[21], "wall.floor.fx");
+  EXPECT_EQ(cols[26], "wall.floor.uz");
+  EXPECT_EQ(cols[27], "wall.top.fx");
+  EXPECT_EQ(cols[33], "p2.x");
+  EXPECT_EQ(cols[42], "p2.fx");
+  EXPECT_EQ(cols[45], "p0.x");
   EXPECT_EQ(cols.back(), "p0.fz");
 }
 

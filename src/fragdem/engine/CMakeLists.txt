@@ -1,4 +1,4 @@
-fragdem_module(engine engine.cpp engine_state.cpp time_step.cpp)
+fragdem_module(engine engine.cpp bond_forces.cpp engine_state.cpp time_step.cpp)
 target_link_libraries(fragdem_engine PUBLIC fragdem_contact fragdem_neighbor)
 if(FRAGDEM_OPENMP)
   target_link_libraries(fragdem_engine PUBLIC OpenMP::OpenMP_CXX)

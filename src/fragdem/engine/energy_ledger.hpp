@@ -1,5 +1,6 @@
 // The energy ledger: every term of the work-energy balance of the particle system, in J.
-//   residual = boundary_work + gravity_work + initial - (kinetic + strain + dissipated)
+//   residual = boundary_work + gravity_work + initial
+//              - (kinetic + strain + bond_strain + friction + viscous + local + bond_breakage)
 // Work terms and dissipation are cumulative since the start of the run; kinetic and strain
 // are the current values.  A small residual is the evidence that the terms are complete.
 #pragma once
@@ -10,6 +11,8 @@ struct EnergyLedger {
   double kinetic_translational = 0;  // sum m v^2 / 2
   double kinetic_rotational = 0;     // sum I w^2 / 2
   double strain = 0;                 // stored in contacts now (normal + tangential springs)
+  double bond_strain = 0;            // stored in intact bonds now
+  double bond_breakage = 0;          // released by bonds when they failed
   double friction = 0;               // dissipated by Coulomb slip
   double viscous = 0;                // dissipated by normal and tangential dashpots
   double local_damping = 0;          // dissipated by Cundall's local non-viscous damping
@@ -19,9 +22,10 @@ struct EnergyLedger {
 
   [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
   [[nodiscard]] double damping() const { return viscous + local_damping; }
-  [[nodiscard]] double dissipated() const { return friction + viscous + local_damping; }
+  [[nodiscard]] double stored() const { return strain + bond_strain; }
+  [[nodiscard]] double dissipated() const { return friction + viscous + local_damping + bond_breakage; }
   [[nodiscard]] double residual() const {
-    return boundary_work + gravity_work + initial - (kinetic() + strain + dissipated());
+    return boundary_work + gravity_work + initial - (kinetic() + stored() + dissipated());
   }
 };
 

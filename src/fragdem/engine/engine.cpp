@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "fragdem/bond/parallel_bond.hpp"
 #include "fragdem/contact/coulomb_spring.hpp"
 #include "fragdem/contact/hertz_mindlin.hpp"
 #include "fragdem/contact/linear.hpp"
@@ -90,13 +91,16 @@ void Engine::initialise() {
   thread_torque_.assign(static_cast<std::size_t>(threads_), {});
   tally_.assign(static_cast<std::size_t>(threads_), ThreadTally{});
   list_.rebuild(p, world_.walls, opt_.sort_every > 0, threads_);
+  world_.bonds.refresh_slots(p);
   if (opt_.density_scaling) {
     scaled_inv_mass_.assign(p.size(), 0.0);
     scaled_inv_inertia_.assign(p.size(), 0.0);
   }
+  bond_dt_ = 0.0;  // the state as it stands: no bond increment for a step not taken
   compute_forces();
+  bond_dt_ = dt_;
   compute_kinetic();
-  if (!initialised_) ledger_.initial = ledger_.kinetic() + ledger_.strain;
+  if (!initialised_) ledger_.initial = ledger_.kinetic() + ledger_.stored();
   initialised_ = true;
 }
 
@@ -206,7 +210,9 @@ void Engine::step(bool diagnostics) {
     const bool sort = opt_.sort_every > 0 && (list_.builds % opt_.sort_every) == 0;
     check_stability();
     list_.rebuild(world_.particles, world_.walls, sort, threads_);
+    if (sort) world_.bonds.refresh_slots(world_.particles);
   }
+  bond_dt_ = dt_;
   compute_forces();
   second_half();
   if (diagnostics) compute_kinetic();
@@ -239,13 +245,16 @@ void Engine::compute_forces() {
   } else {
     diag ? pair_forces<void, false, true>() : pair_forces<void, false, false>();
   }
+  bond_forces();
   wall_forces();
   body_forces();
   if (opt_.density_scaling) update_density_scaling();
   // Ledger terms from the per-thread tallies, summed in thread order (deterministic).
-  double strain = 0, power = 0, slip = 0, fsum = 0, ratio = 0;
+  double strain = 0, power = 0, slip = 0, fsum = 0, ratio = 0, bond_strain = 0, bond_fsum = 0;
   std::size_t contacts = 0;
   for (const auto& t : tally_) {
+    bond_strain += t.bond_strain;
+    bond_fsum += t.bond_force_sum;
     strain += t.strain;
     power += t.viscous_power;
     slip += t.slip;
@@ -253,11 +262,16 @@ void Engine::compute_forces() {
     contacts += t.contacts;
     ratio = std::max(ratio, t.max_ratio);
   }
-  if (diag) ledger_.strain = strain;
+  if (diag) {
+    ledger_.strain = strain;
+    ledger_.bond_strain = bond_strain;
+  }
   ledger_.viscous += power * dt_;
   ledger_.friction += slip;
   diag_.contacts = contacts;
-  if (diag) diag_.mean_contact_force = contacts ? fsum / static_cast<double>(contacts) : 0.0;
+  // Bonds carry load like contacts: both enter the mean force of the unbalanced-force ratio.
+  const std::size_t carriers = contacts + diag_.bonds;
+  if (diag) diag_.mean_contact_force = carriers ? (fsum + bond_fsum) / static_cast<double>(carriers) : 0.0;
   diag_.max_overlap_ratio = ratio;
   if (ratio > opt_.max_overlap_ratio) {
     const auto& worst = *std::max_element(tally_.begin(), tally_.end(),
@@ -491,6 +505,12 @@ void Engine::refresh_energies() {
     strain += nr.strain_energy + 0.5 * nr.kt * wl.shear[k].squaredNorm();
   }
   ledger_.strain = strain;
+  const auto& b = world_.bonds;
+  double bond_strain = 0;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    bond_strain += bond::parallel_bond_energy(b.kn[k], b.ks[k], bond::ParallelBondSection::of(b.radius[k]),
+                                              b.fn[k], b.fs[k], b.mn[k], b.ms[k]);
+  ledger_.bond_strain = bond_strain;
   compute_kinetic();
 }
 
@@ -556,6 +576,11 @@ void Engine::body_forces() {
   std::vector<double> alpha_of(world_.materials.size());
   for (std::size_t m = 0; m < alpha_of.size(); ++m) alpha_of[m] = world_.materials[m].local_damping;
   auto sign = [](double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); };
+  // The end-of-step velocity estimate uses the masses the dynamics use: under density scaling
+  // the fictitious ones (of the previous step; they change slowly).
+  const bool scaled = opt_.density_scaling && scaled_inv_mass_.size() == n;
+  const double* inv_m = scaled ? scaled_inv_mass_.data() : p.inv_mass.data();
+  const double* inv_i = scaled ? scaled_inv_inertia_.data() : p.inv_inertia.data();
 #pragma omp parallel num_threads(threads_)
   {
     const int t = thread_index();
@@ -577,8 +602,8 @@ void Engine::body_forces() {
           p.f[i][c] += fd;
           p.torque[i][c] += md;
           // Power at the velocity estimated for the end of the step (see tally_dissipation).
-          local_power -= fd * (p.v[i][c] + 0.5 * dt_ * p.inv_mass[i] * p.f[i][c]) +
-                         md * (p.w[i][c] + 0.5 * dt_ * p.inv_inertia[i] * p.torque[i][c]);
+          local_power -= fd * (p.v[i][c] + 0.5 * dt_ * inv_m[i] * p.f[i][c]) +
+                         md * (p.w[i][c] + 0.5 * dt_ * inv_i[i] * p.torque[i][c]);
         }
       }
     }

@@ -39,6 +39,8 @@ struct StepDiagnostics {
   double mean_contact_force = 0;   // [N]
   double mean_unbalanced_force = 0;// mean |resultant| over free particles [N]
   double max_overlap_ratio = 0;    // max delta / min(R_i, R_j)
+  std::size_t bonds = 0;           // intact bonds after the step
+  std::size_t bonds_broken = 0;    // bonds that failed during the step
   // Infinite when particles feel a force (gravity) but touch nothing: far from equilibrium.
   [[nodiscard]] double unbalanced_force_ratio() const {
     if (mean_contact_force > 0) return mean_unbalanced_force / mean_contact_force;
@@ -95,6 +97,8 @@ class Engine {
   void compute_forces();
   template <class Law, bool kScaled, bool kDiag>
   void pair_forces();
+  void bond_forces();
+  void apply_bond_breaks();
   void wall_forces();
   void body_forces();
   void update_density_scaling();
@@ -135,12 +139,23 @@ class Engine {
     double gravity_work = 0, constraint_work = 0;  // integrator partial sums
     double local_power = 0, unbalanced = 0;         // body-force partial sums
     double kinetic_translational = 0, kinetic_rotational = 0;
+    double bond_strain = 0, bond_force_sum = 0;
     std::size_t free_count = 0;
     std::size_t contacts = 0;
     std::uint32_t worst_i = 0, worst_j = 0;
     char pad[64];  // keep tallies of different threads on different cache lines
   };
   std::vector<ThreadTally> tally_;
+  // Bonds: each thread takes the bonds whose lower slot lies in its particle range; forces
+  // on upper slots beyond the range go to per-thread overflow buffers, as for contacts.
+  struct BondBreakCandidate {
+    std::uint32_t bond = 0;
+    world::BondBreak record;
+  };
+  std::vector<std::vector<Vec3>> bond_force_over_, bond_torque_over_;
+  std::vector<std::vector<BondBreakCandidate>> bond_breaks_;
+  std::vector<std::uint8_t> bond_flag_;
+  double bond_dt_ = 0;  // 0 while initialising: forces from the stored state, no increment
 };
 
 }  // namespace fragdem::engine

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "fragdem/bond/parallel_bond.hpp"
+
 namespace fragdem::engine {
 
 double critical_step(const world::World& world, const contact::PairTable& table) {
@@ -31,6 +33,24 @@ double critical_step(const world::World& world, const contact::PairTable& table)
       } else {
         best = std::min(best, std::sqrt(p.mass[i] / std::max(pp.kn, pp.ks)));
       }
+    }
+  }
+  // Bonds act in parallel with the contact of their two balls: sqrt(m / k) with the summed
+  // normal stiffness for translation, and sqrt(I / k_rot) for rotation, where the bond's
+  // bending stiffness kn I and its shear force's lever arm ks A a^2 resist a ball's spin.
+  const auto& b = world.bonds;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::uint32_t i = p.slot_of(b.id_a[k]), j = p.slot_of(b.id_b[k]);
+    const auto sec = bond::ParallelBondSection::of(b.radius[k]);
+    const auto& pp = table(p.material[i], p.material[j]);
+    const double k_contact = pp.law == world::LawKind::kLinear ? std::max(pp.kn, pp.ks) : 0.0;
+    for (std::uint32_t s : {i, j}) {
+      if (p.fixed[s]) continue;
+      const double a = p.radius[s];
+      const double kt = std::max(b.kn[k], b.ks[k]) * sec.area + k_contact;
+      const double kr = b.ks[k] * sec.area * a * a + b.kn[k] * sec.inertia + b.ks[k] * sec.polar;
+      best = std::min(best, std::sqrt(p.mass[s] / kt));
+      if (kr > 0) best = std::min(best, std::sqrt(0.4 * p.mass[s] * a * a / kr));
     }
   }
   return best == std::numeric_limits<double>::max() ? 1e-6 : best;

@@ -10,6 +10,8 @@ fragdem_module(io
   read_bodies.cpp
   read_walls.cpp
   read_stages.cpp
+  read_bonds.cpp
+  read_lab.cpp
   particle_checks.cpp
   toml_precheck.cpp
   # writers

@@ -53,7 +53,7 @@ void history_row(const world::World& world, const engine::Engine& engine,
   out.push_back(engine.dt());
   out.push_back(static_cast<double>(p.size()));
   out.push_back(static_cast<double>(d.contacts));
-  out.push_back(0.0);  // bonds: none until bonded particles are introduced
+  out.push_back(static_cast<double>(world.bonds.size()));
   out.push_back(e.kinetic());
   out.push_back(e.strain);
   out.push_back(e.friction);
@@ -67,6 +67,9 @@ void history_row(const world::World& world, const engine::Engine& engine,
   out.push_back(e.kinetic_rotational);
   out.push_back(e.viscous);
   out.push_back(e.local_damping);
+  out.push_back(e.bond_strain);
+  out.push_back(e.bond_breakage);
+  out.push_back(static_cast<double>(world.bond_breaks.size()));
   for (const auto& wall : world.walls) {
     push3(out, wall.force);
     push3(out, wall.displacement());

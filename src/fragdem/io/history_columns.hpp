@@ -1,7 +1,8 @@
 // The columns of history.csv (SCENARIO.md, "Outputs in DIR") and one row of them.
 //   1. the contract columns, always present, in this order (kHistoryCoreColumns);
 //   2. the ledger split: kinetic_translational, kinetic_rotational, viscous_dissipated,
-//      local_damping_dissipated;
+//      local_damping_dissipated, bond_strain_energy, bond_breakage_energy (J), bonds_broken
+//      (cumulative count); `bonds` counts the intact bonds;
 //   3. per wall, in World order: wall.<name>.fx .fy .fz (force by particles on the wall, N)
 //      and .ux .uy .uz (displacement from the start, m);
 //   4. per probe: p<i>.x .y .z (m), .vx .vy .vz (m/s), .wx .wy .wz (rad/s), .fx .fy .fz
@@ -27,9 +28,9 @@ inline constexpr std::array<std::string_view, 14> kHistoryCoreColumns = {
     "damping_dissipated", "boundary_work", "gravity_work",
     "energy_residual", "unbalanced_force_ratio"};
 
-inline constexpr std::array<std::string_view, 4> kHistoryLedgerColumns = {
+inline constexpr std::array<std::string_view, 7> kHistoryLedgerColumns = {
     "kinetic_translational", "kinetic_rotational", "viscous_dissipated",
-    "local_damping_dissipated"};
+    "local_damping_dissipated", "bond_strain_energy", "bond_breakage_energy", "bonds_broken"};
 
 // Column names for this world's walls and the given probes (particle indices).
 [[nodiscard]] std::vector<std::string> history_columns(const world::World& world,

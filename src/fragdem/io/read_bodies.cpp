@@ -1,4 +1,5 @@
 // [[particle]] and [[generate]].
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <system_error>
@@ -58,6 +59,37 @@ void read_particle_file(const TableReader& r, ReadContext& c, const std::string&
   c.scenario.generators.emplace_back(std::move(g));
 }
 
+void read_hcp_cluster(const TableReader& r, ReadContext& c, const std::string& material) {
+  HcpClusterGenerator g;
+  g.material = material;
+  g.where = r.where();
+  if (auto v = r.quantity("radius")) g.radius = *v;
+  if (auto v = r.quantity("diameter")) g.diameter = *v;
+  if (auto v = r.vector("center")) g.center = *v;
+  if (auto v = r.quantity("layer_angle")) g.layer_angle = *v;
+  if (auto v = r.quantity("flatten")) g.flatten = *v;
+  if (auto v = r.quantity("porosity")) g.porosity = *v;
+  if (auto v = r.integer("flaw_count")) g.flaw_count = static_cast<int>(std::min<std::int64_t>(*v, 1'000'000'000));
+  if (auto v = r.integer("flaw_size")) g.flaw_size = static_cast<int>(std::min<std::int64_t>(*v, 1'000'000'000));
+  if (g.porosity > 0 && g.flaw_count > 0)
+    r.report("flaw_count", "both porosity and flaw_count given; expected one way of making flaws");
+  if (r.has("flaw_size") && g.flaw_count == 0)
+    r.report("flaw_size", "flaw_size without flaw_count; expected flaw_count = N as well");
+  if (auto v = r.string("bond")) {
+    c.bond_types.check(r, "bond", *v);
+    g.bond = *v;
+  }
+  g.bond_gap = r.quantity("bond_gap").value_or(1e-6 * g.radius);
+  if (auto v = r.vector("velocity")) g.velocity = *v;
+  if (g.radius > 0 && g.diameter > 0 && g.diameter < 2 * g.radius)
+    r.report("diameter", fmt::format("diameter {} m is smaller than one ball ({} m); expected D >= 2 x radius",
+                                     g.diameter, 2 * g.radius));
+  else if (g.radius > 0 && g.diameter > 0 && std::pow(g.diameter / (2 * g.radius), 3) * 0.75 > 5e7)
+    r.report("diameter", fmt::format("about {:.3g} balls; expected at most 5e7 (a larger ball radius or a "
+                                     "smaller grain)", std::pow(g.diameter / (2 * g.radius), 3) * 0.74));
+  c.scenario.generators.emplace_back(std::move(g));
+}
+
 }  // namespace
 
 void read_particles(const TableReader& root, ReadContext& c) {
@@ -89,6 +121,8 @@ void read_generators(const TableReader& root, ReadContext& c) {
     r.set_kind(*kind);
     if (*kind == "lattice")
       read_lattice(r, c, material);
+    else if (*kind == "hcp_cluster")
+      read_hcp_cluster(r, c, material);
     else
       read_particle_file(r, c, material);
   }

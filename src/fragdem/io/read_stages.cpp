@@ -9,8 +9,9 @@
 namespace fragdem::io {
 namespace {
 
-constexpr std::array<const char*, 5> kStopRules{"time", "steps", "wall_displacement",
-                                                "axial_strain", "equilibrium"};
+constexpr std::array<const char*, 7> kStopRules{"time",        "steps",        "wall_displacement",
+                                                "axial_strain", "equilibrium", "bonds_broken",
+                                                "fragmentation"};
 
 std::string stop_rule_list() {
   std::string s;
@@ -98,6 +99,22 @@ std::optional<StopRule> read_until(const TableReader& stage, ReadContext& c) {
   } else if (kind == "axial_strain") {
     rule.kind = StopKind::kAxialStrain;
     read_axial_strain(*u, c, rule);
+  } else if (kind == "bonds_broken") {
+    rule.kind = StopKind::kBondsBroken;
+    const auto v = u->integer("bonds_broken");
+    if (!v) return std::nullopt;
+    rule.value = static_cast<double>(*v);
+  } else if (kind == "fragmentation") {
+    rule.kind = StopKind::kFragmentation;
+    const auto t = u->subtable("fragmentation");
+    if (!t) return std::nullopt;
+    rule.wall = t->string("wall").value_or("top");
+    rule.base_wall = t->string("base_wall").value_or("bottom");
+    c.walls.check(*t, "wall", rule.wall);
+    c.walls.check(*t, "base_wall", rule.base_wall);
+    if (auto v = t->quantity("drop")) rule.drop = *v;
+    if (auto v = t->quantity("then")) rule.then = *v;
+    if (auto v = t->quantity("max_displacement")) rule.max_displacement = *v;
   } else {
     rule.kind = StopKind::kEquilibrium;
     const auto v = u->quantity("equilibrium");
@@ -262,6 +279,10 @@ void read_stages(const TableReader& root, ReadContext& c) {
   const auto stages = entries(root, "stage");
   if (const auto* n = root.find("stage"); n && n->is_array() && n->as_array()->empty())
     root.report("stage", "no stages; expected at least one [[stage]] with an `until` rule");
+  else if (!root.find("stage") && !root.find("lab"))
+    c.issues.add(root.where(), "stage",
+                 "missing required key `stage`; expected at least one [[stage]] with an `until` rule "
+                 "(or a [lab] preset, which adds its own stages)");
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const auto& r = stages[i];
     StageConfig s;

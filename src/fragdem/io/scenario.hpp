@@ -81,7 +81,71 @@ struct XyzrFileGenerator {              // [[generate]] kind = "file": "id x y z
   SourcePosition where;
 };
 
-using GeneratorConfig = std::variant<LatticeGenerator, XyzrFileGenerator>;
+// [[generate]] kind = "hcp_cluster": a crushable grain, equal balls on a hexagonal close
+// packing inside a sphere (seed sec. 3.2.2), optionally flattened, flawed and bonded.
+struct HcpClusterGenerator {
+  std::string material;
+  double radius = 0;                    // ball radius [m]
+  double diameter = 0;                  // grain diameter D [m]
+  Vec3 center = Vec3::Zero();
+  double layer_angle = 0;               // HCP layers' tilt from the horizontal [rad]
+  double flatten = 0;                   // fraction of D trimmed off in z, in total
+  double porosity = 0;                  // fraction of balls removed at random
+  int flaw_count = 0;                   // or: this many flaws ...
+  int flaw_size = 1;                    // ... of this many balls each
+  std::string bond;                     // [[bond_type]] joining touching balls; empty = none
+  double bond_gap = 0;                  // surfaces closer than this count as touching [m]
+  Vec3 velocity = Vec3::Zero();
+  SourcePosition where;
+};
+
+using GeneratorConfig = std::variant<LatticeGenerator, XyzrFileGenerator, HcpClusterGenerator>;
+
+enum class StrengthDistribution { kConstant, kNormal, kWeibull };
+
+// [[bond_type]]: parallel-bond properties (Potyondy & Cundall 2004; seed table 3.1).
+struct BondTypeConfig {
+  std::string name;
+  double radius_multiplier = 1.0;       // bond radius / smaller ball radius
+  std::optional<double> kn, ks;         // stiffness per unit area [N/m^3]
+  std::optional<double> young;          // or from moduli: kn = E / (R_a + R_b) ...
+  std::optional<double> shear_modulus;  // ... ks = G / (R_a + R_b)   (seed ch. 4)
+  double tensile_strength = 0;          // sigma_c [Pa]
+  std::optional<double> shear_strength; // tau_c [Pa]; default = tensile
+  StrengthDistribution distribution = StrengthDistribution::kConstant;
+  double strength_cv = 0;               // normal: standard deviation / mean
+  double weibull_modulus = 0;           // weibull: shape m (scale gives the stated mean)
+  SourcePosition where;
+};
+
+// [[bond]]: one explicit bond between two scenario particles.
+struct BondConfig {
+  int a = 0, b = 0;                     // particle indices
+  std::string type;
+  SourcePosition where;
+};
+
+enum class LabTest { kNone, kSingleGrainCrush, kShielding };
+
+// [lab]: a laboratory preset that adds walls, stages and results (seed ch. 3).
+struct LabConfig {
+  LabTest test = LabTest::kNone;
+  std::string platen_material;          // default: the grain's material
+  double platen_velocity = 0;           // approach speed of each moving platen [m/s]
+  bool bottom_fixed = false;            // true: only the top platen moves
+  double force_drop = 0.3;              // first fragmentation: force below (1 - drop) x peak
+  std::optional<double> post_peak_displacement;  // [m]; default 2 % of D
+  std::optional<double> max_displacement;        // [m]; default 30 % of D
+  double kappa = 0.9;                   // sigma = kappa F / d^2 (seed eq. 3.1)
+  int settle_steps = 0;                 // steps under gravity before loading
+  // shielding
+  std::string shield_layout;            // "N1xN2" of seed table 3.2, or "random"
+  int shield_count = 0;                 // random layouts
+  double shield_radius = 0.05e-3;       // [m]
+  std::string shield_material;          // default: platen material
+  std::optional<double> shield_velocity;// [m/s]; default: platen velocity
+  SourcePosition where;
+};
 
 struct ServoConfig {
   std::optional<double> target_force;   // [N], along the wall normal, pushing on particles
@@ -105,13 +169,22 @@ struct WallConfig {
   SourcePosition where;
 };
 
-enum class StopKind { kTime, kSteps, kWallDisplacement, kAxialStrain, kEquilibrium };
+enum class StopKind {
+  kTime, kSteps, kWallDisplacement, kAxialStrain, kEquilibrium,
+  kBondsBroken,    // this many bonds failed since the stage start
+  kFragmentation,  // a loading force dropped below (1 - drop) x its peak, then `then` more approach
+};
 
 struct StopRule {
   StopKind kind = StopKind::kSteps;
   double value = 0;                     // time [s], steps, displacement [m], strain [-], ratio [-]
   std::string wall;                     // wall_displacement / axial_strain: the moving wall
   std::string base_wall;                // axial_strain: the opposite wall (gap = sample height)
+  // fragmentation: the force is the mean compressive force on wall and base_wall, the
+  // displacement their approach since the stage start.
+  double drop = 0.3;                    // fraction of the peak force lost
+  double then = 0;                      // further approach after the drop [m]
+  double max_displacement = 0;          // give up (status still completed) [m]; 0 = never
 };
 
 // A value assigned by a stage's `set` table, typed by the key it targets.
@@ -135,6 +208,7 @@ struct OutputConfig {
   std::optional<int> snapshot_every_steps;
   std::optional<double> snapshot_every_time;  // [s]
   std::optional<int> checkpoint_every_steps;  // periodic checkpoints (besides on interrupt)
+  std::optional<int> fragments_every_steps;   // fragments/fragments_<step>.csv (bonded runs)
 };
 
 struct Scenario {
@@ -148,6 +222,9 @@ struct Scenario {
   std::vector<WallConfig> walls;
   std::vector<StageConfig> stages;
   OutputConfig output;
+  std::vector<BondTypeConfig> bond_types;
+  std::vector<BondConfig> bonds;
+  LabConfig lab;
 };
 
 }  // namespace fragdem::io

@@ -74,6 +74,12 @@ json generator_json(const GeneratorConfig& g) {
     return {{"kind", "lattice"},     {"material", l->material},     {"radius", l->radius},
             {"spacing", l->spacing}, {"count", l->count},           {"origin", vec(l->origin)},
             {"jitter", l->jitter},   {"velocity", vec(l->velocity)}};
+  if (const auto* h = std::get_if<HcpClusterGenerator>(&g))
+    return {{"kind", "hcp_cluster"}, {"material", h->material},       {"radius", h->radius},
+            {"diameter", h->diameter}, {"center", vec(h->center)},    {"layer_angle", h->layer_angle},
+            {"flatten", h->flatten},  {"porosity", h->porosity},      {"flaw_count", h->flaw_count},
+            {"flaw_size", h->flaw_size}, {"bond", h->bond},           {"bond_gap", h->bond_gap},
+            {"velocity", vec(h->velocity)}};
   const auto& f = std::get<XyzrFileGenerator>(g);
   return {
       {"kind", "file"}, {"material", f.material}, {"path", f.path}, {"velocity", vec(f.velocity)}};
@@ -116,6 +122,12 @@ json until_json(const StopRule& u) {
       return {{"axial_strain", {{"value", u.value}, {"wall", u.wall}, {"base_wall", u.base_wall}}}};
     case StopKind::kEquilibrium:
       return {{"equilibrium", u.value}};
+    case StopKind::kBondsBroken:
+      return {{"bonds_broken", static_cast<std::int64_t>(u.value)}};
+    case StopKind::kFragmentation:
+      return {{"fragmentation",
+               {{"wall", u.wall}, {"base_wall", u.base_wall}, {"drop", u.drop}, {"then", u.then},
+                {"max_displacement", u.max_displacement}}}};
   }
   return nullptr;
 }
@@ -139,7 +151,47 @@ json output_json(const OutputConfig& o) {
           {"probes", o.probes},
           {"snapshot_every_steps", optional(o.snapshot_every_steps)},
           {"snapshot_every_time", optional(o.snapshot_every_time)},
-          {"checkpoint_every_steps", optional(o.checkpoint_every_steps)}};
+          {"checkpoint_every_steps", optional(o.checkpoint_every_steps)},
+          {"fragments_every_steps", optional(o.fragments_every_steps)}};
+}
+
+json bond_type_json(const BondTypeConfig& b) {
+  const char* dist[] = {"constant", "normal", "weibull"};
+  return {{"name", b.name},
+          {"model", "parallel"},
+          {"radius_multiplier", b.radius_multiplier},
+          {"normal_stiffness", optional(b.kn)},
+          {"shear_stiffness", optional(b.ks)},
+          {"young", optional(b.young)},
+          {"shear_modulus", optional(b.shear_modulus)},
+          {"tensile_strength", b.tensile_strength},
+          {"shear_strength", optional(b.shear_strength)},
+          {"strength_distribution", dist[static_cast<int>(b.distribution)]},
+          {"strength_cv", b.strength_cv},
+          {"weibull_modulus", b.weibull_modulus}};
+}
+
+json bond_json(const BondConfig& b) { return {{"particles", {b.a, b.b}}, {"type", b.type}}; }
+
+json lab_json(const LabConfig& l) {
+  if (l.test == LabTest::kNone) return nullptr;
+  json j = {{"test", l.test == LabTest::kShielding ? "shielding" : "single_grain_crush"},
+            {"platen_material", l.platen_material},
+            {"platen_velocity", l.platen_velocity},
+            {"bottom_fixed", l.bottom_fixed},
+            {"force_drop", l.force_drop},
+            {"post_peak_displacement", optional(l.post_peak_displacement)},
+            {"max_displacement", optional(l.max_displacement)},
+            {"kappa", l.kappa},
+            {"settle_steps", l.settle_steps}};
+  if (l.test == LabTest::kShielding) {
+    j["shield_layout"] = l.shield_layout;
+    j["shield_count"] = l.shield_count;
+    j["shield_radius"] = l.shield_radius;
+    j["shield_material"] = l.shield_material;
+    j["shield_velocity"] = optional(l.shield_velocity);
+  }
+  return j;
 }
 
 template <class T, class F>
@@ -161,7 +213,10 @@ json scenario_to_json(const Scenario& s) {
           {"generators", list(s.generators, generator_json)},
           {"walls", list(s.walls, wall_json)},
           {"stages", list(s.stages, stage_json)},
-          {"output", output_json(s.output)}};
+          {"output", output_json(s.output)},
+          {"bond_types", list(s.bond_types, bond_type_json)},
+          {"bonds", list(s.bonds, bond_json)},
+          {"lab", lab_json(s.lab)}};
 }
 
 }  // namespace fragdem::io

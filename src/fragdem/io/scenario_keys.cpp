@@ -23,6 +23,8 @@ constexpr Interval kUnitClosedOpen{0, 1, false, true};  // [0, 1)
 constexpr Interval kUnitOpen{0, 1, true, true};         // (0, 1)
 constexpr Interval kPoisson{-1, 0.5, true, true};       // (-1, 0.5)
 constexpr Interval kJitter{0, 0.5, false, true};        // [0, 0.5)
+constexpr Interval kFlatten{0, 0.9, false, true};       // [0, 0.9)
+constexpr Dimension kStiffnessPerArea{-2, 1, -2, 0};    // N/m^3 (parallel bond)
 
 // Short constructors keep the table below readable as a table.
 KeySpec table(std::string path, std::string description, bool required = false) {
@@ -145,11 +147,39 @@ std::vector<KeySpec> build_keys() {
   // [[generate]]
   const std::vector<std::string> lattice{"lattice"};
   k.push_back(entries("generate", "Particle generators, appended after explicit particles."));
-  k.push_back(choice("generate[].kind", true, "", {"lattice", "file"},
-                     "\"lattice\": simple cubic lattice; \"file\": \"id x y z r\" rows in SI."));
+  const std::vector<std::string> hcp{"hcp_cluster"};
+  k.push_back(choice("generate[].kind", true, "", {"lattice", "file", "hcp_cluster"},
+                     "\"lattice\": simple cubic lattice; \"file\": \"id x y z r\" rows in SI; "
+                     "\"hcp_cluster\": a crushable grain of equal balls on a hexagonal close packing."));
   k.push_back(text("generate[].material", true, "", "Material name."));
   k.push_back(only_for(
-      quantity("generate[].radius", kLength, kPositive, true, "", "Sphere radius."), lattice));
+      quantity("generate[].radius", kLength, kPositive, true, "", "Sphere (ball) radius."),
+      {"lattice", "hcp_cluster"}));
+  k.push_back(only_for(quantity("generate[].diameter", kLength, kPositive, true, "",
+                                "Grain diameter D: balls lie wholly inside this sphere."),
+                       hcp));
+  k.push_back(only_for(vector("generate[].center", kLength, false, "[0, 0, 0]", "Grain centre."), hcp));
+  k.push_back(only_for(quantity("generate[].layer_angle", kAngle, kAny, false, "0",
+                                "Tilt of the HCP layers from the horizontal (seed: 0, 30, 45, 60, 90 deg)."),
+                       hcp));
+  k.push_back(only_for(quantity("generate[].flatten", kDimensionless, kFlatten, false, "0",
+                                "Fraction of D trimmed off top and bottom together (seed: 0.05)."),
+                       hcp));
+  k.push_back(only_for(quantity("generate[].porosity", kDimensionless, kUnitClosedOpen, false, "0",
+                                "Fraction of balls removed at random (flaws of one ball)."),
+                       hcp));
+  k.push_back(only_for(integer("generate[].flaw_count", kNonNegative, "0",
+                               "Number of flaws of `flaw_size` balls (instead of porosity)."),
+                       hcp));
+  k.push_back(only_for(integer("generate[].flaw_size", kAtLeastOne, "1",
+                               "Balls per flaw: <= 10 a ball and touching neighbours; > 10 the "
+                               "nearest balls around a centre."),
+                       hcp));
+  k.push_back(only_for(text("generate[].bond", false, "", "Bond type joining every touching pair; none if absent."),
+                       hcp));
+  k.push_back(only_for(quantity("generate[].bond_gap", kLength, kNonNegative, false, "1e-6 x radius",
+                                "Surfaces closer than this are bonded."),
+                       hcp));
   k.push_back(only_for(
       quantity("generate[].spacing", kLength, kPositive, true, "", "Centre-to-centre distance."),
       lattice));
@@ -168,6 +198,67 @@ std::vector<KeySpec> build_keys() {
                     "Text file of \"id x y z r\" rows (SI), relative to the scenario file."),
                {"file"}));
   k.push_back(vector("generate[].velocity", kVelocity, false, "[0, 0, 0]", "Initial velocity."));
+
+  // [[bond_type]], [[bond]]
+  k.push_back(entries("bond_type", "Parallel-bond properties (Potyondy & Cundall 2004, seed eqs. 3.5-3.7)."));
+  k.push_back(text("bond_type[].name", true, "", "Unique name, used by generators and [[bond]]."));
+  k.push_back(choice("bond_type[].model", false, "\"parallel\"", {"parallel"}, "Bond model."));
+  k.push_back(quantity("bond_type[].radius_multiplier", kDimensionless, kPositive, false, "1",
+                       "Bond radius / smaller ball radius."));
+  k.push_back(quantity("bond_type[].normal_stiffness", kStiffnessPerArea, kPositive, false, "",
+                       "Normal stiffness per unit area kn (seed table 3.1: 1.6e13 N/m^3); or give young."));
+  k.push_back(quantity("bond_type[].shear_stiffness", kStiffnessPerArea, kPositive, false,
+                       "normal_stiffness", "Shear stiffness per unit area ks."));
+  k.push_back(quantity("bond_type[].young", kPressure, kPositive, false, "",
+                       "Bond modulus: kn = E / (R_a + R_b) per bond (seed ch. 4)."));
+  k.push_back(quantity("bond_type[].shear_modulus", kPressure, kPositive, false, "young / 2.5",
+                       "ks = G / (R_a + R_b) per bond, with young."));
+  k.push_back(quantity("bond_type[].tensile_strength", kPressure, kPositive, true, "",
+                       "Normal strength sigma_c (mean when scattered)."));
+  k.push_back(quantity("bond_type[].shear_strength", kPressure, kPositive, false, "tensile_strength",
+                       "Shear strength tau_c (mean when scattered)."));
+  k.push_back(choice("bond_type[].strength_distribution", false, "\"constant\"",
+                     {"constant", "normal", "weibull"},
+                     "Per-bond scatter of both strengths, drawn from run.seed."));
+  k.push_back(quantity("bond_type[].strength_cv", kDimensionless, kNonNegative, false, "0",
+                       "normal: standard deviation / mean (draws below 1 % of the mean are redrawn)."));
+  k.push_back(quantity("bond_type[].weibull_modulus", kDimensionless, kPositive, false, "",
+                       "weibull: shape m; the scale is set so the mean is the given strength."));
+  k.push_back(entries("bond", "Explicit bonds between scenario particles."));
+  k.push_back(of_type(integer("bond[].particles", kNonNegative, "", "The two particle indices (required)."),
+                      VT::kIntegerArray));
+  k.push_back(text("bond[].type", true, "", "Bond type name."));
+
+  // [lab]
+  const std::vector<std::string> shield{"shielding"};
+  k.push_back(table("lab", "Laboratory preset: adds walls, stages and results (seed ch. 3)."));
+  k.push_back(choice("lab.test", true, "", {"single_grain_crush", "shielding"},
+                     "The test; the grain is the first hcp_cluster generator."));
+  k.push_back(text("lab.platen_material", false, "the grain's material", "Material of the platens."));
+  k.push_back(quantity("lab.platen_velocity", kVelocity, kPositive, true, "",
+                       "Approach speed of each moving platen."));
+  k.push_back(boolean("lab.bottom_fixed", "false", "Only the top platen moves."));
+  k.push_back(quantity("lab.force_drop", kDimensionless, kUnitOpen, false, "0.3",
+                       "First fragmentation: the platen force falls below (1 - drop) x its running peak."));
+  k.push_back(quantity("lab.post_peak_displacement", kLength, kPositive, false, "2 % of D",
+                       "Further platen approach after the first fragmentation."));
+  k.push_back(quantity("lab.max_displacement", kLength, kPositive, false, "30 % of D",
+                       "Stop loading here if no fragmentation was seen."));
+  k.push_back(quantity("lab.kappa", kDimensionless, kPositive, false, "0.9",
+                       "Strength sigma = kappa F / d^2 (seed eq. 3.1)."));
+  k.push_back(integer("lab.settle_steps", kNonNegative, "0", "Steps under gravity before loading."));
+  k.push_back(only_for(text("lab.shield_layout", true, "",
+                            "\"N1xN2\" of seed table 3.2 (e.g. \"10x3\") or \"random\"."),
+                       shield));
+  k.push_back(only_for(integer("lab.shield_count", kAtLeastOne, "", "Walls of a random layout."), shield));
+  k.push_back(only_for(quantity("lab.shield_radius", kLength, kPositive, false, "0.05 mm",
+                                "Radius of the shielding disks."),
+                       shield));
+  k.push_back(only_for(text("lab.shield_material", false, "platen_material", "Material of the shielding walls."),
+                       shield));
+  k.push_back(only_for(quantity("lab.shield_velocity", kVelocity, kPositive, false, "platen_velocity",
+                                "Approach speed of the shielding walls until the first bond breaks."),
+                       shield));
 
   // [[wall]]
   const std::vector<std::string> flat{"plane", "disk"};
@@ -208,7 +299,7 @@ std::vector<KeySpec> build_keys() {
                        "cylinder cell's cross-section for a plane)."));
 
   // [[stage]]
-  k.push_back(entries("stage", "Stages, run in order; at least one.", true));
+  k.push_back(entries("stage", "Stages, run in order; at least one unless [lab] adds its own (they run first).", false));
   k.push_back(text("stage[].name", false, "\"stage-N\"", "Unique name, reported in run.json."));
   k.push_back(table("stage[].until", "Stop rule: exactly one of the keys below.", true));
   k.push_back(quantity("stage[].until.time", kTime, kPositive, false, "", "Stage duration."));
@@ -228,6 +319,18 @@ std::vector<KeySpec> build_keys() {
                    "Opposite wall; the gap is the sample height."));
   k.push_back(quantity("stage[].until.equilibrium", kDimensionless, kPositive, false, "",
                        "Stop when the mean unbalanced force ratio falls below it."));
+  k.push_back(integer("stage[].until.bonds_broken", kAtLeastOne, "",
+                      "Stop when this many bonds have failed since the stage start."));
+  k.push_back(table("stage[].until.fragmentation",
+                    "Stop a set approach after the loading force first drops (see the user guide)."));
+  k.push_back(text("stage[].until.fragmentation.wall", false, "\"top\"", "Loading wall."));
+  k.push_back(text("stage[].until.fragmentation.base_wall", false, "\"bottom\"", "Opposite wall."));
+  k.push_back(quantity("stage[].until.fragmentation.drop", kDimensionless, kUnitOpen, false, "0.3",
+                       "Fraction of the running peak force lost at fragmentation."));
+  k.push_back(quantity("stage[].until.fragmentation.then", kLength, kNonNegative, true, "",
+                       "Further approach of the walls after the drop."));
+  k.push_back(quantity("stage[].until.fragmentation.max_displacement", kLength, kPositive, false, "",
+                       "Stop anyway at this approach (no fragmentation found)."));
   k.push_back({"stage[].set",
                VT::kOpenTable,
                {},
@@ -270,6 +373,28 @@ std::vector<KeySpec> build_keys() {
                       VT::kStepsOrTime));
   k.push_back(integer("output.checkpoint_every", kAtLeastOne, "",
                       "Steps between periodic checkpoints; none if absent."));
+  k.push_back(integer("output.fragments_every", kAtLeastOne, "",
+                      "Steps between fragments/fragments_<step>.csv files (bonded runs); fragments.csv "
+                      "is always written at the end."));
+
+  // [sweep]: read by `fragdem sweep`; `fragdem run` ignores it.
+  k.push_back(table("sweep", "Parameter sweep for `fragdem sweep FILE` (ignored by `fragdem run`)."));
+  k.push_back({"sweep.parameters",
+               VT::kOpenTable,
+               {},
+               kAny,
+               false,
+               "",
+               {},
+               {},
+               "Scenario keys (as for --set, e.g. \"material[0].friction\") mapped to a list of "
+               "values, or to a range table { from, to, count, scale = \"linear\" | \"log\" }."});
+  k.push_back(choice("sweep.combine", false, "\"grid\"", {"grid", "zip"},
+                     "grid: every combination of the parameter lists; zip: the i-th values together."));
+  k.push_back(integer("sweep.replicas", kAtLeastOne, "1",
+                      "Runs per combination, with seeds run.seed, run.seed + 1, ..."));
+  k.push_back(integer("sweep.jobs", kNonNegative, "0", "Runs at once (processes); 0 = all cores."));
+  k.push_back(integer("sweep.threads_per_run", kAtLeastOne, "1", "Threads of each run."));
   return k;
 }
 

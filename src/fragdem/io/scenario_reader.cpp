@@ -112,6 +112,7 @@ void read_output(const TableReader& root, ReadContext& c) {
   };
   if (auto v = r->integer("history_every")) out.history_every = as_int(*v);
   if (auto v = r->integer("checkpoint_every")) out.checkpoint_every_steps = as_int(*v);
+  if (auto v = r->integer("fragments_every")) out.fragments_every_steps = as_int(*v);
   if (const auto* n = r->find("snapshot_every")) {
     const auto* f = n->as_floating_point();
     if (n->is_string()) {
@@ -175,10 +176,13 @@ Scenario read_scenario_string(std::string_view toml_text, const std::string& fil
   read_run(root, c);
   read_materials(root, c);
   read_interactions(root, c);
+  read_bond_types(root, c);
   read_particles(root, c);
   read_generators(root, c);
+  read_explicit_bonds(root, c);
   read_walls(root, c);
   read_stages(root, c);
+  read_lab(root, c);
   read_output(root, c);
   check_particle_geometry(c);
   if (!issues.empty()) throw ScenarioError(issues.take());

@@ -37,6 +37,7 @@ struct ReadContext {
   NameIndex materials{"material"};
   NameIndex walls{"wall"};
   NameIndex stages{"stage"};
+  NameIndex bond_types{"bond type"};
 };
 
 // The [[key]] entries of the document; reports a plain table or non-table elements.
@@ -50,6 +51,9 @@ void read_generators(const TableReader& root, ReadContext& c);
 void read_walls(const TableReader& root, ReadContext& c);
 void read_stages(const TableReader& root, ReadContext& c);
 void read_output(const TableReader& root, ReadContext& c);
+void read_bond_types(const TableReader& root, ReadContext& c);
+void read_explicit_bonds(const TableReader& root, ReadContext& c);
+void read_lab(const TableReader& root, ReadContext& c);
 
 // Explicit particles overlapping each other or crossing a cylinder wall.
 void check_particle_geometry(ReadContext& c);

@@ -20,11 +20,49 @@ StageOrigin stage_origin(const io::StopRule& rule, const world::World& world) {
   o.step = world.step;
   o.time = world.time;
   for (const auto& w : world.walls) o.wall_points.push_back(w.point);
-  if (rule.kind == io::StopKind::kAxialStrain) o.gap = axial_gap(rule, world);
+  if (rule.kind == io::StopKind::kAxialStrain || rule.kind == io::StopKind::kFragmentation)
+    o.gap = axial_gap(rule, world);
+  o.bonds_broken = static_cast<long long>(world.bond_breaks.size());
   return o;
 }
 
-double stop_progress(const io::StopRule& rule, const StageOrigin& o, const world::World& w,
+double loading_force(const world::World& w, int a, int b) {
+  const auto& top = w.walls[static_cast<std::size_t>(a)];
+  const auto& base = w.walls[static_cast<std::size_t>(b)];
+  return -0.5 * (top.force.dot(top.normal) + base.force.dot(base.normal));
+}
+
+double wall_approach(const world::World& w, int a, int b) {
+  const auto& top = w.walls[static_cast<std::size_t>(a)];
+  const auto& base = w.walls[static_cast<std::size_t>(b)];
+  return std::abs((top.start_point - base.start_point).dot(top.normal)) -
+         std::abs((top.point - base.point).dot(top.normal));
+}
+
+static double fragmentation_progress(const io::StopRule& rule, StageOrigin& o, const world::World& w) {
+  const int a = w.wall_index(rule.wall), b = w.wall_index(rule.base_wall);
+  auto& m = o.monitor;
+  m.force = loading_force(w, a, b);
+  m.displacement = o.gap - std::abs((w.walls[static_cast<std::size_t>(a)].point -
+                                     w.walls[static_cast<std::size_t>(b)].point).dot(w.walls[static_cast<std::size_t>(a)].normal));
+  if (!m.fragmented) {
+    if (m.force > m.peak_force) {
+      m.peak_force = m.force;
+      m.peak_displacement = m.displacement;
+      m.peak_bonds_broken = static_cast<long long>(w.bond_breaks.size());
+      m.peak_time = w.time;
+    } else if (m.peak_force > 0 && m.force < (1.0 - rule.drop) * m.peak_force) {
+      m.fragmented = true;
+      m.fragmentation_displacement = m.displacement;
+    }
+  }
+  if (rule.max_displacement > 0 && m.displacement >= rule.max_displacement) return 1.0;
+  if (!m.fragmented) return 0.0;
+  if (rule.then <= 0) return 1.0;
+  return (m.displacement - m.fragmentation_displacement) / rule.then;
+}
+
+double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::World& w,
                      const engine::Engine& engine) {
   double f = 0;
   switch (rule.kind) {
@@ -43,6 +81,12 @@ double stop_progress(const io::StopRule& rule, const StageOrigin& o, const world
     }
     case io::StopKind::kAxialStrain:
       f = o.gap > 0 ? (1.0 - axial_gap(rule, w) / o.gap) / rule.value : 0.0;
+      break;
+    case io::StopKind::kBondsBroken:
+      f = static_cast<double>(static_cast<long long>(w.bond_breaks.size()) - o.bonds_broken) / rule.value;
+      break;
+    case io::StopKind::kFragmentation:
+      f = fragmentation_progress(rule, o, w);
       break;
     case io::StopKind::kEquilibrium: {
       if (w.step - o.step < 10) return 0.0;

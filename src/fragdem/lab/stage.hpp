@@ -10,12 +10,28 @@
 
 namespace fragdem::lab {
 
+// The loading curve of a fragmentation stage: force F (mean compressive force on the two
+// walls) against the approach u of the walls since the stage start.  The first fragmentation
+// is the first time F falls below (1 - drop) x the running peak of F; the peak then is the
+// "first peak" of seed sec. 3.2.2 (force, approach and broken bonds at that peak).
+struct FragmentationMonitor {
+  double peak_force = 0;         // running maximum of F until fragmentation [N]
+  double peak_displacement = 0;  // u at that maximum [m]
+  long long peak_bonds_broken = 0;  // bonds broken (since the run start) at that maximum
+  double peak_time = 0;          // [s]
+  bool fragmented = false;
+  double fragmentation_displacement = 0;  // u when the drop was seen [m]
+  double force = 0, displacement = 0;     // the latest values
+};
+
 // The state at the start of a stage that its stop rule is measured from.
 struct StageOrigin {
   long long step = 0;
   double time = 0;               // [s]
   std::vector<Vec3> wall_points; // [m]
-  double gap = 0;                // axial_strain: initial wall gap [m]
+  double gap = 0;                // axial_strain, fragmentation: initial wall gap [m]
+  long long bonds_broken = 0;    // bonds broken before the stage
+  FragmentationMonitor monitor;  // fragmentation: updated as the stage runs
 };
 
 StageOrigin stage_origin(const io::StopRule& rule, const world::World& world);
@@ -28,8 +44,16 @@ StageOrigin stage_origin(const io::StopRule& rule, const world::World& world);
 //   equilibrium       : value / unbalanced-force ratio once the stage has run 10 steps
 //                       (ratio = mean |resultant| / mean |contact force|; infinite when
 //                       particles feel a force but touch nothing)
-double stop_progress(const io::StopRule& rule, const StageOrigin& origin, const world::World& world,
+//   bonds_broken      : bonds broken since the stage start / value
+//   fragmentation     : 0 until the drop; then (u - u_drop) / then; 1 at max_displacement
+// The fragmentation rule updates origin.monitor, so call this once per step.
+double stop_progress(const io::StopRule& rule, StageOrigin& origin, const world::World& world,
                      const engine::Engine& engine);
+
+// The mean compressive force on two facing walls [N] and their approach since their start
+// positions [m], along the first wall's normal.
+double loading_force(const world::World& world, int wall, int base_wall);
+double wall_approach(const world::World& world, int wall, int base_wall);
 
 
 // Applies one `set` action at a stage start (keys validated by the reader).

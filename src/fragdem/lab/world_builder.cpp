@@ -9,6 +9,11 @@
 #include <thread>
 
 #include "fragdem/core/random.hpp"
+#include "fragdem/genesis/flaws.hpp"
+#include "fragdem/genesis/hcp_cluster.hpp"
+#include "fragdem/genesis/touching_pairs.hpp"
+#include "fragdem/lab/bond_factory.hpp"
+#include "fragdem/lab/crush_lab.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -84,6 +89,80 @@ static void add_xyzr_file(world::World& w, const io::XyzrFileGenerator& g, const
   }
 }
 
+static int bond_type_index(const io::Scenario& s, const std::string& name) {
+  for (std::size_t k = 0; k < s.bond_types.size(); ++k)
+    if (s.bond_types[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+// Bonds every pair of the given particles whose surfaces are within `gap`.
+static void bond_touching(world::World& w, std::span<const std::uint32_t> ids, double gap, BondFactory& factory) {
+  auto& p = w.particles;
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  x.reserve(ids.size());
+  r.reserve(ids.size());
+  for (auto id : ids) {
+    x.push_back(p.x[p.slot_of(id)]);
+    r.push_back(p.radius[p.slot_of(id)]);
+  }
+  const auto pairs = genesis::touching_pairs(x, r, gap);
+  w.bonds.reserve(w.bonds.size() + pairs.size());
+  for (const auto& [a, b] : pairs)
+    w.bonds.add(ids[a], ids[b], factory.make(r[a], r[b]), x[b] - x[a]);
+}
+
+// A crushable grain (seed sec. 3.2.2 and 3.4): HCP balls in a sphere, flaws, bonds.
+static void add_hcp_cluster(world::World& w, const io::Scenario& s, const io::HcpClusterGenerator& g, int index) {
+  const int mat = w.material_index(g.material);
+  const double density = w.materials[static_cast<std::size_t>(mat)].density;
+  genesis::HcpClusterSpec spec;
+  spec.ball_radius = g.radius;
+  spec.diameter = g.diameter;
+  spec.layer_angle = g.layer_angle;
+  spec.flatten = g.flatten;
+  spec.center = g.center;
+  std::vector<Vec3> centres = genesis::hcp_cluster(spec);
+  if (centres.empty())
+    throw ScenarioError({{g.where, "generate", "the grain holds no whole ball; expected diameter well above 2 x radius"}});
+  try {
+    const std::uint64_t flaw_seed = mix_seed(s.run.seed ^ hash_name("flaws." + std::to_string(index)));
+    if (g.porosity > 0) {
+      const auto f = genesis::make_flaws(centres, g.radius, genesis::PorosityFlaws{g.porosity}, flaw_seed);
+      centres = genesis::remove_indices(centres, f.removed);
+    } else if (g.flaw_count > 0) {
+      const auto f = genesis::make_flaws(centres, g.radius, genesis::ClusteredFlaws{g.flaw_count, g.flaw_size}, flaw_seed);
+      centres = genesis::remove_indices(centres, f.removed);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError({{g.where, "generate", e.what()}});
+  }
+  std::vector<std::uint32_t> ids;
+  ids.reserve(centres.size());
+  for (const auto& c : centres) {
+    ids.push_back(w.particles.add({g.radius, c, g.velocity, Vec3::Zero(), mat, false, density}));
+    w.particles.cluster.back() = index;
+  }
+  if (g.bond.empty()) return;
+  const int type = bond_type_index(s, g.bond);
+  BondFactory factory(s.bond_types[static_cast<std::size_t>(type)], type, s.run.seed);
+  bond_touching(w, ids, g.bond_gap, factory);
+}
+
+static void add_explicit_bonds(world::World& w, const io::Scenario& s) {
+  std::vector<BondFactory> factories;
+  for (std::size_t k = 0; k < s.bond_types.size(); ++k)
+    factories.emplace_back(s.bond_types[k], static_cast<int>(k), s.run.seed ^ 0x5bd1e995ULL);
+  auto& p = w.particles;
+  for (const auto& b : s.bonds) {
+    const auto ia = p.slot_of(static_cast<std::uint32_t>(b.a)), ib = p.slot_of(static_cast<std::uint32_t>(b.b));
+    const int type = bond_type_index(s, b.type);
+    w.bonds.add(static_cast<std::uint32_t>(b.a), static_cast<std::uint32_t>(b.b),
+                factories[static_cast<std::size_t>(type)].make(p.radius[ia], p.radius[ib]),
+                p.x[ib] - p.x[ia]);
+  }
+}
+
 // Generated particles are checked here, where they exist (the reader checks explicit ones):
 // a sphere poking through an oedometer cell would be expelled violently at the first step.
 static void check_generated_inside_cylinders(const io::Scenario& s, const world::World& w,
@@ -136,9 +215,12 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override) {
   for (std::size_t k = 0; k < s.generators.size(); ++k) {
     if (const auto* l = std::get_if<io::LatticeGenerator>(&s.generators[k]))
       add_lattice(w, *l, s.run.seed, static_cast<int>(k));
+    else if (const auto* h = std::get_if<io::HcpClusterGenerator>(&s.generators[k]))
+      add_hcp_cluster(w, s, *h, static_cast<int>(k));
     else
       add_xyzr_file(w, std::get<io::XyzrFileGenerator>(s.generators[k]), s.file);
   }
+  add_explicit_bonds(w, s);
   double cylinder_area = 0;
   for (const auto& wc : s.walls)
     if (wc.shape == world::WallShape::kCylinder) cylinder_area = std::numbers::pi * wc.radius * wc.radius;
@@ -179,6 +261,7 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override) {
     }
     w.walls.push_back(wall);
   }
+  add_lab_walls(s, w, issues);
   check_generated_inside_cylinders(s, w, issues);
   if (!issues.empty()) throw ScenarioError(issues);
   w.gravity = s.run.gravity;

@@ -11,7 +11,7 @@ namespace fragdem::run {
 
 namespace fs = std::filesystem;
 static constexpr std::uint64_t kMagic = 0x4652414744454d31ULL;  // "FRAGDEM1"
-static constexpr std::uint32_t kVersion = 1;
+static constexpr std::uint32_t kVersion = 2;  // 2: bonds and the break log
 
 static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
   w.pod<std::uint32_t>(p.next_id());
@@ -27,6 +27,22 @@ static void read_particles(BinaryReader& r, world::ParticleStore& p) {
   r.vec(p.material); r.vec(p.fixed); r.vec(p.cluster); r.vec(p.generation);
   if (next_id != p.next_id()) throw std::runtime_error("checkpoint does not match the scenario (particle ids)");
   p.restore_slot_map();
+}
+
+static void write_bonds(BinaryWriter& w, const world::World& world) {
+  const auto& b = world.bonds;
+  w.vec(b.id_a); w.vec(b.id_b); w.vec(b.slot_a); w.vec(b.slot_b);
+  w.vec(b.radius); w.vec(b.rest_length); w.vec(b.kn); w.vec(b.ks); w.vec(b.tensile_strength); w.vec(b.shear_strength);
+  w.vec(b.type); w.vec(b.fn); w.vec(b.mn); w.vec(b.fs); w.vec(b.ms); w.vec(b.normal);
+  w.vec(world.bond_breaks);
+}
+
+static void read_bonds(BinaryReader& r, world::World& world) {
+  auto& b = world.bonds;
+  r.vec(b.id_a); r.vec(b.id_b); r.vec(b.slot_a); r.vec(b.slot_b);
+  r.vec(b.radius); r.vec(b.rest_length); r.vec(b.kn); r.vec(b.ks); r.vec(b.tensile_strength); r.vec(b.shear_strength);
+  r.vec(b.type); r.vec(b.fn); r.vec(b.mn); r.vec(b.fs); r.vec(b.ms); r.vec(b.normal);
+  r.vec(world.bond_breaks);
 }
 
 static void write_walls(BinaryWriter& w, const std::vector<world::Wall>& walls) {
@@ -69,6 +85,7 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     w.pod(kVersion);
     write_particles(w, world.particles);
     write_walls(w, world.walls);
+    write_bonds(w, world);
     w.pod<std::uint64_t>(world.materials.size());
     for (const auto& m : world.materials) {  // `set` actions may have changed these
       w.pod(m.friction); w.pod(m.local_damping);
@@ -85,6 +102,7 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     w.pod(d.stage); w.pod(d.origin.step); w.pod(d.origin.time); w.vec(d.origin.wall_points);
     w.pod(d.origin.gap); w.pod(d.history_rows); w.pod(d.snapshots); w.pod(d.next_snapshot_time);
     w.vec(d.snapshot_times); w.vec(d.stage_wall_seconds); w.vec(d.stage_steps); w.pod(d.wall_seconds);
+    w.pod(d.origin.bonds_broken); w.pod(d.origin.monitor); w.pod(d.crush);
     w.pod(kMagic);
     out.flush();
     if (!out) throw std::runtime_error("cannot write checkpoint " + tmp.string());
@@ -127,6 +145,7 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world, e
     throw std::runtime_error("checkpoint/state.bin is not a fragdem checkpoint of this version");
   read_particles(r, world.particles);
   read_walls(r, world.walls);
+  read_bonds(r, world);
   if (r.pod<std::uint64_t>() != world.materials.size()) throw std::runtime_error("checkpoint does not match the scenario (materials)");
   for (auto& m : world.materials) {
     m.friction = r.pod<double>();
@@ -151,6 +170,9 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world, e
   r.vec(d.origin.wall_points); d.origin.gap = r.pod<double>(); d.history_rows = r.pod<long long>();
   d.snapshots = r.pod<long long>(); d.next_snapshot_time = r.pod<double>();
   r.vec(d.snapshot_times); r.vec(d.stage_wall_seconds); r.vec(d.stage_steps); d.wall_seconds = r.pod<double>();
+  d.origin.bonds_broken = r.pod<long long>();
+  d.origin.monitor = r.pod<lab::FragmentationMonitor>();
+  d.crush = r.pod<lab::FragmentationMonitor>();
   if (r.pod<std::uint64_t>() != kMagic) throw std::runtime_error("checkpoint/state.bin is corrupt (trailer)");
   return d;
 }

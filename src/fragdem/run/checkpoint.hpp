@@ -24,6 +24,7 @@ struct DriverState {
   std::vector<double> stage_wall_seconds;
   std::vector<long long> stage_steps;
   double wall_seconds = 0;          // run wall time before the checkpoint
+  lab::FragmentationMonitor crush;  // the last finished fragmentation stage (lab results)
 };
 
 struct CheckpointMeta {

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "fragdem/core/error.hpp"
+#include "fragdem/io/atomic_file.hpp"
 #include "fragdem/io/csv_writer.hpp"
 #include "fragdem/io/history_columns.hpp"
 #include "fragdem/io/json_file.hpp"
@@ -21,7 +22,9 @@
 #include "fragdem/io/scenario_json.hpp"
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/io/vtk_writer.hpp"
+#include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/stage.hpp"
+#include "fragdem/measure/fragments.hpp"
 #include "fragdem/lab/world_builder.hpp"
 #include "fragdem/run/checkpoint.hpp"
 #include "fragdem/run/run_units.hpp"
@@ -81,9 +84,16 @@ bool needs_diagnostics(const Session& s, const io::StopRule& rule, double fracti
   }
 }
 
+std::vector<std::string> history_header(Session& s) {
+  auto cols = io::history_columns(s.world(), s.scenario.output.probes);
+  for (auto& c : lab::lab_history_columns(s.scenario)) cols.push_back(std::move(c));
+  return cols;
+}
+
 void write_history_row(Session& s) {
   if (!s.engine->diagnostics_current()) s.engine->refresh_energies();
   io::history_row(s.world(), *s.engine, s.scenario.output.probes, s.row);
+  lab::lab_history_values(s.scenario, s.world(), s.row);
   s.history->write_row(s.row);
   s.d.history_rows = static_cast<long long>(s.history->rows());
 }
@@ -101,6 +111,19 @@ void write_snapshot(Session& s) {
   s.pvd->add(s.world().time, (dir / name).string(), (dir / wname).string());
   s.d.snapshot_times.push_back(s.world().time);
   ++s.d.snapshots;
+}
+
+// Fragments (connected components of the bond graph) of a run that has or had bonds.
+bool has_bonds(Session& s) { return !s.world().bonds.empty() || !s.world().bond_breaks.empty(); }
+
+void write_fragments(Session& s, const fs::path& file) {
+  const auto& w = s.world();
+  const auto& p = w.particles;
+  const auto grain = lab::grain_info(s.scenario, w);
+  const auto f = measure::find_fragments(p.x, p.radius, p.mass, w.bonds.slot_a, w.bonds.slot_b,
+                                         grain.generator >= 0 ? grain.solid_fraction : 1.0);
+  fs::create_directories(file.parent_path());
+  io::write_file_atomic(file.string(), measure::fragments_csv(f));
 }
 
 bool snapshot_due(Session& s) {
@@ -146,6 +169,10 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         {"contacts", s.engine->diagnostics().contacts},
         {"kinetic_energy", e.kinetic()},
         {"strain_energy", e.strain},
+        {"bonds", s.world().bonds.size()},
+        {"bonds_broken", s.world().bond_breaks.size()},
+        {"bond_strain_energy", e.bond_strain},
+        {"bond_breakage_energy", e.bond_breakage},
         {"friction_dissipated", e.friction},
         {"damping_dissipated", e.damping()},
         {"boundary_work", e.boundary_work},
@@ -158,6 +185,11 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
   if (s.scenario.run.density_scaling)
     j["density_scaling_note"] = "masses are fictitious (seed ch. 3 density scaling): dynamics and kinetic energy are not physical";
   if (!message.empty()) j["message"] = message;
+  if (s.scenario.lab.test != io::LabTest::kNone) {
+    nlohmann::json results = nlohmann::json::object();
+    for (const auto& [k, v] : lab::lab_results(s.scenario, s.world(), s.d.crush)) results[k] = v;
+    j["results"] = results;
+  }
   return j;
 }
 
@@ -215,13 +247,20 @@ int drive(Session& s, bool mid_stage, bool quiet) {
       ++s.d.stage_steps.back();
       if (world.step % out_cfg.history_every == 0) write_history_row(s);
       if (snapshot_due(s)) write_snapshot(s);
+      if (out_cfg.fragments_every_steps && world.step % *out_cfg.fragments_every_steps == 0 && has_bonds(s)) {
+        char name[64];
+        std::snprintf(name, sizeof name, "fragments_%09lld.csv", world.step);
+        write_fragments(s, fs::path(s.out) / "fragments" / name);
+      }
       if (out_cfg.checkpoint_every_steps && world.step % *out_cfg.checkpoint_every_steps == 0) checkpoint(s);
       progress.update(f, world.step - s.d.origin.step, world.step);
     }
     s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
     progress.end_stage();
+    if (stage.until.kind == io::StopKind::kFragmentation) s.d.crush = s.d.origin.monitor;
   }
   if (world.step % out_cfg.history_every != 0) write_history_row(s);
+  if (has_bonds(s)) write_fragments(s, fs::path(s.out) / "fragments.csv");
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
   s.history->flush();
   write_run_json(s, "completed");
@@ -230,8 +269,10 @@ int drive(Session& s, bool mid_stage, bool quiet) {
 
 // Removes outputs of an earlier run in the same directory, so nothing stale looks current.
 void clear_outputs(const std::string& out) {
-  for (const char* name : {"run.json", "history.csv", "snapshots.pvd"}) fs::remove(fs::path(out) / name);
+  for (const char* name : {"run.json", "history.csv", "snapshots.pvd", "fragments.csv", "bond_breaks.csv"})
+    fs::remove(fs::path(out) / name);
   fs::remove_all(fs::path(out) / "snapshots");
+  fs::remove_all(fs::path(out) / "fragments");
   fs::remove_all(fs::path(out) / "checkpoint");
 }
 
@@ -267,6 +308,9 @@ void request_interrupt_at_step(long long step) {
 static void open_session(Session& s) {
   s.built = lab::build_world(s.scenario, s.meta.threads);
   s.meta.threads = s.built.options.threads;
+  // A lab preset's stages run before the file's own; they are echoed in run.json.
+  auto stages = lab::lab_stages(s.scenario, s.built.world);
+  s.scenario.stages.insert(s.scenario.stages.begin(), stages.begin(), stages.end());
   s.engine = std::make_unique<engine::Engine>(s.built.world, s.built.options);
   for (const auto& m : s.built.world.materials) s.material_names.push_back(m.name);
 }
@@ -289,7 +333,7 @@ int run_scenario(const RunRequest& r) {
     s.engine->initialise();
     s.dt_critical = s.engine->critical_time_step();
     s.history = std::make_unique<io::CsvWriter>((fs::path(s.out) / "history.csv").string(),
-                                                io::history_columns(s.world(), s.scenario.output.probes), 64);
+                                                history_header(s), 64);
     s.pvd = std::make_unique<io::PvdSeries>((fs::path(s.out) / "snapshots.pvd").string());
     write_run_json(s, "running");
     write_history_row(s);
@@ -322,7 +366,7 @@ int resume_run(const std::string& out_dir, bool quiet) {
     s.d = read_checkpoint_state(out_dir, s.world(), *s.engine);
     s.dt_critical = s.engine->critical_time_step();
     s.history = std::make_unique<io::CsvWriter>(io::CsvWriter::resume(
-        (fs::path(out_dir) / "history.csv").string(), io::history_columns(s.world(), s.scenario.output.probes),
+        (fs::path(out_dir) / "history.csv").string(), history_header(s),
         static_cast<std::size_t>(s.d.history_rows), 64));
     s.pvd = std::make_unique<io::PvdSeries>(io::PvdSeries::resume(
         (fs::path(out_dir) / "snapshots.pvd").string(), s.world().time));

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "fragdem/core/vec3.hpp"
+#include "fragdem/world/bond_store.hpp"
 #include "fragdem/world/material.hpp"
 #include "fragdem/world/particle_store.hpp"
 #include "fragdem/world/wall.hpp"
@@ -21,6 +22,8 @@ struct InteractionOverride {
 
 struct World {
   ParticleStore particles;
+  BondStore bonds;                    // intact bonds
+  std::vector<BondBreak> bond_breaks; // every bond that failed, in order
   std::vector<Wall> walls;
   std::vector<Material> materials;
   std::vector<InteractionOverride> overrides;

@@ -1,0 +1,2 @@
+fragdem_module(measure fragments.cpp shielding_layout.cpp)
+target_link_libraries(fragdem_measure PUBLIC fragdem_world)
