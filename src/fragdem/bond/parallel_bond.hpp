@@ -74,6 +74,8 @@ struct ParallelBondResult {
     const Vec3& xa, const Vec3& xb, double ra, double rb, const Vec3& va, const Vec3& vb,
     const Vec3& wa, const Vec3& wb, double dt) {
   ParallelBondResult out;
+  const double fn0 = st.fn, mn0 = st.mn;
+  const Vec3 fs0 = st.fs, ms0 = st.ms;
   const Vec3 d = xb - xa;
   const double dist = d.norm();
   const Vec3 n = d / dist;
@@ -121,7 +123,12 @@ struct ParallelBondResult {
   if (out.sigma >= sigma_c || out.tau >= tau_c) {
     out.broken = true;
     out.tensile = out.sigma / sigma_c >= out.tau / tau_c;
-    return out;  // no force: the bond is gone before its force acts
+    // No force: the bond is gone before its force acts.  Velocity Verlet moved the balls this
+    // step under the old force for half a kick only, so the energy the bond gives up is the
+    // mean of its energies before and after the step (exact to second order in the step;
+    // either end alone leaves a first-order error of F dU / 2 per break in the ledger).
+    out.strain_energy = 0.5 * (out.strain_energy + parallel_bond_energy(kn, ks, sec, fn0, fs0, mn0, ms0));
+    return out;
   }
   out.force_b = st.fs - st.fn * n;
   const Vec3 nxfs = n.cross(st.fs);
