@@ -56,7 +56,8 @@ constexpr std::string_view kHeader = "<?xml version=\"1.0\"?>\n";
 }  // namespace
 
 void write_particles_vtu(const std::string& path, const world::ParticleStore& p,
-                         const std::vector<std::string>& material_names) {
+                         const std::vector<std::string>& material_names,
+                         const std::vector<std::int32_t>& fragment) {
   const std::size_t n = p.size();
   std::string out(kHeader);
   for (std::size_t m = 0; m < material_names.size(); ++m) {
@@ -76,6 +77,7 @@ void write_particles_vtu(const std::string& path, const world::ParticleStore& p,
   append_scalars(out, "Int32", "cluster", p.cluster);
   append_scalars(out, "Int32", "generation", p.generation);
   append_scalars(out, "UInt8", "fixed", p.fixed);
+  if (fragment.size() == n) append_scalars(out, "Int32", "fragment", fragment);
   out += "      </PointData>\n      <Points>\n";
   append_vectors(out, "position", p.x);
   // One vertex cell per sphere: filters that work on cells (threshold, extract) then work on

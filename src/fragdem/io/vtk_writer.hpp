@@ -6,7 +6,8 @@
 //
 // Particle point data: id (stable id), radius [m], velocity [m/s], angular_velocity
 // [rad/s], force (contact force, N), material (index; names listed in a comment and in
-// run.json), cluster (-1 = none), generation, fixed (0/1).
+// run.json), cluster (-1 = none), generation, fixed (0/1), and for bonded runs fragment (the
+// label of the particle's bonded fragment, 0 = the largest).
 // Wall cell data: wall (index in the scenario's wall list), force (exerted by the particles
 // on the wall, N), velocity [m/s].
 #pragma once
@@ -22,7 +23,8 @@ namespace fragdem::io {
 
 // Throws std::runtime_error when the file cannot be written.
 void write_particles_vtu(const std::string& path, const world::ParticleStore& particles,
-                         const std::vector<std::string>& material_names);
+                         const std::vector<std::string>& material_names,
+                         const std::vector<std::int32_t>& fragment = {});
 
 // `plane_half_size` [m]: half the side of the square drawn for each plane wall; see
 // plane_patch_half_size() for one that covers the particles.

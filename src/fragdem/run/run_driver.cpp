@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include "fragdem/core/error.hpp"
 #include "fragdem/io/atomic_file.hpp"
 #include "fragdem/io/csv_writer.hpp"
@@ -103,7 +105,13 @@ void write_snapshot(Session& s) {
   fs::create_directories(dir);
   char name[64];
   std::snprintf(name, sizeof name, "particles_%06lld.vtu", s.d.snapshots);
-  io::write_particles_vtu((dir / name).string(), s.world().particles, s.material_names);
+  std::vector<std::int32_t> fragment;
+  if (!s.world().bonds.empty() || !s.world().bond_breaks.empty()) {
+    const auto& w = s.world();
+    fragment = measure::find_fragments(w.particles.x, w.particles.radius, w.particles.mass, w.bonds.slot_a,
+                                       w.bonds.slot_b).label_of;
+  }
+  io::write_particles_vtu((dir / name).string(), s.world().particles, s.material_names, fragment);
   char wname[64];
   std::snprintf(wname, sizeof wname, "walls_%06lld.vtp", s.d.snapshots);
   io::write_walls_vtp((dir / wname).string(), s.world().walls,
@@ -124,6 +132,20 @@ void write_fragments(Session& s, const fs::path& file) {
                                          grain.generator >= 0 ? grain.solid_fraction : 1.0);
   fs::create_directories(file.parent_path());
   io::write_file_atomic(file.string(), measure::fragments_csv(f));
+}
+
+// The break log: one row per failed bond, in the order they failed.
+void write_bond_breaks(Session& s) {
+  std::string text = "time,step,x,y,z,id_a,id_b,mode,sigma,tau,energy,bond_type\n";
+  const auto& types = s.scenario.bond_types;
+  for (const auto& b : s.world().bond_breaks) {
+    const std::string type = b.type >= 0 && static_cast<std::size_t>(b.type) < types.size()
+                                 ? types[static_cast<std::size_t>(b.type)].name : "";
+    text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", b.time, b.step, b.position.x(), b.position.y(),
+                        b.position.z(), b.id_a, b.id_b, b.tensile ? "tensile" : "shear", b.sigma, b.tau,
+                        b.energy, type);
+  }
+  io::write_file_atomic((fs::path(s.out) / "bond_breaks.csv").string(), text);
 }
 
 bool snapshot_due(Session& s) {
@@ -260,7 +282,10 @@ int drive(Session& s, bool mid_stage, bool quiet) {
     if (stage.until.kind == io::StopKind::kFragmentation) s.d.crush = s.d.origin.monitor;
   }
   if (world.step % out_cfg.history_every != 0) write_history_row(s);
-  if (has_bonds(s)) write_fragments(s, fs::path(s.out) / "fragments.csv");
+  if (has_bonds(s)) {
+    write_fragments(s, fs::path(s.out) / "fragments.csv");
+    write_bond_breaks(s);
+  }
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
   s.history->flush();
   write_run_json(s, "completed");
