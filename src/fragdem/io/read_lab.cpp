@@ -72,6 +72,7 @@ void read_lab(const TableReader& root, ReadContext& c) {
     lab.shield_material = *v;
   }
   lab.shield_velocity = t->quantity("shield_velocity");
+  lab.shield_max_travel = t->quantity("shield_max_travel");
 }
 
 }  // namespace fragdem::io

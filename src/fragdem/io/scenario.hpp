@@ -144,6 +144,7 @@ struct LabConfig {
   double shield_radius = 0.05e-3;       // [m]
   std::string shield_material;          // default: platen material
   std::optional<double> shield_velocity;// [m/s]; default: platen velocity
+  std::optional<double> shield_max_travel;  // [m]; default: half a ball radius
   SourcePosition where;
 };
 
@@ -185,6 +186,7 @@ struct StopRule {
   double drop = 0.3;                    // fraction of the peak force lost
   double then = 0;                      // further approach after the drop [m]
   double max_displacement = 0;          // give up (status still completed) [m]; 0 = never
+                                        // bonds_broken: also stop once `wall` moved this far
 };
 
 // A value assigned by a stage's `set` table, typed by the key it targets.

@@ -190,6 +190,7 @@ json lab_json(const LabConfig& l) {
     j["shield_radius"] = l.shield_radius;
     j["shield_material"] = l.shield_material;
     j["shield_velocity"] = optional(l.shield_velocity);
+    j["shield_max_travel"] = optional(l.shield_max_travel);
   }
   return j;
 }

@@ -259,6 +259,9 @@ std::vector<KeySpec> build_keys() {
   k.push_back(only_for(quantity("lab.shield_velocity", kVelocity, kPositive, false, "platen_velocity",
                                 "Approach speed of the shielding walls until the first bond breaks."),
                        shield));
+  k.push_back(only_for(quantity("lab.shield_max_travel", kLength, kPositive, false, "0.5 x ball radius",
+                                "The shielding walls also stop after moving this far (no bond broke)."),
+                       shield));
 
   // [[wall]]
   const std::vector<std::string> flat{"plane", "disk"};

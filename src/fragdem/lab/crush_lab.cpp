@@ -43,16 +43,6 @@ std::vector<measure::ShieldingWall> shield_layout(const io::Scenario& s, const G
     // seed's own layouts (0.05 mm disks 15 deg apart on a 0.729 mm grain) is accepted as the
     // seed did; only random layouts reject overlaps (seed sec. 3.3.1).
     auto walls = measure::symmetric_shielding(n1, n2, radius, g.center);
-    for (const auto& w : walls) {
-      const double top = std::abs((w.center - g.center).z()) + lab.shield_radius * std::abs(w.normal.cross(Vec3::UnitZ()).norm());
-      if (top > z_limit) {
-        issues.push_back({lab.where, "lab.shield_layout",
-                          fmt::format("layout \"{}\" puts a wall up to {} m from the grain's mid-plane, beyond "
-                                      "the platens at {} m; expected fewer circles of latitude",
-                                      lab.shield_layout, top, z_limit)});
-        break;
-      }
-    }
     return walls;
   } catch (const std::exception& e) {
     issues.push_back({lab.where, "lab.shield_layout", e.what()});
@@ -111,10 +101,10 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
   platen("top", zmax, -1.0);
   platen("bottom", zmin, 1.0);
   if (lab.test != io::LabTest::kShielding) return;
-  // Shields must stay clear of the platens, which travel at most max_displacement in all.
-  const double travel = lab.max_displacement.value_or(0.3 * g.diameter);
-  const double half_gap = 0.5 * (zmax - zmin);
-  const double z_limit = half_gap - (lab.bottom_fixed ? travel : 0.5 * travel);
+  // Random shields start clear of the platens (one ball radius below them).  Walls do not
+  // interact with walls, so a platen later passing a shield's rim changes nothing; the
+  // symmetric layouts of table 3.2 are taken as they are.
+  const double z_limit = 0.5 * (zmax - zmin) - h->radius;
   const auto layout = shield_layout(s, g, std::max(z_limit, 0.0), issues);
   const std::string mat = lab.shield_material.empty() ? platen_mat : lab.shield_material;
   for (std::size_t k = 0; k < layout.size(); ++k) {
@@ -152,6 +142,11 @@ std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::Worl
     st.where = at;
     st.until.kind = io::StopKind::kBondsBroken;
     st.until.value = 1;
+    // A shield pressing on a few balls loads their bonds mostly in compression, which never
+    // breaks a bond: the walls also stop after a set travel, so they confine without punching.
+    const auto* h = std::get_if<io::HcpClusterGenerator>(&s.generators[static_cast<std::size_t>(g.generator)]);
+    if (!shields.empty()) st.until.wall = shields.front();
+    st.until.max_displacement = lab.shield_max_travel.value_or(0.5 * h->radius);
     const double v = lab.shield_velocity.value_or(lab.platen_velocity);
     for (const auto& name : shields) {
       const auto& wall = w.walls[static_cast<std::size_t>(w.wall_index(name))];

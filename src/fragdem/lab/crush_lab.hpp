@@ -7,7 +7,8 @@
 // Stages, run before any [[stage]] of the file:
 //   settle (if settle_steps > 0)   nothing moves; gravity acts
 //   shield (shielding only)        shielding walls approach the grain centre at shield_velocity
-//                                  until the first bond breaks (seed sec. 3.3.1 step 3)
+//                                  until the first bond breaks (seed sec. 3.3.1 step 3) or they
+//                                  moved shield_max_travel
 //   crush                          shields stop; platens approach at platen_velocity until the
 //                                  first fragmentation plus post_peak_displacement
 #pragma once

@@ -82,9 +82,14 @@ double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::Worl
     case io::StopKind::kAxialStrain:
       f = o.gap > 0 ? (1.0 - axial_gap(rule, w) / o.gap) / rule.value : 0.0;
       break;
-    case io::StopKind::kBondsBroken:
+    case io::StopKind::kBondsBroken: {
       f = static_cast<double>(static_cast<long long>(w.bond_breaks.size()) - o.bonds_broken) / rule.value;
+      const int k = rule.wall.empty() ? -1 : w.wall_index(rule.wall);
+      if (k >= 0 && rule.max_displacement > 0)
+        f = std::max(f, (w.walls[static_cast<std::size_t>(k)].point - o.wall_points[static_cast<std::size_t>(k)]).norm() /
+                            rule.max_displacement);
       break;
+    }
     case io::StopKind::kFragmentation:
       f = fragmentation_progress(rule, o, w);
       break;
