@@ -7,7 +7,9 @@
 #include "fragdem/io/scenario_keys.hpp"
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/lab/world_builder.hpp"
+#include "fragdem/run/plot.hpp"
 #include "fragdem/run/run_driver.hpp"
+#include "fragdem/run/sweep.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -78,6 +80,24 @@ int main(int argc, char** argv) {
   auto* inf = app.add_subcommand("info", "print version, capabilities and the scenario key list");
   inf->add_flag("--keys", keys, "print the scenario key reference (markdown)");
 
+  int jobs = -1;
+  auto* swp = app.add_subcommand("sweep", "run a scenario for every combination of its [sweep] values");
+  swp->add_option("FILE", file, "scenario file (TOML) with a [sweep] table")->required()->check(CLI::ExistingFile);
+  swp->add_option("--out,-o", out, "output directory (default: out/<scenario name>-sweep)");
+  swp->add_option("--jobs,-j", jobs, "runs at once (default: sweep.jobs; 0 = all cores)")->check(CLI::NonNegativeNumber);
+  swp->add_flag("--quiet,-q", quiet, "no line per finished run");
+
+  run::PlotRequest plot_request;
+  auto* plt = app.add_subcommand("plot", "draw PNG figures of a run or sweep directory with gnuplot");
+  plt->add_option("DIR", plot_request.dir, "run directory (history.csv) or sweep directory (summary.csv)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  plt->add_option("--x", plot_request.x, "x column (sweep: a swept key; run: a history column, default time)");
+  plt->add_option("--y", plot_request.y, "y column (sweep: a results column; run: a history column)");
+  plt->add_option("--fit", plot_request.fit, "sweep fit: none, linear (default), power (log-log), quadratic")
+      ->check(CLI::IsMember({"none", "linear", "power", "quadratic"}));
+  plt->add_option("--out,-o", plot_request.out, "PNG file, when one figure is drawn (default: in DIR)");
+
   CLI11_PARSE(app, argc, argv);
 
   if (*run) {
@@ -94,5 +114,10 @@ int main(int argc, char** argv) {
     return run::resume_run(dir, quiet);
   }
   if (*inf) return info(keys);
+  if (*swp) {
+    if (out.empty()) out = "out/" + std::filesystem::path(file).stem().string() + "-sweep";
+    return run::run_sweep({file, out, jobs, quiet});
+  }
+  if (*plt) return run::plot_dir(plot_request);
   return 0;
 }

@@ -247,8 +247,10 @@ void Engine::compute_forces() {
   }
   bond_forces();
   wall_forces();
-  body_forces();
+  // Fictitious masses first: they depend only on this step's stiffness sums, and local
+  // damping's energy estimate needs the masses the integrator is about to use.
   if (opt_.density_scaling) update_density_scaling();
+  body_forces();
   // Ledger terms from the per-thread tallies, summed in thread order (deterministic).
   double strain = 0, power = 0, slip = 0, fsum = 0, ratio = 0, bond_strain = 0, bond_fsum = 0;
   std::size_t contacts = 0;
@@ -577,7 +579,7 @@ void Engine::body_forces() {
   for (std::size_t m = 0; m < alpha_of.size(); ++m) alpha_of[m] = world_.materials[m].local_damping;
   auto sign = [](double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); };
   // The end-of-step velocity estimate uses the masses the dynamics use: under density scaling
-  // the fictitious ones (of the previous step; they change slowly).
+  // the fictitious ones, updated for this step just before.
   const bool scaled = opt_.density_scaling && scaled_inv_mass_.size() == n;
   const double* inv_m = scaled ? scaled_inv_mass_.data() : p.inv_mass.data();
   const double* inv_i = scaled ? scaled_inv_inertia_.data() : p.inv_inertia.data();

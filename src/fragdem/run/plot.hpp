@@ -1,0 +1,26 @@
+// `fragdem plot DIR`: PNG figures of a run directory (history.csv) or of a sweep directory
+// (summary.csv), drawn by gnuplot (plot_gnuplot.hpp).
+//   run:    force_displacement.png (lab.platen_force [N] vs lab.platen_displacement [mm], first
+//           peak marked from run.json results) and broken_bonds.png; without those columns,
+//           energy.png (energy terms vs time).  --x/--y: one figure of any two history columns.
+//   sweep:  one figure per (swept column, results column) of the completed rows, with a
+//           least-squares fit (plot_fit.hpp) whose equation and R^2 are in the key, printed to
+//           stdout as `fit x=... y=... model=... a=... b=... r2=... n=...` and written to
+//           DIR/fits.json.
+// Exit codes: 0 figures written; 1 gnuplot missing or failed, or nothing to plot; 2 bad
+// arguments (no history.csv or summary.csv in DIR, unknown column, --out with several figures).
+#pragma once
+#include <string>
+
+namespace fragdem::run {
+
+struct PlotRequest {
+  std::string dir;
+  std::string x, y;            // --x, --y column names; empty = the defaults above
+  std::string fit = "linear";  // none | linear | power | quadratic (sweeps)
+  std::string out;             // --out FILE.png, when one figure is drawn; empty = in DIR
+};
+
+int plot_dir(const PlotRequest& request);
+
+}  // namespace fragdem::run

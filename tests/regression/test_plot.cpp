@@ -1,0 +1,278 @@
+// `fragdem plot`: the least-squares fits (fit_curve) against exact and hand-computed answers,
+// and the figures gnuplot draws for a run directory and a sweep directory.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fragdem/run/plot_fit.hpp"
+#include "fragdem/run/plot_gnuplot.hpp"
+
+namespace fs = std::filesystem;
+using fragdem::run::fit_curve;
+using fragdem::run::FitModel;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run_cli(const std::string& args, const fs::path& dir, const std::string& env = "") {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = env + " " + std::string(FRAGDEM_BINARY) + " " + args + " > " +
+                          out.string() + " 2> " + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("fragdem_plot_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void expect_png(const fs::path& p) {
+  ASSERT_TRUE(fs::exists(p)) << p;
+  const std::string bytes = slurp(p);
+  ASSERT_GT(bytes.size(), 8u) << p;
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << p;
+}
+
+#define SKIP_WITHOUT_GNUPLOT()       \
+  if (!fragdem::run::find_gnuplot()) \
+  GTEST_SKIP() << "gnuplot is not installed (scripts/setup installs gnuplot-nox)"
+
+const std::vector<double> kX{0.5, 1, 1.5, 2, 3, 4.5};
+
+}  // namespace
+
+TEST(PlotFit, LinearRecoversExactCoefficients) {
+  std::vector<double> y;
+  for (double x : kX) y.push_back(-2.5 + 4.25 * x);
+  const auto f = fit_curve(FitModel::kLinear, kX, y);
+  ASSERT_TRUE(f) << f.error();
+  EXPECT_NEAR(f.value().coefficients[0], -2.5, 1e-12);
+  EXPECT_NEAR(f.value().coefficients[1], 4.25, 1e-12);
+  EXPECT_NEAR(f.value().r_squared, 1.0, 1e-12);
+  EXPECT_EQ(f.value().points, kX.size());
+}
+
+TEST(PlotFit, PowerRecoversExactCoefficients) {
+  std::vector<double> y;
+  for (double x : kX) y.push_back(3.2 * std::pow(x, -1.7));
+  const auto f = fit_curve(FitModel::kPower, kX, y);
+  ASSERT_TRUE(f) << f.error();
+  EXPECT_NEAR(f.value().coefficients[0], 3.2, 1e-12);
+  EXPECT_NEAR(f.value().coefficients[1], -1.7, 1e-12);
+  EXPECT_NEAR(f.value().r_squared, 1.0, 1e-12);
+}
+
+TEST(PlotFit, QuadraticRecoversExactCoefficientsAtSmallScale) {
+  // x in metres (1e-4), as a swept radius would be: the centring keeps the normal equations sane.
+  std::vector<double> x, y;
+  for (double v : kX) {
+    x.push_back(v * 1e-4);
+    y.push_back(7.0 - 3e4 * v * 1e-4 + 2e8 * (v * 1e-4) * (v * 1e-4));
+  }
+  const auto f = fit_curve(FitModel::kQuadratic, x, y);
+  ASSERT_TRUE(f) << f.error();
+  EXPECT_NEAR(f.value().coefficients[0], 7.0, 1e-9);
+  EXPECT_NEAR(f.value().coefficients[1] / -3e4, 1.0, 1e-9);
+  EXPECT_NEAR(f.value().coefficients[2] / 2e8, 1.0, 1e-9);
+  EXPECT_NEAR(f.value().r_squared, 1.0, 1e-12);
+}
+
+TEST(PlotFit, NoisyDataMatchHandComputedLeastSquares) {
+  // Linear: x = 0..3, y = 1 3 2 5.  Sxx = 5, Sxy = 5.5: b = 1.1, a = 2.75 - 1.1 * 1.5 = 1.1;
+  // residuals -0.1 0.8 -1.3 0.6: SS_res = 2.7, SS_tot = 8.75, R^2 = 1 - 2.7/8.75.
+  {
+    const auto f = fit_curve(FitModel::kLinear, std::vector<double>{0, 1, 2, 3},
+                             std::vector<double>{1, 3, 2, 5});
+    ASSERT_TRUE(f) << f.error();
+    EXPECT_NEAR(f.value().coefficients[0], 1.1, 1e-12);
+    EXPECT_NEAR(f.value().coefficients[1], 1.1, 1e-12);
+    EXPECT_NEAR(f.value().r_squared, 1 - 2.7 / 8.75, 1e-12);
+  }
+  // Quadratic: x = -1 0 1 2, y = 2 1 3 5.  Normal equations
+  //   4a + 2b + 6c = 11,  2a + 6b + 8c = 11,  6a + 8b + 18c = 25
+  // give a = 29/20, b = 7/20, c = 3/4; R^2 = 166/175 (exact fractions).
+  {
+    const auto f = fit_curve(FitModel::kQuadratic, std::vector<double>{-1, 0, 1, 2},
+                             std::vector<double>{2, 1, 3, 5});
+    ASSERT_TRUE(f) << f.error();
+    EXPECT_NEAR(f.value().coefficients[0], 29.0 / 20, 1e-12);
+    EXPECT_NEAR(f.value().coefficients[1], 7.0 / 20, 1e-12);
+    EXPECT_NEAR(f.value().coefficients[2], 3.0 / 4, 1e-12);
+    EXPECT_NEAR(f.value().r_squared, 166.0 / 175, 1e-12);
+  }
+  // Power: x = 1 2 4 8 (ln x = k ln 2, k = 0..3, mean 1.5 ln 2, Sxx = 5 ln^2 2), y = 3 5 13 20:
+  //   b = sum (k - 1.5) ln y_k / (5 ln 2) = (1.5 ln(20/3) + 0.5 ln(13/5)) / (5 ln 2)
+  //   ln a = mean(ln y) - 1.5 b ln 2.
+  {
+    const double b = (1.5 * std::log(20.0 / 3) + 0.5 * std::log(13.0 / 5)) / (5 * std::log(2.0));
+    const double a = std::exp(std::log(3.0 * 5 * 13 * 20) / 4 - 1.5 * b * std::log(2.0));
+    const auto f = fit_curve(FitModel::kPower, std::vector<double>{1, 2, 4, 8},
+                             std::vector<double>{3, 5, 13, 20});
+    ASSERT_TRUE(f) << f.error();
+    EXPECT_NEAR(f.value().coefficients[0], a, 1e-12);
+    EXPECT_NEAR(f.value().coefficients[1], b, 1e-12);
+    EXPECT_NEAR(b, 0.9589408405752349, 1e-12);
+    EXPECT_NEAR(f.value().r_squared, 0.9784775128441543, 1e-12);  // in log-log space
+  }
+}
+
+TEST(PlotFit, ImpossibleFitsSayWhy) {
+  EXPECT_FALSE(fit_curve(FitModel::kLinear, std::vector<double>{1, 1}, std::vector<double>{1, 2}));
+  EXPECT_FALSE(
+      fit_curve(FitModel::kQuadratic, std::vector<double>{1, 2}, std::vector<double>{1, 2}));
+  const auto p =
+      fit_curve(FitModel::kPower, std::vector<double>{0, 1, 2}, std::vector<double>{1, 2, 3});
+  ASSERT_FALSE(p);
+  EXPECT_NE(p.error().find("x > 0"), std::string::npos) << p.error();
+  // Constant y is fitted exactly: R^2 = 1 by convention.
+  const auto c =
+      fit_curve(FitModel::kLinear, std::vector<double>{1, 2, 3}, std::vector<double>{4, 4, 4});
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c.value().coefficients[1], 0.0, 1e-15);
+  EXPECT_EQ(c.value().r_squared, 1.0);
+}
+
+TEST(PlotFit, EquationText) {
+  const auto f =
+      fit_curve(FitModel::kLinear, std::vector<double>{0, 1}, std::vector<double>{1.5, -0.5});
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f.value().equation(), "y = 1.5 - 2 x");
+}
+
+TEST(Plot, RunDirectoryGivesEnergyPng) {
+  SKIP_WITHOUT_GNUPLOT();
+  const fs::path d = fresh_dir("run");
+  std::ofstream(d / "two.toml") << R"([run]
+name = "two"
+[[material]]
+name = "glass"
+density = "2500 kg/m^3"
+young = "48 GPa"
+poisson = 0.2
+[[particle]]
+material = "glass"
+radius = "1 cm"
+position = [0, 0, 0]
+velocity = "0 0 1 m/s"
+[[particle]]
+material = "glass"
+radius = "1 cm"
+position = "0 0 2.05 cm"
+[[stage]]
+name = "go"
+until = { steps = 60 }
+[output]
+history_every = 5
+)";
+  const auto r = run_cli("run " + (d / "two.toml").string() + " --out " + (d / "out").string() +
+                             " --quiet --threads 1",
+                         d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto p = run_cli("plot " + (d / "out").string(), d);
+  ASSERT_EQ(p.code, 0) << p.err;
+  expect_png(d / "out" / "energy.png");
+  EXPECT_NE(p.out.find("energy.png"), std::string::npos) << p.out;
+  // Any two history columns, into a named file.
+  const auto q = run_cli("plot " + (d / "out").string() + " --x time --y kinetic_energy --out " +
+                             (d / "ke.png").string(),
+                         d);
+  ASSERT_EQ(q.code, 0) << q.err;
+  expect_png(d / "ke.png");
+  const auto bad = run_cli("plot " + (d / "out").string() + " --y kinetc_energy", d);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("did you mean `kinetic_energy`"), std::string::npos) << bad.err;
+}
+
+TEST(Plot, LabRunGivesForceDisplacementAndBrokenBonds) {
+  SKIP_WITHOUT_GNUPLOT();
+  const fs::path d = fresh_dir("lab");
+  {
+    std::ofstream h(d / "history.csv");
+    h << "time,step,kinetic_energy,lab.platen_displacement,lab.platen_force,lab.broken_bonds\n";
+    for (int i = 0; i <= 100; ++i) {
+      const double u = i * 1e-6;  // m
+      const double f = u < 6e-5 ? 1e4 * u : 0.6 * std::exp(-(u - 6e-5) / 1e-5);
+      h << i * 1e-5 << "," << i << ",0," << u << "," << f << "," << (u < 6e-5 ? 0 : i - 60) << "\n";
+    }
+  }
+  std::ofstream(d / "run.json") << R"({"status": "completed", "name": "crush",
+    "results": {"first_peak_force": 0.6, "displacement_at_peak": 6e-05}})";
+  const auto p = run_cli("plot " + d.string(), d);
+  ASSERT_EQ(p.code, 0) << p.err;
+  expect_png(d / "force_displacement.png");
+  expect_png(d / "broken_bonds.png");
+  EXPECT_FALSE(fs::exists(d / "energy.png"));
+}
+
+TEST(Plot, SweepSummaryFitsAndFitsJson) {
+  SKIP_WITHOUT_GNUPLOT();
+  const fs::path d = fresh_dir("sweep");
+  {
+    // y = 2 x^1.5 exactly, x written with a unit as a range sweep writes it.
+    std::ofstream s(d / "summary.csv");
+    s.precision(17);
+    s << "run,generate[0].radius,seed,status,exit_code,wall_seconds,first_peak_force,error\n";
+    const double xs[] = {0.1, 0.2, 0.3, 0.4};
+    for (int i = 0; i < 4; ++i)
+      s << i << "," << xs[i] << " mm,1,completed,0,0.5," << 2 * std::pow(xs[i], 1.5) << ",\n";
+    s << "4,0.5 mm,1,failed,1,0.5,,\"escaped, at step 3\"\n";
+  }
+  const auto p = run_cli("plot " + d.string() + " --fit power", d);
+  ASSERT_EQ(p.code, 0) << p.err;
+  expect_png(d / "first_peak_force_vs_generate_0_radius.png");
+  EXPECT_NE(
+      p.out.find(
+          "fit x=generate[0].radius y=first_peak_force model=power a=2 b=1.5 r2=1 n=4 x_unit=mm"),
+      std::string::npos)
+      << p.out;
+  const auto fits = nlohmann::json::parse(slurp(d / "fits.json"));
+  ASSERT_EQ(fits["fits"].size(), 1u);
+  const auto& f = fits["fits"][0];
+  EXPECT_EQ(f["model"], "power");
+  EXPECT_EQ(f["points"], 4);  // the failed row is left out
+  EXPECT_NEAR(f["coefficients"]["a"].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(f["coefficients"]["b"].get<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(f["r_squared"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(f["x_unit"], "mm");
+  // --out needs exactly one figure: here there is one.
+  const auto q =
+      run_cli("plot " + d.string() + " --fit quadratic --out " + (d / "q.png").string(), d);
+  ASSERT_EQ(q.code, 0) << q.err;
+  expect_png(d / "q.png");
+  EXPECT_NE(q.out.find("model=quadratic"), std::string::npos) << q.out;
+}
+
+TEST(Plot, MissingGnuplotOrDataIsReported) {
+  const fs::path d = fresh_dir("missing");
+  std::ofstream(d / "history.csv") << "time,kinetic_energy\n0,0\n1,1\n";
+  const auto p = run_cli("plot " + d.string(), d, "PATH=/nonexistent");
+  EXPECT_EQ(p.code, 1);
+  EXPECT_NE(p.err.find("gnuplot not found: install gnuplot-nox (scripts/setup does)"),
+            std::string::npos)
+      << p.err;
+  const fs::path empty = fresh_dir("empty");
+  const auto e = run_cli("plot " + empty.string(), empty);
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find("neither history.csv"), std::string::npos) << e.err;
+}

@@ -1,0 +1,274 @@
+// `fragdem sweep`: the [sweep] table read into runs (in process), and whole sweeps of a tiny
+// scenario through the command line: rows, seeds, invalid combinations, reuse of completed runs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "fragdem/core/error.hpp"
+#include "fragdem/run/sweep_csv.hpp"
+#include "fragdem/run/sweep_plan.hpp"
+
+namespace fs = std::filesystem;
+using namespace fragdem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Result run_cli(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd =
+      std::string(FRAGDEM_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("fragdem_sweep_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// examples/settle_compress.toml cut down to 12 beads on a floor and 50 steps.
+const char* kTiny = R"([run]
+name = "tiny"
+seed = 1
+gravity = "0 0 -9.81 m/s^2"
+
+[[material]]
+name = "glass"
+density = "2500 kg/m^3"
+law = "hertz-mindlin"
+young = "10 MPa"
+poisson = 0.25
+friction = 0.4
+restitution = 0.3
+
+[[generate]]
+kind = "lattice"
+material = "glass"
+radius = "1 mm"
+spacing = "2.2 mm"
+count = [2, 2, 3]
+origin = "0 0 2 mm"
+jitter = 0.05
+
+[[wall]]
+name = "bottom"
+shape = "plane"
+point = [0, 0, 0]
+normal = [0, 0, 1]
+material = "glass"
+
+[[stage]]
+name = "settle"
+until = { steps = 50 }
+
+[output]
+history_every = 10
+)";
+
+fs::path write_scenario(const fs::path& dir, const std::string& sweep_table) {
+  const fs::path f = dir / "tiny.toml";
+  std::ofstream(f) << kTiny << "\n" << sweep_table;
+  return f;
+}
+
+run::CsvTable summary(const fs::path& dir) { return run::read_csv((dir / "summary.csv").string()); }
+
+std::string cell(const run::CsvTable& t, std::size_t row, const std::string& column) {
+  const int c = t.column(column);
+  EXPECT_GE(c, 0) << column;
+  return c < 0 ? "" : t.rows.at(row).at(static_cast<std::size_t>(c));
+}
+
+}  // namespace
+
+TEST(SweepPlan, RangesGridOrderSeedsAndZip) {
+  const fs::path d = fresh_dir("plan");
+  const fs::path f = write_scenario(d, R"([sweep]
+parameters = { "generate[0].radius" = { from = "0.1 mm", to = "0.4 mm", count = 4 }, "material[0].friction" = [0.2, 0.5], "output.history_every" = { from = 1, to = 1000, count = 4, scale = "log" } }
+replicas = 2
+)");
+  const auto spec = run::read_sweep_spec(f.string());
+  ASSERT_EQ(spec.parameters.size(), 3u);
+  EXPECT_EQ(spec.parameters[0].key, "generate[0].radius");  // file order, not toml++'s sorted order
+  std::vector<std::string> radii;
+  for (const auto& v : spec.parameters[0].values) radii.push_back(v.text);
+  EXPECT_EQ(radii, (std::vector<std::string>{"0.1 mm", "0.2 mm", "0.3 mm", "0.4 mm"}));
+  EXPECT_EQ(spec.parameters[0].values[1].toml, "\"0.2 mm\"");
+  std::vector<std::string> every;
+  for (const auto& v : spec.parameters[2].values) every.push_back(v.toml);
+  EXPECT_EQ(every, (std::vector<std::string>{"1", "10", "100", "1000"}));
+
+  const auto runs = run::plan_sweep_runs(spec);
+  ASSERT_EQ(runs.size(), 4u * 2 * 4 * 2);
+  // The first key varies slowest, replicas of one combination are neighbours.
+  EXPECT_EQ(runs[0].values, (std::vector<std::string>{"0.1 mm", "0.2", "1"}));
+  EXPECT_EQ(runs[1].values, runs[0].values);
+  EXPECT_EQ(runs[0].seed, 1u);
+  EXPECT_EQ(runs[1].seed, 2u);
+  EXPECT_EQ(runs[2].values, (std::vector<std::string>{"0.1 mm", "0.2", "10"}));
+  EXPECT_EQ(runs.back().values, (std::vector<std::string>{"0.4 mm", "0.5", "1000"}));
+  EXPECT_EQ(runs[1].overrides,
+            (std::vector<std::string>{"generate[0].radius=\"0.1 mm\"", "material[0].friction=0.2",
+                                      "output.history_every=1", "run.seed=2"}));
+
+  const fs::path z = write_scenario(d, R"([sweep]
+parameters = { "material[0].friction" = [0.2, 0.3, 0.4], "run.seed" = [7, 8, 9], "generate[0].radius" = { from = "1 mm", to = "0.3 cm", count = 3 } }
+combine = "zip"
+)");
+  const auto zipped = run::plan_sweep_runs(run::read_sweep_spec(z.string()));
+  ASSERT_EQ(zipped.size(), 3u);
+  EXPECT_EQ(zipped[2].values,
+            (std::vector<std::string>{"0.4", "9", "3 mm"}));  // in the unit of `from`
+  EXPECT_EQ(zipped[2].seed, 9u);
+  EXPECT_EQ(zipped[2].overrides.back(), "run.seed=9");
+}
+
+TEST(SweepPlan, BadInputIsReportedWithPositions) {
+  const fs::path d = fresh_dir("plan_bad");
+  const fs::path f = write_scenario(d, R"([sweep]
+parameters = { "material[0].friction" = [], "generate[0].radius" = { from = "1 mm", to = "2 MPa", count = 0 } }
+replicas = 0
+combine = "zipper"
+jbos = 2
+)");
+  try {
+    (void)run::read_sweep_spec(f.string());
+    FAIL() << "expected a ScenarioError";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    const std::string file = f.string();
+    EXPECT_NE(m.find(file + ":42:1: error: sweep.jbos: unknown key `jbos`; did you mean `jobs`?"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find(file + ":40:12: error: sweep.replicas: expected an integer from 1 to"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find(file + ":41:11: error: sweep.combine: expected \"grid\" or \"zip\""),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("sweep.parameters.\"material[0].friction\": expected at least one value"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("sweep.parameters.\"generate[0].radius\".count: expected an integer from 1"),
+              std::string::npos)
+        << m;
+  }
+}
+
+TEST(Sweep, TwoValuesTimesTwoReplicasGiveFourCompletedRows) {
+  const fs::path d = fresh_dir("grid");
+  const fs::path f = write_scenario(d, R"([sweep]
+parameters = { "material[0].friction" = [0.2, 0.5] }
+replicas = 2
+jobs = 2
+)");
+  const fs::path out = d / "out";
+  const auto r = run_cli("sweep " + f.string() + " --out " + out.string(), d);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto t = summary(out);
+  EXPECT_EQ(t.header, (std::vector<std::string>{"run", "material[0].friction", "seed", "status",
+                                                "exit_code", "wall_seconds", "error"}));
+  ASSERT_EQ(t.rows.size(), 4u);
+  std::set<std::pair<std::string, std::string>> combos;
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(cell(t, k, "run"), std::to_string(k));
+    EXPECT_EQ(cell(t, k, "status"), "completed") << cell(t, k, "error");
+    EXPECT_EQ(cell(t, k, "exit_code"), "0");
+    EXPECT_FALSE(cell(t, k, "wall_seconds").empty());
+    combos.insert({cell(t, k, "material[0].friction"), cell(t, k, "seed")});
+    // The child ran with the row's seed and friction.
+    const auto run =
+        nlohmann::json::parse(slurp(out / ("run_000" + std::to_string(k)) / "run.json"));
+    EXPECT_EQ(run["status"], "completed");
+    EXPECT_EQ(std::to_string(run["seed"].get<long long>()), cell(t, k, "seed"));
+    const auto rec =
+        nlohmann::json::parse(slurp(out / ("run_000" + std::to_string(k)) / "sweep.json"));
+    EXPECT_EQ(rec["overrides"][0], "material[0].friction=" + cell(t, k, "material[0].friction"));
+  }
+  EXPECT_EQ(combos.size(), 4u);  // each (value, seed) once: the replicas have distinct seeds
+  EXPECT_EQ(cell(t, 0, "seed"), "1");
+  EXPECT_EQ(cell(t, 1, "seed"), "2");
+  EXPECT_NE(r.out.find("[4/4]"), std::string::npos) << r.out;
+
+  // Running the same sweep again reuses every completed run.
+  const auto before = fs::last_write_time(out / "run_0003" / "run.json");
+  const auto again = run_cli("sweep " + f.string() + " --out " + out.string() + " --quiet", d);
+  ASSERT_EQ(again.code, 0) << again.out << again.err;
+  EXPECT_NE(again.out.find("skipped 4 completed runs"), std::string::npos) << again.out;
+  EXPECT_EQ(fs::last_write_time(out / "run_0003" / "run.json"), before);
+  const auto t2 = summary(out);
+  ASSERT_EQ(t2.rows.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(cell(t2, k, "status"), "completed");
+
+  // A changed value list reruns only the runs whose overrides changed.
+  const fs::path g = write_scenario(d, R"([sweep]
+parameters = { "material[0].friction" = [0.2, 0.6] }
+replicas = 2
+)");
+  const auto changed = run_cli("sweep " + g.string() + " --out " + out.string() + " --quiet", d);
+  ASSERT_EQ(changed.code, 0) << changed.out << changed.err;
+  EXPECT_NE(changed.out.find("skipped 2 completed runs"), std::string::npos) << changed.out;
+  EXPECT_EQ(cell(summary(out), 3, "material[0].friction"), "0.6");
+}
+
+TEST(Sweep, InvalidCombinationBecomesARowAndExitOne) {
+  const fs::path d = fresh_dir("invalid");
+  const fs::path f = write_scenario(d, R"([sweep]
+parameters = { "generate[0].radius" = ["1 mm", "-1 mm"] }
+)");
+  const fs::path out = d / "out";
+  const auto r = run_cli("sweep " + f.string() + " --out " + out.string() + " --quiet", d);
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  const auto t = summary(out);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(cell(t, 0, "status"), "completed") << cell(t, 0, "error");
+  EXPECT_EQ(cell(t, 1, "status"), "invalid");
+  EXPECT_EQ(cell(t, 1, "generate[0].radius"), "-1 mm");
+  const std::string error = cell(t, 1, "error");
+  EXPECT_NE(error.find("generate[0].radius"), std::string::npos) << error;
+  EXPECT_NE(error.find("-1 mm"), std::string::npos) << error;
+  EXPECT_TRUE(cell(t, 1, "exit_code").empty());
+  EXPECT_FALSE(fs::exists(out / "run_0001" / "run.json"));  // never run
+  // The error holds commas: the raw line must quote it.
+  EXPECT_NE(slurp(out / "summary.csv").find(",\"sweep value"), std::string::npos);
+}
+
+TEST(Sweep, UnknownSweptKeyIsAnInputError) {
+  const fs::path d = fresh_dir("badkey");
+  const fs::path f = write_scenario(d, R"([sweep]
+parameters = { "material[0].fricton" = [0.2, 0.5] }
+)");
+  const auto r = run_cli("sweep " + f.string() + " --out " + (d / "out").string(), d);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(f.string() + ":39:16: error: sweep.parameters.\"material[0].fricton\": "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("did you mean `friction`"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "out" / "summary.csv"));
+  const fs::path none = d / "none.toml";
+  std::ofstream(none) << kTiny;
+  const auto n = run_cli("sweep " + none.string() + " --out " + (d / "out").string(), d);
+  EXPECT_EQ(n.code, 2);
+  EXPECT_NE(n.err.find("error: sweep: the scenario has no [sweep] table"), std::string::npos)
+      << n.err;
+}
