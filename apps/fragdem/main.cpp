@@ -42,7 +42,10 @@ static int info(bool keys) {
   std::cout << "fragdem " << FRAGDEM_VERSION << "\n"
             << "  contact laws: hertz-mindlin, linear (both with restitution dashpots, Coulomb slip)\n"
             << "  walls: plane, disk, cylinder (inside); imposed velocity or force/stress servo\n"
-            << "  stop rules: time, steps, wall_displacement, axial_strain, equilibrium\n";
+            << "  bonds: parallel (Potyondy & Cundall 2004), breakage log, fragments\n"
+            << "  generators: lattice, file, hcp_cluster (flaws: porosity or clustered)\n"
+            << "  lab presets: single_grain_crush, shielding\n"
+            << "  stop rules: time, steps, wall_displacement, axial_strain, equilibrium, bonds_broken, fragmentation\n";
 #ifdef _OPENMP
   std::cout << "  OpenMP: yes, " << omp_get_num_procs() << " processors available\n";
 #else
