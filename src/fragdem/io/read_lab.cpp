@@ -43,6 +43,7 @@ void read_lab(const TableReader& root, ReadContext& c) {
   if (auto v = t->quantity("platen_velocity")) lab.platen_velocity = *v;
   if (auto v = t->boolean("bottom_fixed")) lab.bottom_fixed = *v;
   if (auto v = t->quantity("force_drop")) lab.force_drop = *v;
+  if (auto v = t->quantity("split_fraction")) lab.split_fraction = *v;
   lab.post_peak_displacement = t->quantity("post_peak_displacement");
   lab.max_displacement = t->quantity("max_displacement");
   if (auto v = t->quantity("kappa")) lab.kappa = *v;

@@ -113,6 +113,7 @@ std::optional<StopRule> read_until(const TableReader& stage, ReadContext& c) {
     c.walls.check(*t, "wall", rule.wall);
     c.walls.check(*t, "base_wall", rule.base_wall);
     if (auto v = t->quantity("drop")) rule.drop = *v;
+    if (auto v = t->quantity("split")) rule.split = *v;
     if (auto v = t->quantity("then")) rule.then = *v;
     if (auto v = t->quantity("max_displacement")) rule.max_displacement = *v;
   } else {

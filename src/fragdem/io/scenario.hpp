@@ -134,6 +134,7 @@ struct LabConfig {
   double platen_velocity = 0;           // approach speed of each moving platen [m/s]
   bool bottom_fixed = false;            // true: only the top platen moves
   double force_drop = 0.3;              // first fragmentation: force below (1 - drop) x peak
+  double split_fraction = 0.1;          // ... or the largest piece lost this fraction of the mass
   std::optional<double> post_peak_displacement;  // [m]; default 2 % of D
   std::optional<double> max_displacement;        // [m]; default 30 % of D
   double kappa = 0.9;                   // sigma = kappa F / d^2 (seed eq. 3.1)
@@ -184,6 +185,7 @@ struct StopRule {
   // fragmentation: the force is the mean compressive force on wall and base_wall, the
   // displacement their approach since the stage start.
   double drop = 0.3;                    // fraction of the peak force lost
+  double split = 0.1;                   // or: a bonded piece of this mass fraction broke off
   double then = 0;                      // further approach after the drop [m]
   double max_displacement = 0;          // give up (status still completed) [m]; 0 = never
                                         // bonds_broken: also stop once `wall` moved this far

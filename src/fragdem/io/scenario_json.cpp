@@ -126,7 +126,7 @@ json until_json(const StopRule& u) {
       return {{"bonds_broken", static_cast<std::int64_t>(u.value)}};
     case StopKind::kFragmentation:
       return {{"fragmentation",
-               {{"wall", u.wall}, {"base_wall", u.base_wall}, {"drop", u.drop}, {"then", u.then},
+               {{"wall", u.wall}, {"base_wall", u.base_wall}, {"drop", u.drop}, {"split", u.split}, {"then", u.then},
                 {"max_displacement", u.max_displacement}}}};
   }
   return nullptr;
@@ -180,6 +180,7 @@ json lab_json(const LabConfig& l) {
             {"platen_velocity", l.platen_velocity},
             {"bottom_fixed", l.bottom_fixed},
             {"force_drop", l.force_drop},
+            {"split_fraction", l.split_fraction},
             {"post_peak_displacement", optional(l.post_peak_displacement)},
             {"max_displacement", optional(l.max_displacement)},
             {"kappa", l.kappa},

@@ -92,7 +92,7 @@ std::vector<KeySpec> build_keys() {
   k.push_back(integer("run.threads", kNonNegative, "0", "Worker threads; 0 = all cores."));
   k.push_back(boolean("run.density_scaling", "false",
                       "Quasi-static fictitious mass; the dynamics are then not physical."));
-  k.push_back(quantity("run.max_overlap_ratio", kDimensionless, kUnitOpenClosed, false, "0.5",
+  k.push_back(quantity("run.max_overlap_ratio", kDimensionless, Interval{0, 2, true, true}, false, "0.5",
                        "Overlap / smaller radius that stops the run as unstable."));
   k.push_back(
       quantity("run.overlap_tolerance", kDimensionless, kUnitClosedOpen, false, "0.01",
@@ -240,9 +240,11 @@ std::vector<KeySpec> build_keys() {
   k.push_back(boolean("lab.bottom_fixed", "false", "Only the top platen moves."));
   k.push_back(quantity("lab.force_drop", kDimensionless, kUnitOpen, false, "0.3",
                        "First fragmentation: the platen force falls below (1 - drop) x its running peak."));
+  k.push_back(quantity("lab.split_fraction", kDimensionless, kUnitClosedOpen, false, "0.1",
+                       "... or when the largest bonded piece has lost this fraction of the mass (0: off)."));
   k.push_back(quantity("lab.post_peak_displacement", kLength, kPositive, false, "2 % of D",
                        "Further platen approach after the first fragmentation."));
-  k.push_back(quantity("lab.max_displacement", kLength, kPositive, false, "30 % of D",
+  k.push_back(quantity("lab.max_displacement", kLength, kPositive, false, "25 % of D",
                        "Stop loading here if no fragmentation was seen."));
   k.push_back(quantity("lab.kappa", kDimensionless, kPositive, false, "0.9",
                        "Strength sigma = kappa F / d^2 (seed eq. 3.1)."));
@@ -330,6 +332,8 @@ std::vector<KeySpec> build_keys() {
   k.push_back(text("stage[].until.fragmentation.base_wall", false, "\"bottom\"", "Opposite wall."));
   k.push_back(quantity("stage[].until.fragmentation.drop", kDimensionless, kUnitOpen, false, "0.3",
                        "Fraction of the running peak force lost at fragmentation."));
+  k.push_back(quantity("stage[].until.fragmentation.split", kDimensionless, kUnitClosedOpen, false, "0.1",
+                       "... or the mass fraction the largest bonded piece lost (0: off)."));
   k.push_back(quantity("stage[].until.fragmentation.then", kLength, kNonNegative, true, "",
                        "Further approach of the walls after the drop."));
   k.push_back(quantity("stage[].until.fragmentation.max_displacement", kLength, kPositive, false, "",

@@ -95,6 +95,7 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
     d.point = d.start_point = Vec3(g.center.x(), g.center.y(), z);
     d.normal = Vec3(0, 0, nz);
     d.radius = 0.5 * g.diameter;
+    d.one_sided = true;  // a PFC wall has one active side: a ball is never pushed through
     d.material = w.material_index(platen_mat);
     w.walls.push_back(d);
   };
@@ -114,6 +115,7 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
     d.point = d.start_point = layout[k].center;
     d.normal = layout[k].normal;
     d.radius = lab.shield_radius;
+    d.one_sided = true;
     d.material = w.material_index(mat);
     w.walls.push_back(d);
   }
@@ -164,8 +166,9 @@ std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::Worl
   crush.until.wall = "top";
   crush.until.base_wall = "bottom";
   crush.until.drop = lab.force_drop;
+  crush.until.split = lab.split_fraction;
   crush.until.then = lab.post_peak_displacement.value_or(0.02 * g.diameter);
-  crush.until.max_displacement = lab.max_displacement.value_or(0.3 * g.diameter);
+  crush.until.max_displacement = lab.max_displacement.value_or(0.25 * g.diameter);
   out.push_back(crush);
   return out;
 }
@@ -177,6 +180,8 @@ Results lab_results(const io::Scenario& s, const world::World& w, const Fragment
   const double d = g.diameter;
   r.emplace_back("grain_diameter", d);
   r.emplace_back("fragmented", m.fragmented ? 1.0 : 0.0);
+  r.emplace_back("fragmentation_trigger", m.trigger);  // 1: force drop, 2: split
+  r.emplace_back("fragmentation_displacement", m.fragmentation_displacement);
   r.emplace_back("first_peak_force", m.peak_force);
   r.emplace_back("displacement_at_peak", m.peak_displacement);
   r.emplace_back("broken_bonds_at_peak", static_cast<double>(m.peak_bonds_broken));

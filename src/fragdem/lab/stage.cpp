@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fragdem/measure/fragments.hpp"
+
 namespace fragdem::lab {
 
 static double axial_gap(const io::StopRule& rule, const world::World& w) {
@@ -39,6 +41,19 @@ double wall_approach(const world::World& w, int a, int b) {
          std::abs((top.point - base.point).dot(top.normal));
 }
 
+// Mass fraction of the largest bonded piece among the balls that have or had bonds.
+static double bonded_largest_fraction(const world::World& w) {
+  const auto& p = w.particles;
+  std::vector<std::uint8_t> bonded(p.size(), 0);
+  for (std::size_t k = 0; k < w.bonds.size(); ++k) bonded[w.bonds.slot_a[k]] = bonded[w.bonds.slot_b[k]] = 1;
+  for (const auto& b : w.bond_breaks) {
+    bonded[p.slot_of(b.id_a)] = 1;
+    bonded[p.slot_of(b.id_b)] = 1;
+  }
+  return measure::find_fragments(p.x, p.radius, p.mass, w.bonds.slot_a, w.bonds.slot_b, 1.0, bonded)
+      .largest_mass_fraction();
+}
+
 static double fragmentation_progress(const io::StopRule& rule, StageOrigin& o, const world::World& w) {
   const int a = w.wall_index(rule.wall), b = w.wall_index(rule.base_wall);
   auto& m = o.monitor;
@@ -53,7 +68,21 @@ static double fragmentation_progress(const io::StopRule& rule, StageOrigin& o, c
       m.peak_time = w.time;
     } else if (m.peak_force > 0 && m.force < (1.0 - rule.drop) * m.peak_force) {
       m.fragmented = true;
+      m.trigger = 1;
       m.fragmentation_displacement = m.displacement;
+    }
+    // A grain can split while the platens keep loading its pieces, with no drop of the force:
+    // count the bonded pieces whenever bonds broke, at most every 50 steps.
+    const auto breaks = static_cast<long long>(w.bond_breaks.size());
+    if (!m.fragmented && rule.split > 0 && breaks > m.checked_breaks && w.step - m.checked_step >= 50) {
+      m.checked_breaks = breaks;
+      m.checked_step = w.step;
+      m.largest_fraction = bonded_largest_fraction(w);
+      if (m.largest_fraction < 1.0 - rule.split) {
+        m.fragmented = true;
+        m.trigger = 2;
+        m.fragmentation_displacement = m.displacement;
+      }
     }
   }
   if (rule.max_displacement > 0 && m.displacement >= rule.max_displacement) return 1.0;

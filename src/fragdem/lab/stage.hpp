@@ -12,8 +12,10 @@ namespace fragdem::lab {
 
 // The loading curve of a fragmentation stage: force F (mean compressive force on the two
 // walls) against the approach u of the walls since the stage start.  The first fragmentation
-// is the first time F falls below (1 - drop) x the running peak of F; the peak then is the
-// "first peak" of seed sec. 3.2.2 (force, approach and broken bonds at that peak).
+// is the first time F falls below (1 - drop) x the running peak of F, or the grain splits: its
+// largest bonded piece holds less than (1 - split) of the mass of the bonded balls (counted
+// every 50 steps once bonds have broken).  The peak then is the "first peak" of seed sec.
+// 3.2.2 (force, approach and broken bonds at the running maximum of F before that moment).
 struct FragmentationMonitor {
   double peak_force = 0;         // running maximum of F until fragmentation [N]
   double peak_displacement = 0;  // u at that maximum [m]
@@ -22,6 +24,10 @@ struct FragmentationMonitor {
   bool fragmented = false;
   double fragmentation_displacement = 0;  // u when the drop was seen [m]
   double force = 0, displacement = 0;     // the latest values
+  long long checked_breaks = 0;           // bond breaks when the fragments were last counted
+  long long checked_step = -1000000;
+  double largest_fraction = 1;            // largest bonded piece / grain mass, last count
+  int trigger = 0;                        // 1: force drop, 2: split
 };
 
 // The state at the start of a stage that its stop rule is measured from.

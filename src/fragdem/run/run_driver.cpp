@@ -209,7 +209,13 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
   if (!message.empty()) j["message"] = message;
   if (s.scenario.lab.test != io::LabTest::kNone) {
     nlohmann::json results = nlohmann::json::object();
-    for (const auto& [k, v] : lab::lab_results(s.scenario, s.world(), s.d.crush)) results[k] = v;
+    // A run that stopped inside its fragmentation stage (failed, interrupted, --max-steps)
+    // reports that stage's monitor: the peak so far.
+    const auto stage = static_cast<std::size_t>(s.d.stage);
+    const bool in_crush = stage < s.scenario.stages.size() &&
+                          s.scenario.stages[stage].until.kind == io::StopKind::kFragmentation;
+    for (const auto& [k, v] : lab::lab_results(s.scenario, s.world(), in_crush ? s.d.origin.monitor : s.d.crush))
+      results[k] = v;
     j["results"] = results;
   }
   return j;

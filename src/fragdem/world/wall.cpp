@@ -18,6 +18,10 @@ std::optional<WallContactGeometry> Wall::probe(const Vec3& c, double r, double r
       const double d = (c - point).dot(normal);
       Vec3 in_plane = (c - point) - d * normal;
       const double rho = in_plane.norm();
+      if (one_sided && d < 0) {
+        if (rho > radius) return std::nullopt;  // behind the disk and beside it: no contact
+        return WallContactGeometry{r - d, normal, point + in_plane};
+      }
       Vec3 nearest = point + in_plane;
       if (rho > radius) nearest = point + in_plane * (radius / rho);
       Vec3 gap = c - nearest;

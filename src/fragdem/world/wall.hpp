@@ -31,6 +31,9 @@ struct Wall {
   Vec3 normal{0, 0, 1};        // plane/disk normal, cylinder axis; unit
   double radius = 0;           // disk, cylinder [m]
   double height = 0;           // cylinder [m]
+  // Disk: contact on the +normal side only, like a PFC wall's active side; a sphere pushed
+  // past the disk plane is still pushed back along +normal instead of through the disk.
+  bool one_sided = false;
   int material = 0;
   Vec3 velocity = Vec3::Zero();  // current translation velocity [m/s]
   std::optional<WallServo> servo;
