@@ -39,6 +39,7 @@ t = open(src).read()
 D = 0.4  # mm
 t = t.replace('diameter = "0.729 mm"', f'diameter = "{D} mm"')
 t = t.replace('shield_radius = "0.05 mm"', f'shield_radius = "{0.05 * D / 0.729:.4f} mm"')
+t = re.sub(r'max_displacement = "([0-9.]+) mm"', lambda m: f'max_displacement = "{float(m.group(1)) * D / 0.729:.4f} mm"', t)
 if name == "pi_theorem":  # same scale factors, on a 0.3 mm grain (L/R = 21 instead of 52)
     t = re.sub(r'"generate\[0\]\.diameter" = \[.*\]',
                '"generate[0].diameter" = ["0.15 mm", "0.2121 mm", "0.3 mm", "0.4243 mm", "0.6 mm"]', t)
@@ -54,8 +55,15 @@ open(dst, "w").write(t)
 PY
 }
 
-fit_of() {
-  case "$1" in pi_theorem|size) echo power ;; porosity) echo quadratic ;; orientation) echo none ;; *) echo linear ;; esac
+# The figures of each study: "x y fit" triples.
+plots_of() {
+  case "$1" in
+    orientation) echo "generate[0].layer_angle tensile_strength none" ;;
+    pi_theorem) echo "generate[0].diameter first_peak_force power generate[0].diameter tensile_strength power" ;;
+    shielding|shielding_random) echo "shielding_walls first_peak_force linear" ;;
+    size) echo "generate[0].diameter first_peak_force power" ;;
+    porosity) echo "generate[0].flaw_count tensile_strength quadratic" ;;
+  esac
 }
 
 for s in $studies; do
@@ -64,5 +72,9 @@ for s in $studies; do
   start=$(date +%s)
   "$bin" sweep "$out/scenarios/$s.toml" --out "$out/$s" --quiet || echo "warning: some runs of $s did not complete (see $out/$s/summary.csv)" >&2
   echo "   $s: $(( $(date +%s) - start )) s wall" >&2
-  "$bin" plot "$out/$s" --fit "$(fit_of "$s")" || true
+  set -- $(plots_of "$s")
+  while [ $# -ge 3 ]; do
+    "$bin" plot "$out/$s" --x "$1" --y "$2" --fit "$3" || true
+    shift 3
+  done
 done

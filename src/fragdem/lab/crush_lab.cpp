@@ -115,7 +115,8 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
     d.point = d.start_point = layout[k].center;
     d.normal = layout[k].normal;
     d.radius = lab.shield_radius;
-    d.one_sided = true;
+    // Two-sided: a ball squeezed past the rim of a small shield touches the rim, whereas a
+    // one-sided disk would push it back across the whole disk at once.
     d.material = w.material_index(mat);
     w.walls.push_back(d);
   }
