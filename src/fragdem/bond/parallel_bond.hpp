@@ -66,75 +66,172 @@ struct ParallelBondResult {
   return e;
 }
 
-// Advances one bond by a step of length dt.  xa, xb are the new centres; va, vb, wa, wb the
-// half-step velocities of velocity Verlet, whose product with dt is the exact displacement
-// over the step.
+// ---------------------------------------------------------------------------------------------
+// The update of one bond in plain scalar components, so that the bond pass can run it over
+// SIMD lanes (engine/bond_forces.cpp: gather, vector kernel, scatter).  Branch-free: the two
+// rotations are applied as selects (an identity when there is nothing to turn: c = 1 and
+// h = 0 leave the vectors exactly as they were), the failure test is a mask.
+namespace detail {
+struct V3 {
+  double x, y, z;
+};
+[[gnu::always_inline]] inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+[[gnu::always_inline]] inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+[[gnu::always_inline]] inline V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+[[gnu::always_inline]] inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+[[gnu::always_inline]] inline V3 cross(V3 a, V3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+}  // namespace detail
+
+struct ParallelBondLaneIn {
+  detail::V3 d;       // xb - xa [m]
+  detail::V3 dv;      // vb - va [m/s]
+  detail::V3 wa, wb;  // [rad/s]
+  double ra, rb;      // ball radii [m]
+  detail::V3 n0;      // unit normal of the previous step
+  detail::V3 fs, ms;  // shear force [N], bending moment [N m] before the step
+  double mn;          // twisting moment [N m] before the step
+  double rest_length, radius, kn, ks, sigma_c, tau_c;
+};
+
+struct ParallelBondLaneOut {
+  detail::V3 n, fs, ms;  // the new state (with fn and mn)
+  double fn, mn;
+  detail::V3 force_b, torque_a, torque_b;  // force on b (a gets the opposite), torques
+  double aa;     // centre of a to the contact point along n [m]
+  bool broken;   // the bond fails this step: its forces must not be applied
+};
+
+// The hot path has two square roots and four divisions.  The failure test is the stress
+// criterion multiplied through by A R > 0 and compared squared (no root, no division),
+//   sigma >= sigma_c  <=>  4 |Ms| >= R (sigma_c A - Fn)
+//   tau   >= tau_c    <=>  R |Fs| >= R tau_c A - 2 |Mn|       (A/I = 4/R^2, A/J = 2/R^2),
+// so the stresses themselves are evaluated only for a bond that fails (parallel_bond_failure).
+[[gnu::always_inline]] inline ParallelBondLaneOut parallel_bond_lane(const ParallelBondLaneIn& in, double dt) {
+  using detail::V3;
+  ParallelBondLaneOut out;
+  const V3 d = in.d, n0 = in.n0;
+  const double dist = std::sqrt(dot(d, d));
+  const V3 n = (1.0 / dist) * d;
+  const V3 nsum = n0 + n;
+  const V3 nm = (1.0 / std::sqrt(dot(nsum, nsum))) * nsum;  // the normal at mid-step
+  // Carry the shear force and bending moment into the new contact plane (Rodrigues; c >= 1
+  // only when the normal has not turned, and then nothing turns).
+  const double c0 = dot(n0, n);
+  const bool turn = c0 < 1.0;
+  const double c = turn ? c0 : 1.0;
+  const V3 ax = cross(n0, n);  // |axis| = sin(angle)
+  const V3 axis = {turn ? ax.x : 0.0, turn ? ax.y : 0.0, turn ? ax.z : 0.0};
+  const double k = 1.0 / (1.0 + c);
+  V3 fs = c * in.fs + cross(axis, in.fs) + (k * dot(axis, in.fs)) * axis;
+  V3 ms = c * in.ms + cross(axis, in.ms) + (k * dot(axis, in.ms)) * axis;
+  // Turn them about the normal by the pair's mean spin (Cayley, norm-preserving).
+  const double spin = 0.5 * dot(in.wa + in.wb, n) * dt;
+  const double h = 0.5 * spin, inv = 1.0 / (1.0 + h * h);
+  const double ca = (1.0 - h * h) * inv, cb = 2.0 * h * inv;
+  fs = ca * fs + cb * cross(n, fs);
+  ms = ca * ms + cb * cross(n, ms);
+  // Remove the round-off out-of-plane part so the decomposition stays exact.
+  fs = fs - dot(fs, n) * n;
+  ms = ms - dot(ms, n) * n;
+
+  // Contact point halfway across the gap (or overlap) between the surfaces.
+  const double aa = 0.5 * (dist + in.ra - in.rb), ab = dist - aa;
+  const V3 du = dt * (in.dv - cross(ab * in.wb + aa * in.wa, nm));
+  V3 dus = du - dot(du, nm) * nm;
+  dus = dus - dot(dus, n) * n;
+  const V3 dth = dt * (in.wb - in.wa);
+  const double dthn = dot(dth, nm);
+  V3 dths = dth - dthn * nm;
+  dths = dths - dot(dths, n) * n;
+
+  const double r = in.radius, r2 = r * r;
+  const double area = std::numbers::pi * r2, inertia = 0.25 * std::numbers::pi * r2 * r2,
+               polar = 0.5 * std::numbers::pi * r2 * r2;
+  const double fn = in.kn * area * (dist - in.rest_length);
+  fs = fs - (in.ks * area) * dus;
+  const double mn = in.mn - in.ks * polar * dthn;
+  ms = ms - (in.kn * inertia) * dths;
+
+  // A bond without a section (r = 0) carries nothing and never fails.
+  const double x = r * (in.sigma_c * area - fn);
+  const double y = r * in.tau_c * area - 2.0 * std::abs(mn);
+  // Bitwise, not short-circuit: no branch in the SIMD loop.
+  out.broken = (r > 0.0) & ((x <= 0.0) | (16.0 * dot(ms, ms) >= x * x) | (y <= 0.0) | (r2 * dot(fs, fs) >= y * y));
+
+  const V3 nxfs = cross(n, fs);
+  const V3 moment_b = mn * n + ms;
+  out.n = n;
+  out.fs = fs;
+  out.ms = ms;
+  out.fn = fn;
+  out.mn = mn;
+  out.aa = aa;
+  out.force_b = fs - fn * n;
+  out.torque_b = moment_b - ab * nxfs;
+  out.torque_a = (-aa) * nxfs - moment_b;
+  return out;
+}
+
+// What a failing bond held: the periphery stresses (P&C 2004 eq. 8) and the failure mode from
+// the state of the step it failed in (fn .. ms), and the energy it gives up.  No force acts:
+// the bond is gone before its force acts.  Velocity Verlet moved the balls this step under the
+// old force for half a kick only, so the energy the bond gives up is the mean of its energies
+// before (fn0 .. ms0) and after the step (exact to second order in the step; either end alone
+// leaves a first-order error of F dU / 2 per break in the ledger).
+struct ParallelBondFailure {
+  double sigma = 0, tau = 0, energy = 0;
+  bool tensile = false;
+};
+inline ParallelBondFailure parallel_bond_failure(double radius, double kn, double ks, double sigma_c, double tau_c,
+                                                 double fn, const Vec3& fs, double mn, const Vec3& ms, double fn0,
+                                                 const Vec3& fs0, double mn0, const Vec3& ms0) {
+  const auto sec = ParallelBondSection::of(radius);
+  ParallelBondFailure f;
+  f.sigma = fn / sec.area + ms.norm() * radius / sec.inertia;
+  f.tau = fs.norm() / sec.area + std::abs(mn) * radius / sec.polar;
+  f.tensile = f.sigma / sigma_c >= f.tau / tau_c;
+  f.energy = 0.5 * (parallel_bond_energy(kn, ks, sec, fn, fs, mn, ms) + parallel_bond_energy(kn, ks, sec, fn0, fs0, mn0, ms0));
+  return f;
+}
+
+// Advances one bond by a step of length dt (the single-bond form of parallel_bond_lane, on
+// Vec3).  xa, xb are the new centres; va, vb, wa, wb the half-step velocities of velocity
+// Verlet, whose product with dt is the exact displacement over the step.  `want_energy` =
+// false skips the stored energy (needed only on reporting steps); for a bond that fails,
+// strain_energy is what it gives up (parallel_bond_failure).
 [[gnu::always_inline]] inline ParallelBondResult parallel_bond_update(
     ParallelBondState st, double radius, double kn, double ks, double sigma_c, double tau_c,
     const Vec3& xa, const Vec3& xb, double ra, double rb, const Vec3& va, const Vec3& vb,
-    const Vec3& wa, const Vec3& wb, double dt) {
-  ParallelBondResult out;
+    const Vec3& wa, const Vec3& wb, double dt, bool want_energy = true) {
+  auto v3 = [](const Vec3& v) { return detail::V3{v.x(), v.y(), v.z()}; };
+  auto vec = [](const detail::V3& v) { return Vec3(v.x, v.y, v.z); };
+  const ParallelBondLaneIn in{v3(xb - xa), v3(vb - va), v3(wa), v3(wb), ra, rb, v3(st.normal), v3(st.fs), v3(st.ms),
+                              st.mn, st.rest_length, radius, kn, ks, sigma_c, tau_c};
+  const auto o = parallel_bond_lane(in, dt);
   const double fn0 = st.fn, mn0 = st.mn;
   const Vec3 fs0 = st.fs, ms0 = st.ms;
-  const Vec3 d = xb - xa;
-  const double dist = d.norm();
-  const Vec3 n = d / dist;
-  const Vec3 n0 = st.normal;
-  const Vec3 nm = (n0 + n).normalized();  // the normal at mid-step
-  // Carry the shear force and bending moment into the new contact plane.
-  const double c = n0.dot(n);
-  if (c < 1.0) {
-    const Vec3 axis = n0.cross(n);   // |axis| = sin(angle)
-    const double k = 1.0 / (1.0 + c);
-    st.fs = c * st.fs + axis.cross(st.fs) + (k * axis.dot(st.fs)) * axis;
-    st.ms = c * st.ms + axis.cross(st.ms) + (k * axis.dot(st.ms)) * axis;
+  st.fn = o.fn;
+  st.fs = vec(o.fs);
+  st.mn = o.mn;
+  st.ms = vec(o.ms);
+  st.normal = vec(o.n);
+  ParallelBondResult out;
+  out.contact = xa + o.aa * st.normal;
+  out.broken = o.broken;
+  if (o.broken) {
+    const auto f = parallel_bond_failure(radius, kn, ks, sigma_c, tau_c, st.fn, st.fs, st.mn, st.ms, fn0, fs0, mn0, ms0);
+    out.sigma = f.sigma;
+    out.tau = f.tau;
+    out.tensile = f.tensile;
+    out.strain_energy = f.energy;
+    return out;  // no force
   }
-  const double spin = 0.5 * (wa + wb).dot(n) * dt;  // mean rotation of the pair about n
-  if (spin != 0.0) {
-    const double h = 0.5 * spin, inv = 1.0 / (1.0 + h * h);
-    st.fs = ((1.0 - h * h) * st.fs + 2.0 * h * n.cross(st.fs)) * inv;
-    st.ms = ((1.0 - h * h) * st.ms + 2.0 * h * n.cross(st.ms)) * inv;
-  }
-  // Remove the round-off out-of-plane part so the decomposition stays exact.
-  st.fs -= st.fs.dot(n) * n;
-  st.ms -= st.ms.dot(n) * n;
-  st.normal = n;
-
-  // Contact point halfway across the gap (or overlap) between the surfaces.
-  const double aa = 0.5 * (dist + ra - rb), ab = dist - aa;
-  out.contact = xa + aa * n;
-  const Vec3 du = (vb - va - (ab * wb + aa * wa).cross(nm)) * dt;
-  Vec3 dus = du - du.dot(nm) * nm;
-  dus -= dus.dot(n) * n;
-  const Vec3 dth = (wb - wa) * dt;
-  const double dthn = dth.dot(nm);
-  Vec3 dths = dth - dthn * nm;
-  dths -= dths.dot(n) * n;
-
-  const auto sec = ParallelBondSection::of(radius);
-  st.fn = kn * sec.area * (dist - st.rest_length);
-  st.fs -= ks * sec.area * dus;
-  st.mn -= ks * sec.polar * dthn;
-  st.ms -= kn * sec.inertia * dths;
-
-  out.sigma = st.fn / sec.area + st.ms.norm() * radius / sec.inertia;
-  out.tau = st.fs.norm() / sec.area + std::abs(st.mn) * radius / sec.polar;
-  out.strain_energy = parallel_bond_energy(kn, ks, sec, st.fn, st.fs, st.mn, st.ms);
-  if (out.sigma >= sigma_c || out.tau >= tau_c) {
-    out.broken = true;
-    out.tensile = out.sigma / sigma_c >= out.tau / tau_c;
-    // No force: the bond is gone before its force acts.  Velocity Verlet moved the balls this
-    // step under the old force for half a kick only, so the energy the bond gives up is the
-    // mean of its energies before and after the step (exact to second order in the step;
-    // either end alone leaves a first-order error of F dU / 2 per break in the ledger).
-    out.strain_energy = 0.5 * (out.strain_energy + parallel_bond_energy(kn, ks, sec, fn0, fs0, mn0, ms0));
-    return out;
-  }
-  out.force_b = st.fs - st.fn * n;
-  const Vec3 nxfs = n.cross(st.fs);
-  const Vec3 moment_b = st.mn * n + st.ms;
-  out.torque_b = -ab * nxfs + moment_b;
-  out.torque_a = -aa * nxfs - moment_b;
+  if (want_energy) out.strain_energy = parallel_bond_energy(kn, ks, ParallelBondSection::of(radius), st.fn, st.fs, st.mn, st.ms);
+  out.force_b = vec(o.force_b);
+  out.torque_a = vec(o.torque_a);
+  out.torque_b = vec(o.torque_b);
   return out;
 }
 
