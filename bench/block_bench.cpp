@@ -19,7 +19,8 @@
 // In fragdem a parallel bond acts in parallel with the contact of its two balls (Potyondy &
 // Cundall 2004), so a compressed bonded pair is about twice as stiff as in Yade (CohFrictPhys
 // replaces the contact) and ESyS (bonds exclude the frictional interaction); --contact-kn
-// changes the contact stiffness to see how much of the platen force that accounts for.
+// changes the contact stiffness (with --platen-kn to keep the platens' own) to see how much of
+// the platen force that accounts for.
 //
 // Prints a `RESULT code=fragdem problem=block ...` line in the peers' style, the particle-steps
 // and bond-steps per second of the timed part and the platen forces at the end.
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
   int warm = 200, steps = 1000, threads = 1, sort_every = 20;
   double dt = 5e-6, skin = 2e-4, platen_speed = 0.05;
   double bond_k = 1.5708e4, shear_ratio = 0.4, strength = 1e12, gap = 1e-5;
-  double contact_kn = 1.5708e4, friction = 0.5;
+  double contact_kn = 1.5708e4, platen_kn = -1, friction = 0.5;
   app.add_option("--geom", geom, "geometry prefix: reads PREFIX.xyzr and PREFIX.platens");
   app.add_option("--xyzr", xyzr, "sphere file (id x y z r), overrides --geom");
   app.add_option("--platens", platens, "platen file (z_bottom z_top), overrides --geom");
@@ -129,6 +130,7 @@ int main(int argc, char** argv) {
   app.add_option("--strength", strength, "bond tensile and shear strength [Pa]")->capture_default_str();
   app.add_option("--gap", gap, "bond every pair with |x_i - x_j| <= r_i + r_j + gap [m]")->capture_default_str();
   app.add_option("--contact-kn", contact_kn, "linear contact normal stiffness [N/m]")->capture_default_str();
+  app.add_option("--platen-kn", platen_kn, "ball-platen normal stiffness [N/m] (default: --contact-kn)");
   app.add_option("--friction", friction, "contact friction coefficient")->capture_default_str();
   app.add_option("--json", json_path, "write the result as JSON to this file");
   CLI11_PARSE(app, argc, argv);
@@ -164,6 +166,14 @@ int main(int argc, char** argv) {
     platen.name = "platen";
     platen.kn = platen.ks = 1e30;  // rigid: series rule leaves the ball's stiffness
     world.materials = {ball, platen};
+    if (platen_kn > 0) {
+      fw::InteractionOverride o;
+      o.material_a = 0;
+      o.material_b = 1;
+      o.kn = platen_kn;
+      o.ks = shear_ratio * platen_kn;
+      world.overrides.push_back(o);
+    }
     world.particles.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       fw::ParticleInit p;
@@ -253,6 +263,7 @@ int main(int argc, char** argv) {
       j["dt"] = engine.dt();
       j["skin"] = skin;
       j["contact_kn"] = contact_kn;
+      j["platen_kn"] = platen_kn > 0 ? platen_kn : contact_kn;
       j["warm_steps"] = warm;
       j["timed_steps"] = steps;
       j["warm_s"] = warm_s;

@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
               crush_s > 0 ? run["final"].value("particles", 0.0) * static_cast<double>(crush_steps) / crush_s * 1e-6
                           : 0.0);
   for (const char* k : {"fragmented", "first_peak_force", "displacement_at_peak", "broken_bonds_at_peak",
-                        "tensile_strength", "bonds_broken", "fragment_count", "fragments_of_10_balls_or_more"})
+                        "tensile_strength", "fragmentation_displacement", "largest_fragment_mass_fraction",
+                        "bonds_broken", "fragment_count", "fragments_of_10_balls_or_more"})
     if (results.contains(k)) std::printf("  %-30s %.6g\n", k, results[k].get<double>());
   std::printf("RESULT code=fragdem problem=crush threads=%d status=%s total_s=%.3f crush_steps=%lld crush_s=%.3f "
               "bonds=%.0f bond_steps_per_s=%.4g first_peak_force=%.6g displacement_at_peak=%.6g tensile_strength=%.6g\n",
