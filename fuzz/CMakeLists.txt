@@ -23,6 +23,8 @@ add_executable(fuzz_scenario_reader
   ${io}/read_bodies.cpp
   ${io}/read_walls.cpp
   ${io}/read_stages.cpp
+  ${io}/read_bonds.cpp
+  ${io}/read_lab.cpp
   ${io}/particle_checks.cpp
   ${io}/toml_precheck.cpp
 )
