@@ -13,6 +13,7 @@
 
 #include "fragdem/bond/parallel_bond.hpp"
 #include "fragdem/engine/engine.hpp"
+#include "fragdem/engine/thread_index.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -21,13 +22,6 @@
 namespace fragdem::engine {
 
 namespace {
-int thread_number() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
 
 constexpr std::size_t kChunk = 64;
 // Rows of the gathered inputs and of the outputs of one chunk (one bond per column).
@@ -59,7 +53,7 @@ void Engine::bond_forces() {
   const bool scaled = opt_.density_scaling;
 #pragma omp parallel num_threads(threads_)
   {
-    const auto t = static_cast<std::size_t>(thread_number());
+    const auto t = static_cast<std::size_t>(thread_index());
     const ThreadRange range = ranges_[t];
     // This thread's bonds: lower slot in [begin, end).
     const auto lo = static_cast<std::size_t>(

@@ -10,6 +10,7 @@
 #include "fragdem/contact/hertz_mindlin.hpp"
 #include "fragdem/contact/linear.hpp"
 #include "fragdem/core/error.hpp"
+#include "fragdem/engine/thread_index.hpp"
 #include "fragdem/engine/time_step.hpp"
 
 #ifdef _OPENMP
@@ -19,15 +20,6 @@
 namespace fragdem::engine {
 
 using world::LawKind;
-
-// This thread's number inside a parallel region (0 without OpenMP).
-static int thread_index() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
 
 int effective_threads(const EngineOptions& o, std::size_t particles) {
 #ifdef _OPENMP

@@ -58,6 +58,8 @@ void read_lab(const TableReader& root, ReadContext& c) {
         c.issues.add(t->where(), "lab.shield_count", "shield_layout = \"random\" needs shield_count (the number of walls)");
     } else if (const auto l = parse_layout(*v)) {
       lab.shield_count = l->first * l->second;
+      lab.shield_n1 = l->first;
+      lab.shield_n2 = l->second;
       if (l->second % 2 == 0 || l->second > 7)
         t->report("shield_layout", fmt::format("\"{}\": N2 = {} circles of latitude; expected 1, 3, 5 or 7 "
                                                "(seed table 3.2: 0, +-15, +-30, +-45 deg)", *v, l->second));

@@ -141,7 +141,8 @@ struct LabConfig {
   int settle_steps = 0;                 // steps under gravity before loading
   // shielding
   std::string shield_layout;            // "N1xN2" of seed table 3.2, or "random"
-  int shield_count = 0;                 // random layouts
+  int shield_count = 0;                 // walls (N1 x N2 for symmetric layouts)
+  int shield_n1 = 0, shield_n2 = 0;     // symmetric layouts: walls per circle, circles
   double shield_radius = 0.05e-3;       // [m]
   std::string shield_material;          // default: platen material
   std::optional<double> shield_velocity;// [m/s]; default: platen velocity

@@ -37,12 +37,10 @@ std::vector<measure::ShieldingWall> shield_layout(const io::Scenario& s, const G
     if (lab.shield_layout == "random")
       return measure::random_shielding(lab.shield_count, lab.shield_radius, radius, g.center, z_limit,
                                        mix_seed(s.run.seed ^ hash_name("shielding_layout")));
-    const auto x = lab.shield_layout.find('x');
-    const int n1 = std::stoi(lab.shield_layout.substr(0, x)), n2 = std::stoi(lab.shield_layout.substr(x + 1));
     // Walls do not interact with walls, so the slight overlap of neighbouring circles in the
     // seed's own layouts (0.05 mm disks 15 deg apart on a 0.729 mm grain) is accepted as the
     // seed did; only random layouts reject overlaps (seed sec. 3.3.1).
-    auto walls = measure::symmetric_shielding(n1, n2, radius, g.center);
+    auto walls = measure::symmetric_shielding(lab.shield_n1, lab.shield_n2, radius, g.center);
     return walls;
   } catch (const std::exception& e) {
     issues.push_back({lab.where, "lab.shield_layout", e.what()});
