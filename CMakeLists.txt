@@ -27,6 +27,17 @@ if(FRAGDEM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Every translation unit includes Eigen through core/vec3.hpp; parsing it (and the standard
+# headers) once per target instead of once per file keeps a clean 2-core build, which CI does
+# three times, within its time budget.  FRAGDEM_PCH=OFF checks that headers stand alone.
+option(FRAGDEM_PCH "Precompile the common third-party headers" ON)
+function(fragdem_precompile target)
+  if(FRAGDEM_PCH)
+    target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <vector> <string>
+                              <cmath> <algorithm> <memory> <span> <fmt/format.h> ${ARGN})
+  endif()
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -11,6 +11,7 @@ function(fragdem_test_folder folder label)
   add_executable(fragdem_${folder}_tests ${sources})
   target_link_libraries(fragdem_${folder}_tests PRIVATE fragdem GTest::gtest_main)
   target_include_directories(fragdem_${folder}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  fragdem_precompile(fragdem_${folder}_tests <gtest/gtest.h> <nlohmann/json.hpp> <filesystem>)
   target_compile_definitions(fragdem_${folder}_tests PRIVATE
     FRAGDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FRAGDEM_BINARY="$<TARGET_FILE:fragdem_cli>")

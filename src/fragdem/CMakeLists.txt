@@ -4,6 +4,7 @@ function(fragdem_module name)
   add_library(fragdem_${name} STATIC ${ARGN})
   target_include_directories(fragdem_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(fragdem_${name} PUBLIC FRAGDEM_VERSION="${PROJECT_VERSION}")
+  fragdem_precompile(fragdem_${name})
 endfunction()
 
 foreach(m core world contact neighbor genesis measure breakage engine io lab run)
