@@ -644,6 +644,7 @@ void Engine::update_density_scaling() {
   scaled_inv_mass_.resize(n);
   scaled_inv_inertia_.resize(n);
   const double dt2 = dt_ * dt_;
+  double real_mass = 0, used_mass = 0;
   for (std::size_t i = 0; i < n; ++i) {
     double ks = 0, kr = 0;
     for (int t = 0; t < threads_; ++t) {
@@ -658,7 +659,10 @@ void Engine::update_density_scaling() {
     const double inertia = std::max(0.4 * p.mass[i] * p.radius[i] * p.radius[i], 2.0 * kr * dt2);
     scaled_inv_mass_[i] = 1.0 / m;
     scaled_inv_inertia_[i] = 1.0 / inertia;
+    real_mass += p.mass[i];
+    used_mass += m;
   }
+  diag_.scaled_mass_ratio = real_mass > 0 ? used_mass / real_mass : 1.0;
 }
 
 void Engine::check_stability() {

@@ -41,6 +41,10 @@ struct StepDiagnostics {
   double max_overlap_ratio = 0;    // max delta / min(R_i, R_j)
   std::size_t bonds = 0;           // intact bonds after the step
   std::size_t bonds_broken = 0;    // bonds that failed during the step
+  // Density scaling: the masses the dynamics use over the real masses, summed over the free
+  // particles (1 without scaling).  Reported so that a quasi-static run shows how much
+  // fictitious inertia it needed, e.g. for the small balls of fragment clusters.
+  double scaled_mass_ratio = 1.0;
   // Infinite when particles feel a force (gravity) but touch nothing: far from equilibrium.
   [[nodiscard]] double unbalanced_force_ratio() const {
     if (mean_contact_force > 0) return mean_unbalanced_force / mean_contact_force;

@@ -209,11 +209,25 @@ json bond_type_json(const BondTypeConfig& b) {
           {"weibull_modulus", b.weibull_modulus}};
 }
 
+json breakage_json(const BreakageConfig& b) {
+  if (!b.enabled) return nullptr;
+  return {{"criterion", b.criterion},           {"strength", b.strength},
+          {"sigma0", b.sigma0},                 {"weibull_modulus", b.weibull_modulus},
+          {"reference_diameter", optional(b.reference_diameter)},
+          {"check_every", b.check_every},       {"min_diameter", b.min_diameter},
+          {"max_generations", b.max_generations}, {"plane", b.plane},
+          {"fragments", b.fragments},           {"mass", b.mass},
+          {"fragment_bond", b.fragment_bond},   {"materials", b.materials}};
+}
+
 json bond_json(const BondConfig& b) { return {{"particles", {b.a, b.b}}, {"type", b.type}}; }
 
 json lab_json(const LabConfig& l) {
   if (l.test == LabTest::kNone) return nullptr;
-  json j = {{"test", l.test == LabTest::kShielding ? "shielding" : "single_grain_crush"},
+  const char* test = l.test == LabTest::kShielding    ? "shielding"
+                     : l.test == LabTest::kOedometer ? "oedometer"
+                                                     : "single_grain_crush";
+  json j = {{"test", test},
             {"platen_material", l.platen_material},
             {"platen_velocity", l.platen_velocity},
             {"bottom_fixed", l.bottom_fixed},
@@ -230,6 +244,17 @@ json lab_json(const LabConfig& l) {
     j["shield_material"] = l.shield_material;
     j["shield_velocity"] = optional(l.shield_velocity);
     j["shield_max_travel"] = optional(l.shield_max_travel);
+  }
+  if (l.test == LabTest::kOedometer) {
+    j["cell_diameter"] = l.cell_diameter;
+    j["cell_height"] = l.cell_height;
+    j["cell_material"] = l.cell_material;
+    j["axial_strain"] = l.axial_strain;
+    j["sample_height"] = optional(l.sample_height);
+    j["deposit_ratio"] = l.deposit_ratio;
+    j["compress_dt"] = optional(l.compress_dt);
+    j["wall_friction"] = optional(l.wall_friction);
+    j["psd_strains"] = l.psd_strains;
   }
   return j;
 }
@@ -256,7 +281,8 @@ json scenario_to_json(const Scenario& s) {
           {"output", output_json(s.output)},
           {"bond_types", list(s.bond_types, bond_type_json)},
           {"bonds", list(s.bonds, bond_json)},
-          {"lab", lab_json(s.lab)}};
+          {"lab", lab_json(s.lab)},
+          {"breakage", breakage_json(s.breakage)}};
 }
 
 }  // namespace fragdem::io

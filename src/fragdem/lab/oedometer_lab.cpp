@@ -124,6 +124,7 @@ std::vector<io::StageConfig> oedometer_stages(const io::Scenario& s, const world
   compress.name = "compress";
   compress.where = at;
   compress.set.push_back({"wall.top.velocity", io::SetValue(Vec3(0, 0, -lab.platen_velocity)), at});
+  if (lab.compress_dt) compress.set.push_back({"run.dt", io::SetValue(*lab.compress_dt), at});
   compress.until.kind = io::StopKind::kAxialStrain;
   compress.until.value = lab.axial_strain;
   compress.until.wall = "top";

@@ -11,7 +11,8 @@ namespace fragdem::run {
 
 namespace fs = std::filesystem;
 static constexpr std::uint64_t kMagic = 0x4652414744454d31ULL;  // "FRAGDEM1"
-static constexpr std::uint32_t kVersion = 3;  // 2: bonds and the break log; 3: grain replacement
+static constexpr std::uint32_t kVersion = 4;  // 2: bonds and the break log; 3: grain replacement;
+                                              // 4: scaled_mass_ratio in the diagnostics
 
 static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
   w.pod<std::uint32_t>(p.next_id());

@@ -96,6 +96,7 @@ std::vector<std::string> history_header(Session& s) {
     for (auto& c : lab::oedometer_history_columns()) cols.push_back(std::move(c));
   if (s.breakage)
     for (auto& c : lab::grain_breakage_history_columns()) cols.push_back(std::move(c));
+  if (s.scenario.run.density_scaling) cols.emplace_back("scaled_mass_ratio");
   return cols;
 }
 
@@ -105,6 +106,7 @@ void write_history_row(Session& s) {
   lab::lab_history_values(s.scenario, s.world(), s.row);
   if (lab::is_oedometer(s.scenario)) lab::oedometer_history_values(s.scenario, s.world(), *s.engine, s.row);
   if (s.breakage) lab::grain_breakage_history_values(*s.breakage, s.row);
+  if (s.scenario.run.density_scaling) s.row.push_back(s.engine->diagnostics().scaled_mass_ratio);
   s.history->write_row(s.row);
   s.d.history_rows = static_cast<long long>(s.history->rows());
 }
@@ -231,6 +233,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
       {"history_units", history_units(s.history->columns())},
       {"scenario", io::scenario_to_json(s.scenario)},
   };
+  if (s.scenario.run.density_scaling) j["final"]["scaled_mass_ratio"] = s.engine->diagnostics().scaled_mass_ratio;
   if (s.scenario.run.density_scaling)
     j["density_scaling_note"] = "masses are fictitious (seed ch. 3 density scaling): dynamics and kinetic energy are not physical";
   if (!message.empty()) j["message"] = message;

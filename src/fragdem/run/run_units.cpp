@@ -9,7 +9,7 @@ static bool ends_with(const std::string& s, const std::string& tail) {
 static std::string unit_of(const std::string& c) {
   if (c == "time" || c == "dt") return "s";
   if (c == "step" || c == "particles" || c == "contacts" || c == "bonds" || c == "bonds_broken" ||
-      c == "unbalanced_force_ratio" || c == "lab.broken_bonds")
+      c == "unbalanced_force_ratio" || c == "lab.broken_bonds" || c == "scaled_mass_ratio")
     return "1";
   if (c == "lab.platen_force") return "N";
   if (c == "lab.platen_displacement") return "m";
