@@ -595,7 +595,7 @@ void Engine::body_forces() {
 #pragma omp parallel num_threads(threads_)
   {
     const int t = thread_index();
-    double local_power = 0, unbalanced = 0;
+    double local_power = 0, unbalanced = 0, weight = 0;
     std::size_t free_count = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -603,7 +603,10 @@ void Engine::body_forces() {
       if (p.fixed[i]) continue;
       ++free_count;
       p.f[i] += p.mass[i] * g;
-      if (diag) unbalanced += p.f[i].norm();
+      if (diag) {
+        unbalanced += p.f[i].norm();
+        weight += p.mass[i];
+      }
       const double alpha = alpha_of[static_cast<std::size_t>(p.material[i])];
       if (alpha > 0) {
         // Cundall's local non-viscous damping (PFC): F_d = -alpha |F| sign(v), per component.
@@ -621,17 +624,22 @@ void Engine::body_forces() {
     auto& tally = tally_[static_cast<std::size_t>(t)];
     tally.local_power = local_power;
     tally.unbalanced = unbalanced;
+    tally.weight = weight;  // the free mass; times |g| below
     tally.free_count = free_count;
   }
-  double local_power = 0, unbalanced = 0;
+  double local_power = 0, unbalanced = 0, mass = 0;
   std::size_t free_count = 0;
   for (const auto& t : tally_) {  // thread order: deterministic
     local_power += t.local_power;
     unbalanced += t.unbalanced;
+    mass += t.weight;
     free_count += t.free_count;
   }
   ledger_.local_damping += local_power * increment_dt_;
-  if (diag) diag_.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
+  if (diag) {
+    diag_.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
+    diag_.mean_weight = free_count ? mass * g.norm() / static_cast<double>(free_count) : 0.0;
+  }
 }
 
 void Engine::update_density_scaling() {

@@ -38,6 +38,7 @@ struct StepDiagnostics {
   std::size_t contacts = 0;        // touching sphere-sphere and sphere-wall pairs
   double mean_contact_force = 0;   // [N]
   double mean_unbalanced_force = 0;// mean |resultant| over free particles [N]
+  double mean_weight = 0;          // mean m |g| over free particles [N]
   double max_overlap_ratio = 0;    // max delta / min(R_i, R_j)
   std::size_t bonds = 0;           // intact bonds after the step
   std::size_t bonds_broken = 0;    // bonds that failed during the step
@@ -49,6 +50,11 @@ struct StepDiagnostics {
   [[nodiscard]] double unbalanced_force_ratio() const {
     if (mean_contact_force > 0) return mean_unbalanced_force / mean_contact_force;
     return mean_unbalanced_force > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+  }
+  // The same resultant against the weight: a grain in free fall has a resultant equal to its
+  // weight, however large the contact forces of the grains that are landing meanwhile.
+  [[nodiscard]] double unbalanced_to_weight_ratio() const {
+    return mean_weight > 0 ? mean_unbalanced_force / mean_weight : 0.0;
   }
 };
 
@@ -177,7 +183,7 @@ class Engine {
   struct ThreadTally {
     double strain = 0, viscous_power = 0, slip = 0, force_sum = 0, max_ratio = 0;
     double gravity_work = 0, constraint_work = 0;  // integrator partial sums
-    double local_power = 0, unbalanced = 0;         // body-force partial sums
+    double local_power = 0, unbalanced = 0, weight = 0;  // body-force partial sums (weight: mass)
     double kinetic_translational = 0, kinetic_rotational = 0;
     double bond_strain = 0, bond_force_sum = 0;
     std::size_t free_count = 0;

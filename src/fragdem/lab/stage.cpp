@@ -126,7 +126,11 @@ double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::Worl
       break;
     case io::StopKind::kEquilibrium: {
       if (w.step - o.step < 10) return 0.0;
-      const double r = engine.diagnostics().unbalanced_force_ratio();
+      // Under gravity the resultant must also be small against the weight: while grains are
+      // landing, the impacts make the mean contact force large and the first ratio small
+      // although most grains are still falling (a deposit "ended" after 0.02 s without it).
+      const auto& d = engine.diagnostics();
+      const double r = std::max(d.unbalanced_force_ratio(), d.unbalanced_to_weight_ratio());
       f = r <= rule.value ? 1.0 : rule.value / r;
       break;
     }

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -27,6 +28,7 @@
 #include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/grain_breakage.hpp"
 #include "fragdem/lab/oedometer_lab.hpp"
+#include "fragdem/lab/oedometer_report.hpp"
 #include "fragdem/lab/stage.hpp"
 #include "fragdem/measure/fragments.hpp"
 #include "fragdem/lab/world_builder.hpp"
@@ -66,6 +68,7 @@ struct Session {
   double dt_critical = 0;
   Clock::time_point started = Clock::now();
   long long max_steps = -1;
+  std::vector<std::pair<std::string, double>> final_report;  // oedometer: shapes, indices
 
   world::World& world() { return built.world; }
   [[nodiscard]] double wall_seconds() const {
@@ -164,6 +167,15 @@ void write_bond_breaks(Session& s) {
 void write_due_psd(Session& s) {
   const auto& strains = s.scenario.lab.psd_strains;
   const double strain = lab::oedometer_axial_strain(s.world());
+  // The reference of the breakage indices at the end (lab/oedometer_report.hpp): the PSD when
+  // the compression starts.  A file, so that a resumed run finds it.
+  const fs::path initial = fs::path(s.out) / "psd" / "initial.csv";
+  if (!fs::exists(initial)) {
+    fs::create_directories(initial.parent_path());
+    io::write_file_atomic(initial.string(), fmt::format("# start of the compression, time {} s, step {}\n",
+                                                        s.world().time, s.world().step) +
+                                                lab::assembly_psd_csv(s.world()));
+  }
   while (s.d.psd_written < static_cast<int>(strains.size()) &&
          strain >= strains[static_cast<std::size_t>(s.d.psd_written)]) {
     const fs::path dir = fs::path(s.out) / "psd";
@@ -175,6 +187,19 @@ void write_due_psd(Session& s) {
     io::write_file_atomic((dir / fmt::format("psd_{}.csv", s.d.psd_written)).string(), text);
     ++s.d.psd_written;
   }
+}
+
+// Shapes and breakage indices at the end of an oedometer test (seed sec. 4.5.2-4.5.3):
+// shape.csv, and the numbers into run.json "results".
+void write_oedometer_report(Session& s) {
+  const fs::path initial = fs::path(s.out) / "psd" / "initial.csv";
+  if (!fs::exists(initial)) return;  // the compression never started
+  std::ifstream in(initial);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const double limit = s.scenario.breakage.enabled ? s.scenario.breakage.min_diameter : 0.0;
+  auto report = lab::oedometer_report(s.world(), lab::psd_from_csv(text), limit);
+  io::write_file_atomic((fs::path(s.out) / "shape.csv").string(), report.shape_csv);
+  s.final_report = std::move(report.results);
 }
 
 bool snapshot_due(Session& s) {
@@ -248,6 +273,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
       results[k] = v;
     if (lab::is_oedometer(s.scenario))
       for (const auto& [k, v] : lab::oedometer_results(s.scenario, s.world(), *s.engine)) results[k] = v;
+    for (const auto& [k, v] : s.final_report) results[k] = v;
     j["results"] = results;
   }
   if (s.breakage) {
@@ -339,6 +365,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
   if (s.breakage)
     io::write_file_atomic((fs::path(s.out) / "grain_breaks.csv").string(), lab::grain_breaks_csv(s.breakage->events()));
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
+  if (lab::is_oedometer(s.scenario)) write_oedometer_report(s);
   s.history->flush();
   write_run_json(s, "completed");
   return kExitCompleted;
