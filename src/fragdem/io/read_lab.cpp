@@ -47,6 +47,7 @@ void read_oedometer(const TableReader& t, ReadContext& c) {
     t.report("sample_height", fmt::format("{} m is not below cell_height = {} m", *lab.sample_height, lab.cell_height));
   if (auto v = t.quantity("deposit_ratio")) lab.deposit_ratio = *v;
   lab.compress_dt = t.quantity("compress_dt");
+  lab.deposit_friction = t.quantity("deposit_friction");
   lab.wall_friction = t.quantity("wall_friction");
   if (t.has("psd_strains")) {
     const auto* a = t.find("psd_strains")->as_array();

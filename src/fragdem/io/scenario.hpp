@@ -174,6 +174,7 @@ struct LabConfig {
   std::optional<double> sample_height;  // trim the deposit to this height [m] (seed: 12.25 mm)
   double deposit_ratio = 1e-3;          // deposition ends below this unbalanced-force ratio
   std::optional<double> compress_dt;    // [s] time step of the compression stage (default: kept)
+  std::optional<double> deposit_friction;  // grain friction while depositing (default: kept)
   std::optional<double> wall_friction;  // grain-cell friction (default: the mixing rule)
   std::vector<double> psd_strains;      // PSD snapshots at these axial strains
   SourcePosition where;

@@ -253,6 +253,7 @@ json lab_json(const LabConfig& l) {
     j["sample_height"] = optional(l.sample_height);
     j["deposit_ratio"] = l.deposit_ratio;
     j["compress_dt"] = optional(l.compress_dt);
+    j["deposit_friction"] = optional(l.deposit_friction);
     j["wall_friction"] = optional(l.wall_friction);
     j["psd_strains"] = l.psd_strains;
   }

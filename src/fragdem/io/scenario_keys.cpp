@@ -350,6 +350,10 @@ std::vector<KeySpec> build_keys() {
                                 "After deposition, grains centred above it are removed (seed: 12.25 mm)."), oedo));
   k.push_back(only_for(quantity("lab.deposit_ratio", kDimensionless, kPositive, false, "1e-3",
                                 "Deposition ends when the unbalanced-force ratio falls below it."), oedo));
+  k.push_back(only_for(quantity("lab.deposit_friction", kDimensionless, kNonNegative, false, "the materials'",
+                                "Friction of the grain materials (all but cell_material) during the deposit, "
+                                "restored for the compression: lower gives a denser specimen."),
+                       oedo));
   k.push_back(only_for(quantity("lab.compress_dt", kTime, kPositive, false, "the run's step",
                                 "Time step of the compression stage.  With run.density_scaling the balls of "
                                 "fragment clusters then get the inertia this step needs (docs/user-guide.md)."),

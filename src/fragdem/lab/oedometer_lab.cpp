@@ -103,6 +103,15 @@ std::vector<io::StageConfig> oedometer_stages(const io::Scenario& s, const world
   if (w.gravity.squaredNorm() == 0) deposit.set.push_back({"run.gravity", io::SetValue(Vec3(0, 0, -9.81)), at});
   deposit.until.kind = io::StopKind::kEquilibrium;
   deposit.until.value = lab.deposit_ratio;
+  // A lower friction while the grains settle packs them denser, as a DEM user controls the
+  // initial porosity (the seed's 44-45 %); the friction of the test is restored after it.
+  std::vector<io::SetAction> restore;
+  if (lab.deposit_friction)
+    for (const auto& m : s.materials) {
+      if (m.name == lab.cell_material) continue;
+      deposit.set.push_back({"material." + m.name + ".friction", io::SetValue(*lab.deposit_friction), at});
+      restore.push_back({"material." + m.name + ".friction", io::SetValue(m.friction), at});
+    }
   out.push_back(deposit);
   if (lab.sample_height) {
     io::StageConfig trim;
@@ -117,6 +126,7 @@ std::vector<io::StageConfig> oedometer_stages(const io::Scenario& s, const world
   place.name = "place platen";
   place.where = at;
   place.set.push_back({"lab.place_top_platen", io::SetValue(true), at});
+  place.set.insert(place.set.end(), restore.begin(), restore.end());
   place.until.kind = io::StopKind::kSteps;
   place.until.value = 1;
   out.push_back(place);

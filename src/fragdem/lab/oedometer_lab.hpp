@@ -9,10 +9,12 @@
 //                                       onto the sample
 // Stages, run before any [[stage]] of the file:
 //   deposit    gravity (run.gravity, or 9.81 m/s^2 down if none is set) until the unbalanced-
-//              force ratio falls below deposit_ratio
+//              force ratio falls below deposit_ratio; the grains' friction is deposit_friction
+//              if given (restored when the platen is placed)
 //   trim       (sample_height set) grains whose centre lies above sample_height are removed
 //   place      the top platen is moved onto the highest grain (no load yet)
-//   compress   the top platen moves down at platen_velocity until axial_strain
+//   compress   the top platen moves down at platen_velocity until axial_strain, with the
+//              time step compress_dt if given
 // Measurements (history.csv columns oedometer.*):
 //   axial stress on each platen      sigma_a = F_z / (pi R^2)                          [Pa]
 //   radial stress on the cell        sigma_r = sum F_n / (2 pi R h)                    [Pa]
