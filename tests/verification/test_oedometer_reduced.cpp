@@ -73,7 +73,8 @@ struct ReducedOedometer {
     r.threads = 1;
     r.overrides = {"generate[0].radius=3e-3",     "generate[0].height=8e-3",   "lab.cell_diameter=6e-3",
                    "lab.cell_height=8e-3",        "lab.sample_height=3.5e-3",  "lab.axial_strain=0.15",
-                   "lab.psd_strains=[0,0.05,0.1,0.15]", "lab.deposit_ratio=0.1", "output.history_every=500",
+                   "lab.psd_strains=[0,0.05,0.1,0.15]", "lab.deposit_ratio=0.1", "lab.deposit_friction=0.2",
+                   "output.history_every=500",
                    "output.snapshot_every=1000000"};
     EXPECT_EQ(run::run_scenario(r), run::kExitCompleted);
     run = nlohmann::json::parse(std::ifstream(out / "run.json"));
