@@ -7,6 +7,8 @@
 #include "fragdem/io/scenario_keys.hpp"
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/lab/world_builder.hpp"
+#include "fragdem/run/breakage_model_command.hpp"
+#include "fragdem/run/energy_command.hpp"
 #include "fragdem/run/plot.hpp"
 #include "fragdem/run/run_driver.hpp"
 #include "fragdem/run/sweep.hpp"
@@ -101,6 +103,51 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "linear", "power", "quadratic"}));
   plt->add_option("--out,-o", plot_request.out, "PNG file, when one figure is drawn (default: in DIR)");
 
+  run::BreakageModelRequest breakage_request;
+  auto* bm = app.add_subcommand("breakage-model",
+                                "integrate the breakage mechanics model (Einav 2007, seed sec. 5.2) along a path");
+  bm->add_option("FILE", breakage_request.file, "input file (TOML) with a [breakage_mechanics] table")
+      ->required()
+      ->check(CLI::ExistingFile);
+  bm->add_option("--out,-o", breakage_request.out_dir, "output directory (default: out/<file name>)");
+  bm->add_option("--set", breakage_request.overrides, "override a key, e.g. --set omega=\"60 deg\"")->take_all();
+  bm->add_flag("--quiet,-q", breakage_request.quiet, "no summary line");
+
+  run::EnergyRequest energy;
+  auto* eng = app.add_subcommand("energy", "energy estimation of a confined comminution test (seed sec. 5.3)");
+  eng->add_option("--out,-o", energy.out_dir, "output directory (energy_estimate.md/.csv/.json)")->required();
+  eng->add_option("--label", energy.label, "test name in the tables (default: sample)");
+  eng->add_option("--run", energy.run_dir, "oedometer run directory: history.csv, psd/initial.csv, last psd/psd_<k>.csv")
+      ->check(CLI::ExistingDirectory);
+  eng->add_option("--load", energy.load_file, "load-displacement CSV (history.csv, or force,displacement)");
+  eng->add_option("--force-column", energy.force_column, "force column of --load (default: wall.top.fz, or the first of two)");
+  eng->add_option("--displacement-column", energy.displacement_column, "displacement column of --load");
+  eng->add_option("--force-unit", energy.force_unit, "unit of the force column (default: header \"[unit]\", else N)");
+  eng->add_option("--displacement-unit", energy.displacement_unit, "unit of the displacement column (default: header, else m)");
+  eng->add_option("--area", energy.area, "cross-section for stress = F / A, e.g. \"176.7 mm^2\"");
+  eng->add_option("--initial-psd", energy.initial_psd, "initial PSD CSV (mass,equivalent_diameter or diameter,percent_passing)");
+  eng->add_option("--final-psd", energy.final_psd, "final PSD CSV");
+  eng->add_option("--mass", energy.mass, "sample mass, e.g. \"120 g\" (default: sum of the initial PSD's mass column)");
+  eng->add_option("--density", energy.density, "grain density (default: 2750 kg/m^3, seed table 5.2)");
+  eng->add_option("--gamma", energy.gamma, "surface free energy (default: 0.5 N/m, seed sec. 5.3.4)");
+  eng->add_option("--psd-model", energy.psd_model, "measured (default) or fitted (seed eq. 5.17)")
+      ->check(CLI::IsMember({"fitted", "measured"}));
+  eng->add_option("--r-min", energy.r_min, "lower radius of the surface sums (default: the PSD's smallest)");
+  eng->add_option("--alpha", energy.alpha, "fractal dimension of the ultimate PSD (default 2.5)");
+  eng->add_option("--bins", energy.bins, "size bins of seed eq. 5.18 (default 200)")->check(CLI::PositiveNumber);
+  eng->add_option("--initial-void-ratio", energy.initial_void_ratio, "initial void ratio (default: from the history)");
+  eng->add_option("--final-stress", energy.final_stress, "the test's final stress, e.g. \"23 MPa\" (default: max of the curve)");
+  eng->add_option("--elastic", energy.elastic, "elastic energy per unit mass, e.g. \"238.47 N*mm/g\" (skips the DEM step)");
+  eng->add_option("--elastic-scenario", energy.elastic_scenario, "scenario of the elastic DEM step")->check(CLI::ExistingFile);
+  eng->add_option("--elastic-set", energy.elastic_overrides, "override a key of the elastic scenario")->take_all();
+  eng->add_option("--seeds", energy.seeds, "random seeds of the DEM step (default: 1,2,3)")->delimiter(',');
+  eng->add_option("--r-t", energy.r_t, "leave grains below this radius out of the DEM sample, e.g. \"0.14 mm\"");
+  eng->add_option("--stress-column", energy.stress_column, "stress column of the DEM history (default: oedometer.axial_stress_top)");
+  eng->add_option("--threads,-t", energy.threads, "threads of each DEM run (default 1)")->check(CLI::NonNegativeNumber);
+  eng->add_option("--tables", energy.tables_dir, "recompute seed table 5.6 from examples/chapter5/seed_tables")
+      ->check(CLI::ExistingDirectory);
+  eng->add_flag("--quiet,-q", energy.quiet, "no output but the files");
+
   CLI11_PARSE(app, argc, argv);
 
   if (*run) {
@@ -122,5 +169,11 @@ int main(int argc, char** argv) {
     return run::run_sweep({file, out, jobs, quiet});
   }
   if (*plt) return run::plot_dir(plot_request);
+  if (*eng) return run::run_energy(energy);
+  if (*bm) {
+    if (breakage_request.out_dir.empty())
+      breakage_request.out_dir = "out/" + std::filesystem::path(breakage_request.file).stem().string();
+    return run::run_breakage_model(breakage_request);
+  }
   return 0;
 }

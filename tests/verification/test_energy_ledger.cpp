@@ -39,17 +39,13 @@ TEST(EnergyLedger, ElasticHertzCollisionClosesEveryStep) {
 }
 
 // Damped, frictional oblique sphere-wall impacts (Al oxide, R = 2.5 mm, 3.9 m/s, e = 0.5,
-// mu = 0.3), in gross sliding (60 deg) and micro-slip (15 deg).  Two known error sources:
-//  (a) the dashpot power eta v^2 uses the half-step velocity (engine.hpp): O(dt), measured
-//      2.5e-3 KE0 at t_c/400 in a head-on e = 0.5 impact, halving with dt;
-//  (b) the total-form tangential spring F_t = -k_t(delta) s is not path independent: when k_t
-//      changes at fixed s, 0.5 s^2 dk_t appears in the stored energy without work (REFERENCES
-//      section 2; the LIGGGHTS audit measured up to 0.75 % KE0 created).  This "phantom"
-//      energy is computed here independently from the engine's spring s and k_t = 8 G* a(delta)
-//      from the geometry.
-// Checks: |residual| < 1.5e-2 KE0 at every step (0.75 % + (a) + margin), and, with (b) added
-// back, |residual + phantom| < 4e-3 KE0 (the O(dt) term (a) alone), so the ledger terms are
-// complete up to the documented model property.
+// mu = 0.3), in gross sliding (60 deg) and micro-slip (15 deg).  The total-form tangential
+// spring F_t = -k_t(delta) s is not path independent: when k_t changes at fixed s,
+// 0.5 s^2 dk_t appears in the stored energy without work (REFERENCES section 2; the LIGGGHTS
+// audit measured up to 0.75 % KE0 created).  The ledger books it as spring_stiffening; here
+// it is computed independently from the engine's spring s and k_t = 8 G* a(delta) from the
+// geometry.  Checks: that term agrees with the independent one to 1 %, and with it the
+// residual stays below 1e-3 KE0 at every step (dashpots booked per half-kick, exact slip).
 TEST(EnergyLedger, DampedFrictionalImpactResidual) {
   const double R = 0.0025, rho = 4000, V = 3.9, E = 3.8e11, nu = 0.23;
   const double g_star = E / (2 * (1 + nu)) / (2 - nu);  // rigid wall
@@ -59,7 +55,7 @@ TEST(EnergyLedger, DampedFrictionalImpactResidual) {
     const double dt = 6.1045e-6 / 400;
     Body a{R, Vec3(0, 0, R + ContactHarness::wall_gap(v_n, dt)), Vec3(v_t, 0, -v_n), Vec3::Zero(), 0, rho};
     auto h = ContactHarness::sphere_wall({hertz_material("Al oxide", E, nu, rho, 0.3, 0.5), rigid_material()}, a, 1);
-    double phantom = 0, kt_prev = 0, s2_prev = 0, worst_corrected = 0;
+    double phantom = 0, kt_prev = 0, s2_prev = 0, booked = 0;
     h.on_step = [&](engine::Engine& e) {
       const auto& p = e.world().particles;
       const double overlap = p.radius[0] - p.x[0].z();
@@ -68,20 +64,21 @@ TEST(EnergyLedger, DampedFrictionalImpactResidual) {
       const auto& wp = e.neighbors().wall_pairs;
       s2_prev = wp.size() ? wp.shear[0].squaredNorm() : 0.0;
       kt_prev = kt;
-      worst_corrected = std::max(worst_corrected, std::abs(e.energy().residual() + phantom));
+      booked = e.energy().spring_stiffening;
     };
     const auto r = h.run(dt);
     ASSERT_TRUE(r.separated);
     const double ke0 = r.initial_energy;
     const auto& l = r.ledger;
     std::printf("[energy] theta %.0f: lost %.4f KE0 (viscous %.4f, friction %.4f); max |residual| %.2e KE0,"
-                " phantom k_t energy %.2e KE0, max |residual + phantom| %.2e KE0\n", theta,
+                " k_t stiffening energy %.3e KE0 (booked %.3e KE0)\n", theta,
                 (ke0 - l.kinetic()) / ke0, l.viscous / ke0, l.friction / ke0, r.max_abs_residual / ke0,
-                phantom / ke0, worst_corrected / ke0);
+                phantom / ke0, booked / ke0);
     EXPECT_GT(l.viscous, 0.1 * ke0);  // both mechanisms were active
     EXPECT_GT(l.friction, 0.0);
-    EXPECT_LT(r.max_abs_residual, 1.5e-2 * ke0) << theta;
-    EXPECT_LT(worst_corrected, 4e-3 * ke0) << theta;
+    EXPECT_GT(phantom, 1e-3 * ke0);   // the term matters at this level
+    EXPECT_NEAR(booked, phantom, 1e-2 * phantom) << theta;
+    EXPECT_LT(r.max_abs_residual, 1e-3 * ke0) << theta;
   }
 }
 

@@ -8,7 +8,10 @@
 //  - mass: the sample at the start of the compression = the sample at the end + the mass the
 //    replacements report lost;
 //  - the void ratio follows from the platen gap and the solid volume;
-//  - breakage indices and shapes are reported, and the PSD got finer.
+//  - breakage indices and shapes are reported, and the PSD got finer;
+//  - energy (seed ch. 5): the work of the platens and gravity is accounted for by the ledger's
+//    terms to 0.1 % at every row (the issue asks 1 % over the test), and the surface the
+//    cracks opened is at least that of the split planes, pi d^2 / 2 per split.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -168,8 +171,34 @@ static void reports_breakage_indices_and_shapes() {
   EXPECT_LT(reduced().run.at("final").at("scaled_mass_ratio").get<double>(), 1.2);
 }
 
+static void energy_ledger_closes_through_breakage() {
+  const auto h = read_csv(reduced().out / "history.csv");
+  const auto& w = h.at("boundary_work");
+  const auto& g = h.at("gravity_work");
+  const auto& res = h.at("energy_residual");
+  const double work = w.back() + g.back();
+  ASSERT_GT(work, 0.0);
+  double worst = 0;
+  for (std::size_t k = 0; k < res.size(); ++k) worst = std::max(worst, std::abs(res[k]));
+  EXPECT_LT(worst, 1e-3 * work);
+  // Breakage took energy out: replacement and broken bonds, and the terms are non-trivial.
+  EXPECT_GT(h.at("replacement_energy").back(), 0.01 * work);
+  EXPECT_GT(h.at("friction_dissipated").back(), 0.1 * work);
+  // New surface: every split opens two discs of its grain's diameter; broken bonds add more.
+  const auto gb = read_csv(reduced().out / "grain_breaks.csv");
+  double splits = 0;
+  for (double d : gb.at("diameter")) splits += 0.5 * std::numbers::pi * d * d;
+  const double surface = h.at("surface_created").back();
+  EXPECT_GE(surface, splits * (1 - 1e-12));
+  EXPECT_NEAR(h.at("breakage_surface_energy").back(), 0.5 * surface, 1e-12 * surface);  // Gamma 0.5 N/m
+}
+
 // One test, one run: ctest starts a process per TEST, and the run is the expensive part.
 TEST(OedometerReduced, ObeysBalanceStrengthMassAndGeometry) {
+  {
+    SCOPED_TRACE("energy_ledger_closes_through_breakage");
+    energy_ledger_closes_through_breakage();
+  }
   {
     SCOPED_TRACE("platens_and_cell_balance_the_load");
     platens_and_cell_balance_the_load();

@@ -2,10 +2,18 @@
 //   s  <- s rotated into the current tangent plane (magnitude kept), then s += v_t dt
 //   F_t = -k_t s - eta_t v_t,   |F_t| <= mu max(F_n, 0)
 // When the limit is reached the contact slides: F_t = mu F_n along the trial direction, the
-// spring is reset to s = -F_t / k_t and the dashpot is inactive; the energy dissipated is
-// |F_t| times the slip length |s_trial - s|.  When only the dashpot takes the trial force over
+// spring is reset to s = -F_t / k_t and the dashpot is inactive.  The energy dissipated is
+// what the spring force put in over the step less what the spring kept.  In velocity Verlet a
+// force F(n) does work on the kinetic energy as the trapezoid dt/2 (F(n) + F(n+1)) . v(n+1/2),
+// and the spring force is F = -k_t s at both ends of the step, so the slip s_trial - s of a
+// sliding step dissipates exactly
+//   D = k_t/2 (s_before + s) . (s_trial - s)          (s_before: the spring before the step).
+// mu F_n |s_trial - s| = k_t s . (s_trial - s), the continuum form, over-counts when a contact
+// starts to slide from a short spring: a residual of -1.3 % of the work in the oedometer of
+// docs/validation/chapter5.md, where fragments slide to rest within a few steps.
+// When only the dashpot takes the trial force over
 // the limit (k_t |s| <= mu F_n) the force is capped the same way but the spring keeps s: the
-// contact does not slip, and the capped dashpot dissipates -(F_t + k_t s) . v_t.
+// contact does not slip, and the capped dashpot carries F_t + k_t s.
 //
 // State: s, the elastic tangential displacement [m] (3 doubles per contact).
 #pragma once
@@ -18,7 +26,7 @@ namespace fragdem::contact {
 struct TangentialResult {
   Vec3 force;          // on the second body [N]
   double strain;       // k_t |s|^2 / 2 [J]
-  double damping_power;// eta_t |v_t|^2 [W]
+  Vec3 damping_force;  // the dashpot's share of `force` [N]: its power is booked by the engine
   double slip;         // dissipated by sliding this step [J]
 };
 
@@ -42,10 +50,11 @@ struct TangentialResult {
       s.setZero();
     }
   }
+  const Vec3 s_before = s;
   s += vt * dt;
   if (kt <= 0.0) {
     s.setZero();
-    return {Vec3::Zero(), 0.0, 0.0, 0.0};
+    return {Vec3::Zero(), 0.0, Vec3::Zero(), 0.0};
   }
   Vec3 f = -kt * s - eta_t * vt;
   const double fmax = mu * (fn_total > 0.0 ? fn_total : 0.0);
@@ -61,14 +70,14 @@ struct TangentialResult {
       // -F_t/k_t here stretched the spring beyond its trial extension, which created elastic
       // energy from nothing and booked the same amount again as slip (a 2.7 % KE0 ledger
       // residual in a 60 deg, e = 0.5, mu = 0.3 impact).
-      return {f, 0.5 * kt * s.squaredNorm(), -(f + kt * s).dot(vt), 0.0};
+      return {f, 0.5 * kt * s.squaredNorm(), f + kt * s, 0.0};
     }
     const Vec3 s_new = -f / kt;
-    const double slip = fmax * (s - s_new).norm();
+    const double slip = 0.5 * kt * (s_before + s_new).dot(s - s_new);
     s = s_new;
-    return {f, 0.5 * kt * s.squaredNorm(), 0.0, slip};
+    return {f, 0.5 * kt * s.squaredNorm(), Vec3::Zero(), slip};
   }
-  return {f, 0.5 * kt * s.squaredNorm(), eta_t * vt.squaredNorm(), 0.0};
+  return {f, 0.5 * kt * s.squaredNorm(), -eta_t * vt, 0.0};
 }
 
 }  // namespace fragdem::contact

@@ -28,6 +28,10 @@ struct HertzMindlin {
     const double eta_t = eta_n * p.damping_ratio_t;
     return {fe, -eta_n * vn, 0.4 * fe * overlap, sn, kt, eta_t, eta_n};
   }
+  // k_t at another overlap (the ledger's spring_stiffening term): zero out of contact.
+  static double tangential_stiffness(const PairParams& p, double overlap, double r_eff) {
+    return overlap > 0.0 ? 8.0 * p.g_star * std::sqrt(r_eff * overlap) : 0.0;
+  }
 };
 
 }  // namespace fragdem::contact

@@ -20,6 +20,8 @@ struct Linear {
     const double eta_t = eta_n * p.damping_ratio_t;
     return {p.kn * overlap, -eta_n * vn, 0.5 * p.kn * overlap * overlap, p.kn, p.ks, eta_t, eta_n};
   }
+  // Constant k_t: the spring gains no energy from a change of overlap.
+  static double tangential_stiffness(const PairParams& p, double /*overlap*/, double /*r_eff*/) { return p.ks; }
 };
 
 }  // namespace fragdem::contact

@@ -10,6 +10,7 @@
 // about 250 floating-point operations per bond and dominated the pass when it ran one bond at
 // a time on Vec3 (docs/benchmarks.md, problem B).
 #include <algorithm>
+#include <numbers>
 
 #include "fragdem/bond/parallel_bond.hpp"
 #include "fragdem/engine/engine.hpp"
@@ -173,6 +174,7 @@ void Engine::bond_forces() {
           rec.sigma = fail.sigma;
           rec.tau = fail.tau;
           rec.energy = fail.energy;
+          rec.area = std::numbers::pi * bond_r[k] * bond_r[k];
           rec.type = b.type[k];
           breaks.push_back({static_cast<std::uint32_t>(k), rec});
           continue;  // no force: the bond is gone before its force acts

@@ -1,5 +1,5 @@
 // The energy ledger: every term of the work-energy balance of the particle system, in J.
-//   residual = boundary_work + gravity_work + initial
+//   residual = boundary_work + gravity_work + mass_scaling + spring_stiffening + initial
 //              - (kinetic + strain + bond_strain + friction + viscous + local + bond_breakage
 //                 + replacement)
 // Work terms and dissipation are cumulative since the start of the run; kinetic and strain
@@ -24,6 +24,16 @@ struct EnergyLedger {
   // replaced grains' contact energy and the lost mass's kinetic energy exceed the energy of the
   // new fragments' overlaps; negative when the insertion adds energy (an "energy jump").
   double replacement = 0;
+  // Kinetic energy gained when density scaling changes a particle's fictitious mass or inertia
+  // between two steps: (m_new - m_old) |v|^2 / 2 + (I_new - I_old) |w|^2 / 2 at the half-step
+  // velocity, the one both masses act on.  Not physical: it measures what the fictitious
+  // inertia does to the balance, and is zero without density scaling.
+  double mass_scaling = 0;
+  // Energy the total-form tangential springs gain when their stiffness changes with the
+  // overlap at a fixed spring length: |s|^2 dk_t / 2 (Hertz-Mindlin k_t = 8 G* sqrt(R* delta);
+  // zero for the linear law).  A known property of the model, not an error: the stored
+  // energy k_t |s|^2 / 2 is not path independent (docs/model-reference.md, energy ledger).
+  double spring_stiffening = 0;
   double initial = 0;                // kinetic + strain at the start
 
   [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
@@ -31,7 +41,7 @@ struct EnergyLedger {
   [[nodiscard]] double stored() const { return strain + bond_strain; }
   [[nodiscard]] double dissipated() const { return friction + viscous + local_damping + bond_breakage + replacement; }
   [[nodiscard]] double residual() const {
-    return boundary_work + gravity_work + initial - (kinetic() + stored() + dissipated());
+    return boundary_work + gravity_work + mass_scaling + spring_stiffening + initial - (kinetic() + stored() + dissipated());
   }
 };
 

@@ -83,6 +83,7 @@ void Engine::initialise() {
   thread_force_.assign(static_cast<std::size_t>(threads_), {});
   ranges_build_ = -1;
   thread_torque_.assign(static_cast<std::size_t>(threads_), {});
+  thread_dissipative_.assign(static_cast<std::size_t>(threads_), {});
   tally_.assign(static_cast<std::size_t>(threads_), ThreadTally{});
   list_.rebuild(p, world_.walls, opt_.sort_every > 0, threads_);
   world_.bonds.refresh_slots(p);
@@ -110,31 +111,45 @@ void Engine::first_half() {
   const Vec3 g = world_.gravity;
   // Per-thread partial sums added in thread order: an OpenMP reduction would combine them in
   // arrival order and make the ledger differ in the last bits between identical runs.
-  for (auto& t : tally_) t.gravity_work = t.constraint_work = 0;
+  // The last step's velocity-dependent forces, for the energy of this half-kick (see above
+  // pair_forces); absent before the first force evaluation.
+  const bool book = dissipative_.sum[0].size() == n;
+  const auto& dis = dissipative_.sum;
+  for (auto& t : tally_) t.gravity_work = t.constraint_work = t.dashpot_power = t.local_power = 0;
 #pragma omp parallel num_threads(threads_)
   {
     const int t = thread_index();
-    double gravity_work = 0, constraint_work = 0;
+    double gravity_work = 0, constraint_work = 0, dashpot = 0, local = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      if (p.fixed[i]) {
+      const Vec3 v0 = p.v[i], w0 = p.w[i];
+      if (!p.fixed[i]) {
+        p.v[i] += h * inv_m[i] * p.f[i];
+        p.w[i] += h * inv_i[i] * p.torque[i];
+      } else {
         // The constraint force -F_contact keeps the velocity imposed; its work enters the system.
         constraint_work -= p.f_contact[i].dot(p.v[i]) * dt_;
-        p.x[i] += dt_ * p.v[i];
-        continue;
       }
-      p.v[i] += h * inv_m[i] * p.f[i];
-      p.w[i] += h * inv_i[i] * p.torque[i];
+      if (book) {
+        const Vec3 vs = v0 + p.v[i], ws = w0 + p.w[i];
+        dashpot -= dis[DissipativeForces::kDashpotForce][i].dot(vs) + dis[DissipativeForces::kDashpotTorque][i].dot(ws);
+        local -= dis[DissipativeForces::kLocalForce][i].dot(vs) + dis[DissipativeForces::kLocalTorque][i].dot(ws);
+      }
       const Vec3 dx = dt_ * p.v[i];
-      gravity_work += p.mass[i] * g.dot(dx);
+      if (!p.fixed[i]) gravity_work += p.mass[i] * g.dot(dx);
       p.x[i] += dx;
     }
-    tally_[static_cast<std::size_t>(t)].gravity_work = gravity_work;
-    tally_[static_cast<std::size_t>(t)].constraint_work = constraint_work;
+    auto& tally = tally_[static_cast<std::size_t>(t)];
+    tally.gravity_work = gravity_work;
+    tally.constraint_work = constraint_work;
+    tally.dashpot_power = dashpot;
+    tally.local_power = local;
   }
   for (const auto& t : tally_) {
     ledger_.gravity_work += t.gravity_work;
     ledger_.boundary_work += t.constraint_work;
+    ledger_.viscous += 0.25 * dt_ * t.dashpot_power;
+    ledger_.local_damping += 0.25 * dt_ * t.local_power;
   }
 }
 
@@ -204,8 +219,13 @@ void Engine::step(bool diagnostics) {
   if (list_.needs_rebuild(world_.particles, world_.walls)) {
     const bool sort = opt_.sort_every > 0 && (list_.builds % opt_.sort_every) == 0;
     check_stability();
+    // The fictitious masses belong to particles, not slots: a sort moves them along, so that
+    // the next update compares each particle's new mass with its own old one.
+    std::vector<std::uint32_t> old_ids;
+    if (sort && opt_.density_scaling) old_ids = world_.particles.id;
     list_.rebuild(world_.particles, world_.walls, sort, threads_);
     if (sort) world_.bonds.refresh_slots(world_.particles);
+    if (!old_ids.empty()) carry_scaled_masses(old_ids);
   }
   if (record) {
     pair_force_.assign(list_.pairs.size(), Vec3::Zero());
@@ -255,14 +275,14 @@ void Engine::compute_forces() {
   if (opt_.density_scaling) update_density_scaling();
   body_forces();
   // Ledger terms from the per-thread tallies, summed in thread order (deterministic).
-  double strain = 0, power = 0, slip = 0, fsum = 0, ratio = 0, bond_strain = 0, bond_fsum = 0;
+  double strain = 0, slip = 0, fsum = 0, ratio = 0, bond_strain = 0, bond_fsum = 0, stiffening = 0;
   std::size_t contacts = 0;
   for (const auto& t : tally_) {
     bond_strain += t.bond_strain;
     bond_fsum += t.bond_force_sum;
     strain += t.strain;
-    power += t.viscous_power;
     slip += t.slip;
+    stiffening += t.stiffening;
     fsum += t.force_sum;
     contacts += t.contacts;
     ratio = std::max(ratio, t.max_ratio);
@@ -271,8 +291,10 @@ void Engine::compute_forces() {
     ledger_.strain = strain;
     ledger_.bond_strain = bond_strain;
   }
-  ledger_.viscous += power * increment_dt_;
-  ledger_.friction += slip;
+  // Without a step (initialise, a particle change) a spring capped by a smaller normal force
+  // loses energy that is part of the change the caller books (engine_topology.cpp).
+  if (increment_dt_ > 0) ledger_.friction += slip;
+  ledger_.spring_stiffening += stiffening;
   diag_.contacts = contacts;
   // Bonds carry load like contacts: both enter the mean force of the unbalanced-force ratio.
   const std::size_t carriers = contacts + diag_.bonds;
@@ -295,20 +317,30 @@ void Engine::compute_forces() {
   }
 }
 
-// Energy dissipated by one contact in this step.  Velocity Verlet evaluates the dashpots with
-// the half-step velocity v(n+1/2), but the force then acts while the velocity moves on to
-// v(n+1) = v(n+1/2) + dt/2 F/m: booking P = -F_d . v(n+1/2) alone over-counts the dissipation
-// at first order in dt (a 5 % ledger residual at dt = 0.2 t_R, e = 0.3).  The contact's own
-// normal force dominates that change in a collision, so the normal dashpot's power is taken at
-//   v_n(n+1) ~ v_n + dt/2 F_n (1/m_i + 1/m_j).
-// The tangential dashpot and the slip keep the half-step velocity: a contact's tangential
-// velocity change also depends on the spins and, in a packing, on the neighbours, and the
-// own-force estimate over-corrected friction in tests (docs/model-reference.md, limitations).
-[[gnu::always_inline]] inline void tally_dissipation(auto& tally, const contact::NormalResponse& nr,
-                                                     const contact::TangentialResult& tr, double vn,
-                                                     double fn, double inv_m, double dt) {
-  tally.viscous_power += nr.eta_n * vn * (vn + fn * inv_m * (0.5 * dt)) + tr.damping_power;
-  tally.slip += tr.slip;
+// Dissipation by the dashpots (normal and tangential) and by local damping.  Velocity Verlet
+// applies each force F(n+1) in two half-kicks, v(n+1/2) -> v(n+1) now and v(n+1) -> v(n+3/2)
+// at the start of the next step; each takes dt/4 F . (v_before + v_after) out of the kinetic
+// energy, together dt F . v(n+1).  The forces are summed per particle with their torques
+// (dissipative_) and each half-kick's share is booked when it happens (body_forces,
+// first_half), so the ledger matches the kinetic energy at every reported step.
+// Earlier bookings and what they left in the ledger:
+//  - P = -F_d . v(n+1/2): over-counts a collision's dissipation at first order in dt (a 5 %
+//    residual at dt = 0.2 t_R, e = 0.3);
+//  - v(n+1) estimated from the contact's own force: fails in a packing, where neighbours
+//    balance that force (negative dissipation, -0.8 % of the work in an oedometer);
+//  - the whole dt F . v(n+1) at once: exact over a test, but a step ahead of the kinetic
+//    energy while F acts (2e-3 KE0 in the middle of an impact).
+// Slip is exact locally (coulomb_spring.hpp).
+// The energy a tangential spring s gains in this step because k_t changed with the overlap:
+// |s|^2 (k_t(delta) - k_t(delta_before)) / 2, with delta_before = delta + v_n dt (the overlap
+// one step earlier: d delta/dt = -v_n).  Exact for the engine's stored energy k_t |s|^2 / 2
+// up to that estimate of delta_before; zero for a constant k_t.
+template <class L>
+[[gnu::always_inline]] inline double spring_stiffening(const contact::PairParams& pp, const Vec3& s, double kt,
+                                                       double overlap, double vn, double r_eff, double dt) {
+  const double s2 = s.squaredNorm();
+  if (s2 == 0.0) return 0.0;
+  return 0.5 * s2 * (kt - L::tangential_stiffness(pp, overlap + vn * dt, r_eff));
 }
 
 // Selects the normal law of a pair at run time: the force loop uses it only when materials mix
@@ -318,6 +350,10 @@ struct MixedLaw {
                                         double m_eff, double vn) {
     return pp.law == LawKind::kLinear ? contact::Linear::normal(pp, overlap, r_eff, m_eff, vn)
                                       : contact::HertzMindlin::normal(pp, overlap, r_eff, m_eff, vn);
+  }
+  static double tangential_stiffness(const contact::PairParams& pp, double overlap, double r_eff) {
+    return pp.law == LawKind::kLinear ? contact::Linear::tangential_stiffness(pp, overlap, r_eff)
+                                      : contact::HertzMindlin::tangential_stiffness(pp, overlap, r_eff);
   }
 };
 
@@ -347,9 +383,16 @@ void Engine::pair_forces() {
     Vec3* tq = p.torque.data();
     Vec3* f_over = thread_force_[static_cast<std::size_t>(t)].data() - range.end;  // index by j
     Vec3* t_over = thread_torque_[static_cast<std::size_t>(t)].data() - range.end;
+    auto& dis_over = thread_dissipative_[static_cast<std::size_t>(t)];
+    Vec3* fdash = dissipative_.sum[DissipativeForces::kDashpotForce].data();
+    Vec3* tdash = dissipative_.sum[DissipativeForces::kDashpotTorque].data();
+    Vec3* fd_over = dis_over.sum[DissipativeForces::kDashpotForce].data() - range.end;
+    Vec3* td_over = dis_over.sum[DissipativeForces::kDashpotTorque].data() - range.end;
     // Each thread clears what it accumulates into: no serial pass, no barrier needed.
     std::fill(f + range.begin, f + range.end, Vec3::Zero());
     std::fill(tq + range.begin, tq + range.end, Vec3::Zero());
+    dissipative_.clear(range.begin, range.end);
+    dis_over.clear(0, range.overflow_end - range.end);
     std::fill(thread_force_[static_cast<std::size_t>(t)].begin(), thread_force_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
     std::fill(thread_torque_[static_cast<std::size_t>(t)].begin(), thread_torque_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
     double* ks = kScaled ? stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
@@ -364,7 +407,7 @@ void Engine::pair_forces() {
       const double ri = radius[i];
       const int mi = material[i];
       const double inv_mi = inv_mass[i];
-      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero(), fdi = Vec3::Zero(), tdi = Vec3::Zero();
       for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
         const Vec3 d = x[j] - xi;
@@ -401,6 +444,7 @@ void Engine::pair_forces() {
         const auto& pp = table_(mi, material[j]);
         const auto nr = L::normal(pp, overlap, r_eff, m_eff, vn);
         const double fn = nr.force_elastic + nr.force_damping;
+        tally.stiffening += spring_stiffening<L>(pp, shear[k], nr.kt, overlap, vn, r_eff, dt);
         const auto tr = contact::coulomb_spring(shear[k], nrm, vt, dt, nr.kt, nr.eta_t, pp.friction, fn);
         const Vec3 fj = fn * nrm + tr.force;  // force on j
         const Vec3 nxf = nrm.cross(tr.force);
@@ -415,7 +459,19 @@ void Engine::pair_forces() {
         }
         // Dissipation is a path integral: accumulated every step.  Stored energy and force
         // magnitudes are state functions, evaluated only on steps that report them.
-        tally_dissipation(tally, nr, tr, vn, fn, inv_sum, dt);
+        // The dashpots' share of fj and of the torques, for their power (see above).
+        const Vec3 fdj = nr.force_damping * nrm + tr.damping_force;
+        const Vec3 nxd = nrm.cross(tr.damping_force);
+        fdi -= fdj;
+        tdi -= ai * nxd;
+        if (j < i_end) {
+          fdash[j] += fdj;
+          tdash[j] -= aj * nxd;
+        } else {
+          fd_over[j] += fdj;
+          td_over[j] -= aj * nxd;
+        }
+        tally.slip += tr.slip;
         ++tally.contacts;
         if constexpr (kDiag) {
           tally.strain += nr.strain_energy + tr.strain;
@@ -439,6 +495,8 @@ void Engine::pair_forces() {
       }
       f[i] += fi;
       tq[i] += ti;
+      fdash[i] += fdi;
+      tdash[i] += tdi;
     }
     tally_[static_cast<std::size_t>(t)] = tally;
   }
@@ -451,6 +509,7 @@ void Engine::pair_forces() {
       p.f[r.end + k] += bf[k];
       p.torque[r.end + k] += bt[k];
     }
+    dissipative_.add(thread_dissipative_[static_cast<std::size_t>(t)], r.end);
   }
 }
 
@@ -464,6 +523,8 @@ void Engine::update_thread_ranges() {
   ranges_.assign(static_cast<std::size_t>(threads_), ThreadRange{});
   thread_force_.resize(static_cast<std::size_t>(threads_));
   thread_torque_.resize(static_cast<std::size_t>(threads_));
+  thread_dissipative_.resize(static_cast<std::size_t>(threads_));
+  dissipative_.resize(n);
   const std::size_t total = n ? pl.offset[n] : 0;
   std::size_t begin = 0;
   for (int t = 0; t < threads_; ++t) {
@@ -481,6 +542,7 @@ void Engine::update_thread_ranges() {
     ranges_[static_cast<std::size_t>(t)] = {begin, end, reach};
     thread_force_[static_cast<std::size_t>(t)].assign(reach - end, Vec3::Zero());
     thread_torque_[static_cast<std::size_t>(t)].assign(reach - end, Vec3::Zero());
+    thread_dissipative_[static_cast<std::size_t>(t)].assign(reach - end);
     begin = end;
   }
 }
@@ -530,7 +592,8 @@ void Engine::wall_forces() {
     w.normal_force_sum = 0;
   }
   ThreadTally& tally = tally_[0];
-  double boundary_power = 0;
+  double boundary_power = 0, wall_dashpot_power = 0;
+  auto& dis = dissipative_.sum;
   const bool record = record_contacts_ && wall_force_.size() == wl.size();
   for (std::size_t k = 0; k < wl.size(); ++k) {
     const std::uint32_t i = wl.particle[k];
@@ -552,6 +615,7 @@ void Engine::wall_forces() {
     const auto& pp = table_(p.material[i], w.material);
     const auto nr = MixedLaw::normal(pp, overlap, ri, m_eff, vn);
     const double fn = nr.force_elastic + nr.force_damping;
+    tally.stiffening += spring_stiffening<MixedLaw>(pp, wl.shear[k], nr.kt, overlap, vn, ri, increment_dt_);
     const auto tr = contact::coulomb_spring(wl.shear[k], nrm, vt, increment_dt_, nr.kt, nr.eta_t, pp.friction, fn);
     const Vec3 fs = fn * nrm + tr.force;  // on the sphere
     if (record) wall_force_[k] = fs;
@@ -562,7 +626,13 @@ void Engine::wall_forces() {
     w.torque += (geo->point - w.point).cross(-fs);
     boundary_power += fs.dot(w.velocity);
     tally.strain += nr.strain_energy + tr.strain;
-    tally_dissipation(tally, nr, tr, vn, fn, p.inv_mass[i], increment_dt_);
+    // The dashpots dissipate -F_d . (v_c - v_wall): the sphere's share is taken in
+    // body_forces with the other dashpot forces on it, the wall's (exact) share here.
+    const Vec3 fd = nr.force_damping * nrm + tr.damping_force;
+    dis[DissipativeForces::kDashpotForce][i] += fd;
+    dis[DissipativeForces::kDashpotTorque][i] += (-ai * nrm).cross(tr.damping_force);
+    wall_dashpot_power += fd.dot(w.velocity);
+    tally.slip += tr.slip;
     tally.force_sum += fs.norm();
     ++tally.contacts;
     const double ratio = overlap / ri;
@@ -577,6 +647,7 @@ void Engine::wall_forces() {
     }
   }
   ledger_.boundary_work += boundary_power * increment_dt_;
+  ledger_.viscous += wall_dashpot_power * increment_dt_;
 }
 
 void Engine::body_forces() {
@@ -595,19 +666,31 @@ void Engine::body_forces() {
 #pragma omp parallel num_threads(threads_)
   {
     const int t = thread_index();
-    double local_power = 0, unbalanced = 0, weight = 0;
+    double local_power = 0, unbalanced = 0, free_mass = 0, dashpot_power = 0;
+    auto& dis = dissipative_.sum;
     std::size_t free_count = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       p.f_contact[i] = p.f[i];
-      if (p.fixed[i]) continue;
+      if (p.fixed[i]) {
+        // The velocity is imposed: the half-kick's mean velocity is v.
+        dis[DissipativeForces::kLocalForce][i].setZero();
+        dis[DissipativeForces::kLocalTorque][i].setZero();
+        dashpot_power -= 2.0 * (dis[DissipativeForces::kDashpotForce][i].dot(p.v[i]) +
+                                dis[DissipativeForces::kDashpotTorque][i].dot(p.w[i]));
+        continue;
+      }
       ++free_count;
       p.f[i] += p.mass[i] * g;
       if (diag) {
         unbalanced += p.f[i].norm();
-        weight += p.mass[i];
+        free_mass += p.mass[i];
       }
       const double alpha = alpha_of[static_cast<std::size_t>(p.material[i])];
+      Vec3& fl = dis[DissipativeForces::kLocalForce][i];
+      Vec3& tl = dis[DissipativeForces::kLocalTorque][i];
+      fl.setZero();
+      tl.setZero();
       if (alpha > 0) {
         // Cundall's local non-viscous damping (PFC): F_d = -alpha |F| sign(v), per component.
         for (int c = 0; c < 3; ++c) {
@@ -615,27 +698,36 @@ void Engine::body_forces() {
           const double md = -alpha * std::abs(p.torque[i][c]) * sign(p.w[i][c]);
           p.f[i][c] += fd;
           p.torque[i][c] += md;
-          // Power at the velocity estimated for the end of the step (see tally_dissipation).
-          local_power -= fd * (p.v[i][c] + 0.5 * dt_ * inv_m[i] * p.f[i][c]) +
-                         md * (p.w[i][c] + 0.5 * dt_ * inv_i[i] * p.torque[i][c]);
+          fl[c] = fd;
+          tl[c] = md;
         }
       }
+      // The half-kick second_half() is about to give (p.f is complete here), from v(n+1/2)
+      // to v(n+1): its energy taken by the dashpots and the local damping (see above
+      // pair_forces); the other half follows in the next first_half().
+      const Vec3 vs = 2.0 * p.v[i] + 0.5 * dt_ * inv_m[i] * p.f[i];
+      const Vec3 ws = 2.0 * p.w[i] + 0.5 * dt_ * inv_i[i] * p.torque[i];
+      dashpot_power -= dis[DissipativeForces::kDashpotForce][i].dot(vs) + dis[DissipativeForces::kDashpotTorque][i].dot(ws);
+      local_power -= fl.dot(vs) + tl.dot(ws);
     }
     auto& tally = tally_[static_cast<std::size_t>(t)];
     tally.local_power = local_power;
     tally.unbalanced = unbalanced;
-    tally.weight = weight;  // the free mass; times |g| below
+    tally.free_mass = free_mass;
+    tally.dashpot_power = dashpot_power;
     tally.free_count = free_count;
   }
-  double local_power = 0, unbalanced = 0, mass = 0;
+  double local_power = 0, unbalanced = 0, mass = 0, dashpot_power = 0;
   std::size_t free_count = 0;
   for (const auto& t : tally_) {  // thread order: deterministic
     local_power += t.local_power;
+    dashpot_power += t.dashpot_power;
     unbalanced += t.unbalanced;
-    mass += t.weight;
+    mass += t.free_mass;
     free_count += t.free_count;
   }
-  ledger_.local_damping += local_power * increment_dt_;
+  ledger_.local_damping += 0.25 * increment_dt_ * local_power;
+  ledger_.viscous += 0.25 * increment_dt_ * dashpot_power;
   if (diag) {
     diag_.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
     diag_.mean_weight = free_count ? mass * g.norm() / static_cast<double>(free_count) : 0.0;
@@ -652,7 +744,7 @@ void Engine::update_density_scaling() {
   scaled_inv_mass_.resize(n);
   scaled_inv_inertia_.resize(n);
   const double dt2 = dt_ * dt_;
-  double real_mass = 0, used_mass = 0;
+  double real_mass = 0, used_mass = 0, gained = 0;
   for (std::size_t i = 0; i < n; ++i) {
     double ks = 0, kr = 0;
     for (int t = 0; t < threads_; ++t) {
@@ -665,12 +757,32 @@ void Engine::update_density_scaling() {
     }
     const double m = std::max(p.mass[i], ks * dt2);
     const double inertia = std::max(0.4 * p.mass[i] * p.radius[i] * p.radius[i], 2.0 * kr * dt2);
+    // The half-kicks before and after this point use the old and the new mass on the same
+    // velocity v(n+1/2): the kinetic energy jumps by dm |v|^2 / 2 with no force doing work.
+    // A zero entry is a mass not yet set (initialise, a particle change): nothing to book.
+    if (scaled_inv_mass_[i] > 0) gained += 0.5 * (m - 1.0 / scaled_inv_mass_[i]) * p.v[i].squaredNorm();
+    if (scaled_inv_inertia_[i] > 0)
+      gained += 0.5 * (inertia - 1.0 / scaled_inv_inertia_[i]) * p.w[i].squaredNorm();
     scaled_inv_mass_[i] = 1.0 / m;
     scaled_inv_inertia_[i] = 1.0 / inertia;
     real_mass += p.mass[i];
     used_mass += m;
   }
   diag_.scaled_mass_ratio = real_mass > 0 ? used_mass / real_mass : 1.0;
+  ledger_.mass_scaling += gained;
+}
+
+void Engine::carry_scaled_masses(const std::vector<std::uint32_t>& old_ids) {
+  const auto& p = world_.particles;
+  if (scaled_inv_mass_.size() != old_ids.size()) return;
+  std::vector<double> m(p.size()), inertia(p.size());
+  for (std::size_t old = 0; old < old_ids.size(); ++old) {
+    const std::uint32_t slot = p.slot_of(old_ids[old]);
+    m[slot] = scaled_inv_mass_[old];
+    inertia[slot] = scaled_inv_inertia_[old];
+  }
+  scaled_inv_mass_ = std::move(m);
+  scaled_inv_inertia_ = std::move(inertia);
 }
 
 void Engine::check_stability() {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fragdem/contact/pair_table.hpp"
+#include "fragdem/engine/dissipative_forces.hpp"
 #include "fragdem/engine/energy_ledger.hpp"
 #include "fragdem/neighbor/verlet_list.hpp"
 #include "fragdem/world/world.hpp"
@@ -127,6 +128,7 @@ class Engine {
     StepDiagnostics diagnostics;
     Vec3 domain_lo = Vec3::Zero(), domain_hi = Vec3::Zero();
     std::vector<double> scaled_inv_mass, scaled_inv_inertia;
+    DissipativeForces dissipative;  // the last step's, for the next first half-kick
   };
   [[nodiscard]] State state() const;
   // Instead of initialise() when resuming: the World and the lists are restored by the caller.
@@ -149,6 +151,7 @@ class Engine {
   void body_forces();
   void update_density_scaling();
   void check_stability();
+  void carry_scaled_masses(const std::vector<std::uint32_t>& old_ids);  // after a particle sort
   void first_half();
   void second_half();
   void update_walls();
@@ -178,12 +181,17 @@ class Engine {
   std::vector<ThreadRange> ranges_;
   long long ranges_build_ = -1;
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;  // overflow buffers
+  DissipativeForces dissipative_;                   // per particle; body_forces books them
+  std::vector<DissipativeForces> thread_dissipative_;  // overflow buffers
   std::vector<double> stiffness_sum_, rot_stiffness_sum_;
   std::vector<double> scaled_inv_mass_, scaled_inv_inertia_;
   struct ThreadTally {
-    double strain = 0, viscous_power = 0, slip = 0, force_sum = 0, max_ratio = 0;
+    double strain = 0, force_sum = 0, max_ratio = 0;
     double gravity_work = 0, constraint_work = 0;  // integrator partial sums
-    double local_power = 0, unbalanced = 0, weight = 0;  // body-force partial sums (weight: mass)
+    double local_power = 0, unbalanced = 0, free_mass = 0;  // body-force partial sums
+    double stiffening = 0;     // spring_stiffening of the ledger, this step [J]
+    double dashpot_power = 0;  // at the end-of-step velocity (body_forces)
+    double slip = 0;           // dissipated by sliding this step [J]
     double kinetic_translational = 0, kinetic_rotational = 0;
     double bond_strain = 0, bond_force_sum = 0;
     std::size_t free_count = 0;

@@ -70,6 +70,8 @@ void history_row(const world::World& world, const engine::Engine& engine,
   out.push_back(e.bond_strain);
   out.push_back(e.bond_breakage);
   out.push_back(static_cast<double>(world.bond_breaks.size()));
+  out.push_back(e.spring_stiffening);
+  out.push_back(e.mass_scaling);
   for (const auto& wall : world.walls) {
     push3(out, wall.force);
     push3(out, wall.displacement());

@@ -24,6 +24,7 @@ void read_breakage(const TableReader& root, ReadContext& c) {
   if (auto v = t->choice("plane")) b.plane = *v;
   if (auto v = t->choice("fragments")) b.fragments = *v;
   if (auto v = t->choice("mass")) b.mass = *v;
+  if (auto v = t->quantity("surface_energy")) b.surface_energy = *v;
   if (auto v = t->string("fragment_bond")) {
     b.fragment_bond = *v;
     if (!c.bond_types.contains(*v))

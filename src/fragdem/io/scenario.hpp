@@ -196,6 +196,7 @@ struct BreakageConfig {
   std::string plane = "seed";
   std::string fragments = "hybrid17";
   std::string mass = "lose";            // "lose" | "conserve"
+  double surface_energy = 0.5;          // Gamma [J/m^2] (seed sec. 5.3.4)
   std::string fragment_bond;            // [[bond_type]] of the fragment bonds (bonded templates)
   std::vector<std::string> materials;   // breakable materials; empty: all
   SourcePosition where;

@@ -217,6 +217,7 @@ json breakage_json(const BreakageConfig& b) {
           {"check_every", b.check_every},       {"min_diameter", b.min_diameter},
           {"max_generations", b.max_generations}, {"plane", b.plane},
           {"fragments", b.fragments},           {"mass", b.mass},
+          {"surface_energy", b.surface_energy},
           {"fragment_bond", b.fragment_bond},   {"materials", b.materials}};
 }
 

@@ -394,6 +394,9 @@ std::vector<KeySpec> build_keys() {
                      "Fragment template: two bonded 17-ball clusters (seed), 2, 8 or 14 spheres."));
   k.push_back(choice("breakage.mass", false, "lose", {"lose", "conserve"},
                      "lose: the volume outside the fragments is lost as fines; conserve: denser fragments."));
+  k.push_back(quantity("breakage.surface_energy", kStiffness, kNonNegative, false, "0.5 N/m",
+                       "Surface free energy Gamma [J/m^2 = N/m] (seed sec. 5.3.4: 0.5; rocks 0.3-1.0): history "
+                       "column breakage_surface_energy = Gamma x surface_created."));
   k.push_back(text("breakage.fragment_bond", false, "", "[[bond_type]] joining the balls of a bonded fragment."));
   k.push_back(of_type(text("breakage.materials", false, "all", "Breakable materials."), VT::kStringArray));
 

@@ -107,10 +107,18 @@ void GrainBreakage::restore(std::vector<breakage::ReplacementEvent> events, std:
 }
 
 std::vector<std::string> grain_breakage_history_columns() {
-  return {"grains_broken", "grain_mass_lost", "replacement_energy"};
+  return {"grains_broken", "grain_mass_lost", "replacement_energy", "surface_created", "breakage_surface_energy"};
 }
 
-void grain_breakage_history_values(const GrainBreakage& gb, std::vector<double>& out) {
+double surface_created(const GrainBreakage& gb, const world::World& world) {
+  double s = 0;
+  for (const auto& e : gb.events()) s += 0.5 * std::numbers::pi * e.diameter * e.diameter;
+  for (const auto& b : world.bond_breaks) s += 2.0 * b.area;
+  return s;
+}
+
+void grain_breakage_history_values(const GrainBreakage& gb, const world::World& world, double surface_energy,
+                                   std::vector<double>& out) {
   double lost = 0, energy = 0;
   for (const auto& e : gb.events()) {
     lost += e.mass_lost;
@@ -119,6 +127,9 @@ void grain_breakage_history_values(const GrainBreakage& gb, std::vector<double>&
   out.push_back(static_cast<double>(gb.events().size()));
   out.push_back(lost);
   out.push_back(energy);
+  const double surface = surface_created(gb, world);
+  out.push_back(surface);
+  out.push_back(surface_energy * surface);
 }
 
 std::string grain_breaks_csv(const std::vector<breakage::ReplacementEvent>& events) {
@@ -150,7 +161,8 @@ std::vector<std::pair<std::string, double>> grain_breakage_results(const GrainBr
           {"original_grains_broken", static_cast<double>(originals)},
           {"mass_lost", lost},
           {"mass_lost_fraction", before > 0 ? lost / before : 0.0},
-          {"replacement_energy", energy}};
+          {"replacement_energy", energy},
+          {"surface_created", surface_created(gb, world)}};
 }
 
 std::unique_ptr<GrainBreakage> grain_breakage_from_scenario(const io::Scenario& scenario, const world::World& world) {

@@ -83,7 +83,14 @@ class GrainBreakage {
 // Outputs (SCENARIO.md): history.csv columns, the grain-breakage log grain_breaks.csv (one row
 // per replaced grain), and run.json `breakage` figures.
 std::vector<std::string> grain_breakage_history_columns();
-void grain_breakage_history_values(const GrainBreakage& gb, std::vector<double>& out);
+// surface_created [m^2]: the faces the cracks opened so far, seed sec. 5.3 "new surface":
+// each split opens its plane through the grain centre (seed rule), two discs of the grain's
+// diameter d, pi d^2 / 2; each broken bond two faces of its section, 2 pi R_b^2.  Times the
+// surface energy Gamma: breakage_surface_energy [J], the seed's breakage energy Gamma dS.
+void grain_breakage_history_values(const GrainBreakage& gb, const world::World& world, double surface_energy,
+                                   std::vector<double>& out);
+// The crack surface defined above [m^2].
+double surface_created(const GrainBreakage& gb, const world::World& world);
 std::string grain_breaks_csv(const std::vector<breakage::ReplacementEvent>& events);
 // (name, value) pairs: grains_broken, original_grains_broken, mass_lost, replacement_energy, ...
 std::vector<std::pair<std::string, double>> grain_breakage_results(const GrainBreakage& gb, const world::World& world);

@@ -108,7 +108,8 @@ void write_history_row(Session& s) {
   io::history_row(s.world(), *s.engine, s.scenario.output.probes, s.row);
   lab::lab_history_values(s.scenario, s.world(), s.row);
   if (lab::is_oedometer(s.scenario)) lab::oedometer_history_values(s.scenario, s.world(), *s.engine, s.row);
-  if (s.breakage) lab::grain_breakage_history_values(*s.breakage, s.row);
+  if (s.breakage)
+    lab::grain_breakage_history_values(*s.breakage, s.world(), s.scenario.breakage.surface_energy, s.row);
   if (s.scenario.run.density_scaling) s.row.push_back(s.engine->diagnostics().scaled_mass_ratio);
   s.history->write_row(s.row);
   s.d.history_rows = static_cast<long long>(s.history->rows());
@@ -253,6 +254,11 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         {"damping_dissipated", e.damping()},
         {"boundary_work", e.boundary_work},
         {"gravity_work", e.gravity_work},
+        {"viscous_dissipated", e.viscous},
+        {"local_damping_dissipated", e.local_damping},
+        {"replacement_energy", e.replacement},
+        {"mass_scaling_energy", e.mass_scaling},
+        {"spring_stiffening_energy", e.spring_stiffening},
         {"energy_residual", e.residual()},
         {"unbalanced_force_ratio", s.engine->diagnostics().unbalanced_force_ratio()}}},
       {"history_units", history_units(s.history->columns())},

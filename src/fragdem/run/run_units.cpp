@@ -13,6 +13,7 @@ static std::string unit_of(const std::string& c) {
     return "1";
   if (c == "lab.platen_force") return "N";
   if (c == "lab.platen_displacement") return "m";
+  if (c == "surface_created") return "m^2";
   if (c.find("energy") != std::string::npos || ends_with(c, "_dissipated") || ends_with(c, "_work") ||
       c.rfind("kinetic_", 0) == 0)
     return "J";

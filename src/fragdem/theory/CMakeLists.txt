@@ -1,2 +1,2 @@
-fragdem_module(theory psd_law.cpp comminution_surface.cpp)
+fragdem_module(theory psd_law.cpp comminution_surface.cpp breakage_mechanics.cpp breakage_loading_path.cpp energy_estimate.cpp)
 target_link_libraries(fragdem_theory PUBLIC fragdem_core)

@@ -33,6 +33,7 @@ struct BondBreak {
   bool tensile = true;          // failure mode: tension (sigma >= sigma_c) or shear
   double sigma = 0, tau = 0;    // max tensile and shear stress at failure [Pa]
   double energy = 0;            // strain energy released [J]
+  double area = 0;              // bond cross-section pi R_b^2 [m^2]: the crack opens two faces
   int type = 0;
 };
 
