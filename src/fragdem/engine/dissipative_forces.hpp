@@ -1,9 +1,6 @@
-// Per-particle sums of the velocity-dependent forces of one step: the contacts' dashpots and
-// Cundall's local damping, each with its torque.  Velocity Verlet applies a force F(n) in two
-// half-kicks, at the end of step n and at the start of step n+1; the engine books the energy
-// each half-kick takes out of the kinetic energy, dt/4 F(n) . (v_before + v_after), when it
-// happens (engine.cpp, above pair_forces).  The sums therefore live until the next step's
-// first half, and a checkpoint saves them.
+// Per-particle sums of the contacts' dashpot forces and torques in one step: their power at the
+// end-of-step velocity is the energy they take out of the kinetic energy in velocity Verlet
+// (engine.cpp, above pair_forces), exact for the scheme rather than a first-order estimate.
 #pragma once
 #include <array>
 #include <cstddef>
@@ -14,7 +11,7 @@
 namespace fragdem::engine {
 
 struct DissipativeForces {
-  enum Kind { kDashpotForce, kDashpotTorque, kLocalForce, kLocalTorque, kKinds };
+  enum Kind { kDashpotForce, kDashpotTorque, kKinds };
   std::array<std::vector<Vec3>, kKinds> sum;
 
   void assign(std::size_t n) {

@@ -34,6 +34,11 @@ struct EnergyLedger {
   // zero for the linear law).  A known property of the model, not an error: the stored
   // energy k_t |s|^2 / 2 is not path independent (docs/model-reference.md, energy ledger).
   double spring_stiffening = 0;
+  // Parts of `viscous` and `local_damping` already booked (dt F(n+1) . v(n+1)) whose second
+  // half-kick, at the start of the next step, has not yet taken them out of the kinetic
+  // energy.  Not cumulative: the values of the last force evaluation (engine.cpp, above
+  // pair_forces).
+  double viscous_in_flight = 0, local_in_flight = 0;
   double initial = 0;                // kinetic + strain at the start
 
   [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
@@ -41,7 +46,8 @@ struct EnergyLedger {
   [[nodiscard]] double stored() const { return strain + bond_strain; }
   [[nodiscard]] double dissipated() const { return friction + viscous + local_damping + bond_breakage + replacement; }
   [[nodiscard]] double residual() const {
-    return boundary_work + gravity_work + mass_scaling + spring_stiffening + initial - (kinetic() + stored() + dissipated());
+    return boundary_work + gravity_work + mass_scaling + spring_stiffening + initial -
+           (kinetic() + stored() + dissipated() - viscous_in_flight - local_in_flight);
   }
 };
 

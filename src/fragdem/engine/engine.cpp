@@ -91,6 +91,11 @@ void Engine::initialise() {
     scaled_inv_mass_.assign(p.size(), 0.0);
     scaled_inv_inertia_.assign(p.size(), 0.0);
   }
+  // The next half-kick of the present forces will not happen: the forces evaluated below
+  // replace them, and their share is booked instead (body_forces).
+  ledger_.viscous -= ledger_.viscous_in_flight;
+  ledger_.local_damping -= ledger_.local_in_flight;
+  ledger_.viscous_in_flight = ledger_.local_in_flight = 0;
   increment_dt_ = 0.0;  // the state as it stands: no spring increment or dissipation for a step not taken
   compute_forces();
   increment_dt_ = dt_;
@@ -111,45 +116,31 @@ void Engine::first_half() {
   const Vec3 g = world_.gravity;
   // Per-thread partial sums added in thread order: an OpenMP reduction would combine them in
   // arrival order and make the ledger differ in the last bits between identical runs.
-  // The last step's velocity-dependent forces, for the energy of this half-kick (see above
-  // pair_forces); absent before the first force evaluation.
-  const bool book = dissipative_.sum[0].size() == n;
-  const auto& dis = dissipative_.sum;
-  for (auto& t : tally_) t.gravity_work = t.constraint_work = t.dashpot_power = t.local_power = 0;
+  for (auto& t : tally_) t.gravity_work = t.constraint_work = 0;
 #pragma omp parallel num_threads(threads_)
   {
     const int t = thread_index();
-    double gravity_work = 0, constraint_work = 0, dashpot = 0, local = 0;
+    double gravity_work = 0, constraint_work = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 v0 = p.v[i], w0 = p.w[i];
-      if (!p.fixed[i]) {
-        p.v[i] += h * inv_m[i] * p.f[i];
-        p.w[i] += h * inv_i[i] * p.torque[i];
-      } else {
+      if (p.fixed[i]) {
         // The constraint force -F_contact keeps the velocity imposed; its work enters the system.
         constraint_work -= p.f_contact[i].dot(p.v[i]) * dt_;
+        p.x[i] += dt_ * p.v[i];
+        continue;
       }
-      if (book) {
-        const Vec3 vs = v0 + p.v[i], ws = w0 + p.w[i];
-        dashpot -= dis[DissipativeForces::kDashpotForce][i].dot(vs) + dis[DissipativeForces::kDashpotTorque][i].dot(ws);
-        local -= dis[DissipativeForces::kLocalForce][i].dot(vs) + dis[DissipativeForces::kLocalTorque][i].dot(ws);
-      }
+      p.v[i] += h * inv_m[i] * p.f[i];
+      p.w[i] += h * inv_i[i] * p.torque[i];
       const Vec3 dx = dt_ * p.v[i];
-      if (!p.fixed[i]) gravity_work += p.mass[i] * g.dot(dx);
+      gravity_work += p.mass[i] * g.dot(dx);
       p.x[i] += dx;
     }
-    auto& tally = tally_[static_cast<std::size_t>(t)];
-    tally.gravity_work = gravity_work;
-    tally.constraint_work = constraint_work;
-    tally.dashpot_power = dashpot;
-    tally.local_power = local;
+    tally_[static_cast<std::size_t>(t)].gravity_work = gravity_work;
+    tally_[static_cast<std::size_t>(t)].constraint_work = constraint_work;
   }
   for (const auto& t : tally_) {
     ledger_.gravity_work += t.gravity_work;
     ledger_.boundary_work += t.constraint_work;
-    ledger_.viscous += 0.25 * dt_ * t.dashpot_power;
-    ledger_.local_damping += 0.25 * dt_ * t.local_power;
   }
 }
 
@@ -320,16 +311,17 @@ void Engine::compute_forces() {
 // Dissipation by the dashpots (normal and tangential) and by local damping.  Velocity Verlet
 // applies each force F(n+1) in two half-kicks, v(n+1/2) -> v(n+1) now and v(n+1) -> v(n+3/2)
 // at the start of the next step; each takes dt/4 F . (v_before + v_after) out of the kinetic
-// energy, together dt F . v(n+1).  The forces are summed per particle with their torques
-// (dissipative_) and each half-kick's share is booked when it happens (body_forces,
-// first_half), so the ledger matches the kinetic energy at every reported step.
+// energy, together dt F . v(n+1).  The dashpot forces are summed per particle with their
+// torques (dissipative_); body_forces books dt F . v(n+1) for them and for local damping,
+// and keeps the share of the next half-kick as ledger.*_in_flight, so that the
+// ledger matches the kinetic energy at every reported step.
 // Earlier bookings and what they left in the ledger:
 //  - P = -F_d . v(n+1/2): over-counts a collision's dissipation at first order in dt (a 5 %
 //    residual at dt = 0.2 t_R, e = 0.3);
 //  - v(n+1) estimated from the contact's own force: fails in a packing, where neighbours
 //    balance that force (negative dissipation, -0.8 % of the work in an oedometer);
-//  - the whole dt F . v(n+1) at once: exact over a test, but a step ahead of the kinetic
-//    energy while F acts (2e-3 KE0 in the middle of an impact).
+//  - the whole dt F . v(n+1) without the in-flight share: exact over a test, but half a step
+//    ahead of the kinetic energy while F acts (2e-3 KE0 in the middle of an impact).
 // Slip is exact locally (coulomb_spring.hpp).
 // The energy a tangential spring s gains in this step because k_t changed with the overlap:
 // |s|^2 (k_t(delta) - k_t(delta_before)) / 2, with delta_before = delta + v_n dt (the overlap
@@ -666,18 +658,19 @@ void Engine::body_forces() {
 #pragma omp parallel num_threads(threads_)
   {
     const int t = thread_index();
-    double local_power = 0, unbalanced = 0, free_mass = 0, dashpot_power = 0;
-    auto& dis = dissipative_.sum;
+    double local_power = 0, unbalanced = 0, free_mass = 0, dashpot_power = 0, in_flight = 0;
+    double local_in_flight = 0;
+    const auto& dis = dissipative_.sum;
     std::size_t free_count = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       p.f_contact[i] = p.f[i];
       if (p.fixed[i]) {
-        // The velocity is imposed: the half-kick's mean velocity is v.
-        dis[DissipativeForces::kLocalForce][i].setZero();
-        dis[DissipativeForces::kLocalTorque][i].setZero();
-        dashpot_power -= 2.0 * (dis[DissipativeForces::kDashpotForce][i].dot(p.v[i]) +
-                                dis[DissipativeForces::kDashpotTorque][i].dot(p.w[i]));
+        // The velocity is imposed: both half-kicks see v.
+        const double power = dis[DissipativeForces::kDashpotForce][i].dot(p.v[i]) +
+                             dis[DissipativeForces::kDashpotTorque][i].dot(p.w[i]);
+        dashpot_power -= power;
+        in_flight -= 0.5 * power;
         continue;
       }
       ++free_count;
@@ -687,10 +680,7 @@ void Engine::body_forces() {
         free_mass += p.mass[i];
       }
       const double alpha = alpha_of[static_cast<std::size_t>(p.material[i])];
-      Vec3& fl = dis[DissipativeForces::kLocalForce][i];
-      Vec3& tl = dis[DissipativeForces::kLocalTorque][i];
-      fl.setZero();
-      tl.setZero();
+      Vec3 fl = Vec3::Zero(), tl = Vec3::Zero();  // local damping force and torque
       if (alpha > 0) {
         // Cundall's local non-viscous damping (PFC): F_d = -alpha |F| sign(v), per component.
         for (int c = 0; c < 3; ++c) {
@@ -702,32 +692,51 @@ void Engine::body_forces() {
           tl[c] = md;
         }
       }
-      // The half-kick second_half() is about to give (p.f is complete here), from v(n+1/2)
-      // to v(n+1): its energy taken by the dashpots and the local damping (see above
-      // pair_forces); the other half follows in the next first_half().
-      const Vec3 vs = 2.0 * p.v[i] + 0.5 * dt_ * inv_m[i] * p.f[i];
-      const Vec3 ws = 2.0 * p.w[i] + 0.5 * dt_ * inv_i[i] * p.torque[i];
-      dashpot_power -= dis[DissipativeForces::kDashpotForce][i].dot(vs) + dis[DissipativeForces::kDashpotTorque][i].dot(ws);
-      local_power -= fl.dot(vs) + tl.dot(ws);
+      // p.f is complete: v(n+1) is what second_half() will give, and the next first_half()
+      // goes on to v(n+3/2) = v(n+1) + dt/2 F/m (see above pair_forces).
+      const Vec3 dv = 0.5 * dt_ * inv_m[i] * p.f[i], dw = 0.5 * dt_ * inv_i[i] * p.torque[i];
+      const Vec3 v_end = p.v[i] + dv, w_end = p.w[i] + dw;
+      const Vec3& fd = dis[DissipativeForces::kDashpotForce][i];
+      const Vec3& td = dis[DissipativeForces::kDashpotTorque][i];
+      dashpot_power -= fd.dot(v_end) + td.dot(w_end);
+      local_power -= fl.dot(v_end) + tl.dot(w_end);
+      // The next half-kick's share, dt/4 F . (v(n+1) + v(n+3/2)), in units of dt.
+      const Vec3 v_next = 2.0 * v_end + dv, w_next = 2.0 * w_end + dw;
+      in_flight -= 0.25 * (fd.dot(v_next) + td.dot(w_next));
+      local_in_flight -= 0.25 * (fl.dot(v_next) + tl.dot(w_next));
     }
     auto& tally = tally_[static_cast<std::size_t>(t)];
     tally.local_power = local_power;
     tally.unbalanced = unbalanced;
     tally.free_mass = free_mass;
     tally.dashpot_power = dashpot_power;
+    tally.in_flight = in_flight;
+    tally.local_in_flight = local_in_flight;
     tally.free_count = free_count;
   }
-  double local_power = 0, unbalanced = 0, mass = 0, dashpot_power = 0;
+  double local_power = 0, unbalanced = 0, mass = 0, dashpot_power = 0, in_flight = 0, local_in_flight = 0;
   std::size_t free_count = 0;
   for (const auto& t : tally_) {  // thread order: deterministic
     local_power += t.local_power;
     dashpot_power += t.dashpot_power;
+    in_flight += t.in_flight;
+    local_in_flight += t.local_in_flight;
     unbalanced += t.unbalanced;
     mass += t.free_mass;
     free_count += t.free_count;
   }
-  ledger_.local_damping += 0.25 * increment_dt_ * local_power;
-  ledger_.viscous += 0.25 * increment_dt_ * dashpot_power;
+  if (increment_dt_ > 0) {
+    ledger_.local_damping += increment_dt_ * local_power;
+    ledger_.viscous += increment_dt_ * dashpot_power;
+  } else {
+    // The state as it stands (initialise, a particle change): no half-kick ends here, but the
+    // next step's first one will apply these forces.
+    ledger_.local_damping += dt_ * local_in_flight;
+    ledger_.viscous += dt_ * in_flight;
+  }
+  // Booked, but the kinetic energy loses it only in the next first half-kick.
+  ledger_.viscous_in_flight = dt_ * in_flight;
+  ledger_.local_in_flight = dt_ * local_in_flight;
   if (diag) {
     diag_.mean_unbalanced_force = free_count ? unbalanced / static_cast<double>(free_count) : 0.0;
     diag_.mean_weight = free_count ? mass * g.norm() / static_cast<double>(free_count) : 0.0;

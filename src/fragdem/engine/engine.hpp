@@ -128,7 +128,6 @@ class Engine {
     StepDiagnostics diagnostics;
     Vec3 domain_lo = Vec3::Zero(), domain_hi = Vec3::Zero();
     std::vector<double> scaled_inv_mass, scaled_inv_inertia;
-    DissipativeForces dissipative;  // the last step's, for the next first half-kick
   };
   [[nodiscard]] State state() const;
   // Instead of initialise() when resuming: the World and the lists are restored by the caller.
@@ -191,6 +190,7 @@ class Engine {
     double local_power = 0, unbalanced = 0, free_mass = 0;  // body-force partial sums
     double stiffening = 0;     // spring_stiffening of the ledger, this step [J]
     double dashpot_power = 0;  // at the end-of-step velocity (body_forces)
+    double in_flight = 0, local_in_flight = 0;  // the next half-kick's share (dashpots, local)
     double slip = 0;           // dissipated by sliding this step [J]
     double kinetic_translational = 0, kinetic_rotational = 0;
     double bond_strain = 0, bond_force_sum = 0;

@@ -8,7 +8,7 @@
 namespace fragdem::engine {
 
 Engine::State Engine::state() const {
-  return {dt_, dt_set_, ledger_, diag_, domain_lo_, domain_hi_, scaled_inv_mass_, scaled_inv_inertia_, dissipative_};
+  return {dt_, dt_set_, ledger_, diag_, domain_lo_, domain_hi_, scaled_inv_mass_, scaled_inv_inertia_};
 }
 
 void Engine::restore(const State& s) {
@@ -25,7 +25,6 @@ void Engine::restore(const State& s) {
   domain_hi_ = s.domain_hi;
   scaled_inv_mass_ = s.scaled_inv_mass;
   scaled_inv_inertia_ = s.scaled_inv_inertia;
-  dissipative_ = s.dissipative;
   thread_force_.assign(static_cast<std::size_t>(threads_), {});
   ranges_build_ = -1;
   thread_torque_.assign(static_cast<std::size_t>(threads_), {});

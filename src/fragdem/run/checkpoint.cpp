@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 static constexpr std::uint64_t kMagic = 0x4652414744454d31ULL;  // "FRAGDEM1"
 static constexpr std::uint32_t kVersion = 5;  // 2: bonds and the break log; 3: grain replacement;
                                               // 4: scaled_mass_ratio in the diagnostics
-                                              // 5: ledger terms, bond break areas, dissipative forces
+                                              // 5: ledger terms, bond break areas
 
 static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
   w.pod<std::uint32_t>(p.next_id());
@@ -100,7 +100,6 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     const auto s = engine.state();
     w.pod(s.dt); w.pod<std::uint8_t>(s.dt_set ? 1 : 0); w.pod(s.ledger); w.pod(s.diagnostics); w.pod(s.domain_lo); w.pod(s.domain_hi);
     w.vec(s.scaled_inv_mass); w.vec(s.scaled_inv_inertia);
-    for (const auto& v : s.dissipative.sum) w.vec(v);
     auto& list = engine.neighbors_mutable();
     w.pod(list.skin); w.pod(list.builds);
     w.vec(list.pairs.offset); w.vec(list.pairs.partner); w.vec(list.pairs.shear);
@@ -167,7 +166,6 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world, e
   s.diagnostics = r.pod<engine::StepDiagnostics>();
   s.domain_lo = r.pod<Vec3>(); s.domain_hi = r.pod<Vec3>();
   r.vec(s.scaled_inv_mass); r.vec(s.scaled_inv_inertia);
-  for (auto& v : s.dissipative.sum) r.vec(v);
   auto& list = engine.neighbors_mutable();
   list.skin = r.pod<double>(); list.builds = r.pod<long long>();
   r.vec(list.pairs.offset); r.vec(list.pairs.partner); r.vec(list.pairs.shear);
