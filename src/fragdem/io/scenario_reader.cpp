@@ -153,20 +153,7 @@ Scenario read_scenario_string(std::string_view toml_text, const std::string& fil
   Scenario scenario;
   scenario.file = file_name;
   scenario.source_text = std::string(toml_text);
-  if (const auto hazard = precheck_toml(toml_text)) {
-    issues.add({file_name, hazard->line, hazard->column}, "",
-               "TOML syntax error: " + hazard->message);
-    throw ScenarioError(issues.take());
-  }
-  toml::table document;
-  try {
-    document = toml::parse(toml_text, file_name);
-  } catch (const toml::parse_error& e) {
-    issues.add(issues.position(e.source()), "",
-               fmt::format("TOML syntax error: {}; expected valid TOML (https://toml.io)",
-                           e.description()));
-    throw ScenarioError(issues.take());
-  }
+  toml::table document = parse_toml_document(toml_text, file_name, issues);
   apply_overrides(document, overrides, issues);
   report_unknown_keys(document, issues);
 

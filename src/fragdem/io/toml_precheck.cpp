@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "fragdem/core/error.hpp"
+#include "fragdem/io/table_reader.hpp"
+
 namespace fragdem::io {
 namespace {
 
@@ -88,6 +91,20 @@ std::optional<TomlPrecheckError> precheck_toml(std::string_view text) {
     }
   }
   return std::nullopt;
+}
+
+toml::table parse_toml_document(std::string_view text, const std::string& file_name, IssueCollector& issues) {
+  if (const auto hazard = precheck_toml(text)) {
+    issues.add({file_name, hazard->line, hazard->column}, "", "TOML syntax error: " + hazard->message);
+    throw ScenarioError(issues.take());
+  }
+  try {
+    return toml::parse(text, file_name);
+  } catch (const toml::parse_error& e) {
+    issues.add(issues.position(e.source()), "",
+               fmt::format("TOML syntax error: {}; expected valid TOML (https://toml.io)", e.description()));
+    throw ScenarioError(issues.take());
+  }
 }
 
 }  // namespace fragdem::io

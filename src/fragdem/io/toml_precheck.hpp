@@ -3,6 +3,8 @@
 // where it tests for whitespace, i.e. outside strings and after a backslash in a string.
 // Both are invalid TOML anyway, so they are reported here as syntax errors instead.
 #pragma once
+#include <toml++/toml.h>
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,5 +18,12 @@ struct TomlPrecheckError {
 };
 
 std::optional<TomlPrecheckError> precheck_toml(std::string_view text);
+
+class IssueCollector;
+
+// The TOML document of a file: precheck_toml, then toml++; a syntax error is added to `issues`
+// and thrown as ScenarioError (core/error.hpp).  Shared by the scenario reader and the
+// breakage-model reader, whose messages must look the same.
+toml::table parse_toml_document(std::string_view text, const std::string& file_name, IssueCollector& issues);
 
 }  // namespace fragdem::io

@@ -267,20 +267,7 @@ BreakageModelConfig read_breakage_model_string(std::string_view toml_text,
                                                const std::string& file_name,
                                                const std::vector<std::string>& overrides) {
   IssueCollector issues(file_name);
-  if (const auto hazard = io::precheck_toml(toml_text)) {
-    issues.add({file_name, hazard->line, hazard->column}, "",
-               "TOML syntax error: " + hazard->message);
-    throw ScenarioError(issues.take());
-  }
-  toml::table document;
-  try {
-    document = toml::parse(toml_text, file_name);
-  } catch (const toml::parse_error& e) {
-    issues.add(issues.position(e.source()), "",
-               fmt::format("TOML syntax error: {}; expected valid TOML (https://toml.io)",
-                           e.description()));
-    throw ScenarioError(issues.take());
-  }
+  toml::table document = io::parse_toml_document(toml_text, file_name, issues);
   apply_breakage_overrides(document, overrides, issues);
   for (const auto& [key, node] : document) {
     if (key.str() != kTable)
