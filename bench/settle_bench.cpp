@@ -111,6 +111,9 @@ int main(int argc, char** argv) {
   app.add_option("--skin", skin, "Verlet skin [m]")->capture_default_str();
   app.add_option("--sort-every", sort_every, "spatial sort every N rebuilds (0 = never)")->capture_default_str();
   app.add_option("--json", json_path, "write the result as JSON to this file");
+  bool first_order_energy = false;
+  app.add_flag("--first-order-energy", first_order_energy,
+               "book dashpot dissipation at the half-step velocity (run.exact_dissipation = false)");
   CLI11_PARSE(app, argc, argv);
   if (xyzr.empty()) xyzr = geom + ".xyzr";
   if (box.empty()) box = geom + ".box";
@@ -158,6 +161,7 @@ int main(int argc, char** argv) {
     opt.skin = skin;
     opt.threads = threads;
     opt.sort_every = sort_every;
+    opt.exact_dissipation = !first_order_energy;
     fe::Engine engine(world, opt);
 
     using clock = std::chrono::steady_clock;

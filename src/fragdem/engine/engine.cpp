@@ -383,8 +383,11 @@ void Engine::pair_forces() {
     // Each thread clears what it accumulates into: no serial pass, no barrier needed.
     std::fill(f + range.begin, f + range.end, Vec3::Zero());
     std::fill(tq + range.begin, tq + range.end, Vec3::Zero());
-    dissipative_.clear(range.begin, range.end);
-    dis_over.clear(0, range.overflow_end - range.end);
+    const bool exact = opt_.exact_dissipation;
+    if (exact) {
+      dissipative_.clear(range.begin, range.end);
+      dis_over.clear(0, range.overflow_end - range.end);
+    }
     std::fill(thread_force_[static_cast<std::size_t>(t)].begin(), thread_force_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
     std::fill(thread_torque_[static_cast<std::size_t>(t)].begin(), thread_torque_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
     double* ks = kScaled ? stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
@@ -451,17 +454,22 @@ void Engine::pair_forces() {
         }
         // Dissipation is a path integral: accumulated every step.  Stored energy and force
         // magnitudes are state functions, evaluated only on steps that report them.
-        // The dashpots' share of fj and of the torques, for their power (see above).
-        const Vec3 fdj = nr.force_damping * nrm + tr.damping_force;
-        const Vec3 nxd = nrm.cross(tr.damping_force);
-        fdi -= fdj;
-        tdi -= ai * nxd;
-        if (j < i_end) {
-          fdash[j] += fdj;
-          tdash[j] -= aj * nxd;
+        if (exact) {
+          // The dashpots' share of fj and of the torques, for their power (see above).
+          const Vec3 fdj = nr.force_damping * nrm + tr.damping_force;
+          const Vec3 nxd = nrm.cross(tr.damping_force);
+          fdi -= fdj;
+          tdi -= ai * nxd;
+          if (j < i_end) {
+            fdash[j] += fdj;
+            tdash[j] -= aj * nxd;
+          } else {
+            fd_over[j] += fdj;
+            td_over[j] -= aj * nxd;
+          }
         } else {
-          fd_over[j] += fdj;
-          td_over[j] -= aj * nxd;
+          // First order: the dashpot power at the half-step velocity.
+          tally.dashpot_power -= nr.force_damping * vn + tr.damping_force.dot(vt);
         }
         tally.slip += tr.slip;
         ++tally.contacts;
@@ -487,8 +495,10 @@ void Engine::pair_forces() {
       }
       f[i] += fi;
       tq[i] += ti;
-      fdash[i] += fdi;
-      tdash[i] += tdi;
+      if (exact) {
+        fdash[i] += fdi;
+        tdash[i] += tdi;
+      }
     }
     tally_[static_cast<std::size_t>(t)] = tally;
   }
@@ -501,7 +511,7 @@ void Engine::pair_forces() {
       p.f[r.end + k] += bf[k];
       p.torque[r.end + k] += bt[k];
     }
-    dissipative_.add(thread_dissipative_[static_cast<std::size_t>(t)], r.end);
+    if (opt_.exact_dissipation) dissipative_.add(thread_dissipative_[static_cast<std::size_t>(t)], r.end);
   }
 }
 
@@ -621,9 +631,13 @@ void Engine::wall_forces() {
     // The dashpots dissipate -F_d . (v_c - v_wall): the sphere's share is taken in
     // body_forces with the other dashpot forces on it, the wall's (exact) share here.
     const Vec3 fd = nr.force_damping * nrm + tr.damping_force;
-    dis[DissipativeForces::kDashpotForce][i] += fd;
-    dis[DissipativeForces::kDashpotTorque][i] += (-ai * nrm).cross(tr.damping_force);
-    wall_dashpot_power += fd.dot(w.velocity);
+    if (opt_.exact_dissipation) {
+      dis[DissipativeForces::kDashpotForce][i] += fd;
+      dis[DissipativeForces::kDashpotTorque][i] += (-ai * nrm).cross(tr.damping_force);
+      wall_dashpot_power += fd.dot(w.velocity);
+    } else {
+      wall_dashpot_power -= nr.force_damping * vn + tr.damping_force.dot(vt);  // half-step, v_c relative
+    }
     tally.slip += tr.slip;
     tally.force_sum += fs.norm();
     ++tally.contacts;
@@ -661,16 +675,19 @@ void Engine::body_forces() {
     double local_power = 0, unbalanced = 0, free_mass = 0, dashpot_power = 0, in_flight = 0;
     double local_in_flight = 0;
     const auto& dis = dissipative_.sum;
+    const bool exact = opt_.exact_dissipation;  // else the contact pass booked the dashpots
     std::size_t free_count = 0;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       p.f_contact[i] = p.f[i];
       if (p.fixed[i]) {
         // The velocity is imposed: both half-kicks see v.
-        const double power = dis[DissipativeForces::kDashpotForce][i].dot(p.v[i]) +
-                             dis[DissipativeForces::kDashpotTorque][i].dot(p.w[i]);
-        dashpot_power -= power;
-        in_flight -= 0.5 * power;
+        if (exact) {
+          const double power = dis[DissipativeForces::kDashpotForce][i].dot(p.v[i]) +
+                               dis[DissipativeForces::kDashpotTorque][i].dot(p.w[i]);
+          dashpot_power -= power;
+          in_flight -= 0.5 * power;
+        }
         continue;
       }
       ++free_count;
@@ -696,8 +713,8 @@ void Engine::body_forces() {
       // goes on to v(n+3/2) = v(n+1) + dt/2 F/m (see above pair_forces).
       const Vec3 dv = 0.5 * dt_ * inv_m[i] * p.f[i], dw = 0.5 * dt_ * inv_i[i] * p.torque[i];
       const Vec3 v_end = p.v[i] + dv, w_end = p.w[i] + dw;
-      const Vec3& fd = dis[DissipativeForces::kDashpotForce][i];
-      const Vec3& td = dis[DissipativeForces::kDashpotTorque][i];
+      const Vec3 fd = exact ? dis[DissipativeForces::kDashpotForce][i] : Vec3::Zero();
+      const Vec3 td = exact ? dis[DissipativeForces::kDashpotTorque][i] : Vec3::Zero();
       dashpot_power -= fd.dot(v_end) + td.dot(w_end);
       local_power -= fl.dot(v_end) + tl.dot(w_end);
       // The next half-kick's share, dt/4 F . (v(n+1) + v(n+3/2)), in units of dt.
@@ -709,7 +726,7 @@ void Engine::body_forces() {
     tally.local_power = local_power;
     tally.unbalanced = unbalanced;
     tally.free_mass = free_mass;
-    tally.dashpot_power = dashpot_power;
+    tally.dashpot_power += dashpot_power;  // += : the first-order contact pass may have booked some
     tally.in_flight = in_flight;
     tally.local_in_flight = local_in_flight;
     tally.free_count = free_count;

@@ -30,6 +30,10 @@ struct EngineOptions {
   int min_particles_per_thread = 2000;
   int sort_every = 20;        // spatial sort every N neighbour rebuilds (0 = never)
   bool density_scaling = false;
+  // Dashpot dissipation booked exactly for the integrator (per-particle sums, engine.cpp above
+  // pair_forces); false books it at the half-step velocity, first order in dt, and saves the
+  // per-contact accumulation (about 15 % of a damped granular settle).
+  bool exact_dissipation = true;
   double max_overlap_ratio = 0.5;  // overlap / smaller radius beyond which the run fails
   double domain_margin = -1;  // particles farther than this outside the initial box escape [m]
 };

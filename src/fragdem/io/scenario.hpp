@@ -28,6 +28,7 @@ struct RunConfig {
   double dt_safety = 0.2;         // fraction of the critical step, (0, 1]
   int threads = 0;                // 0 = all cores
   bool density_scaling = false;   // seed ch. 3 fictitious inertia
+  bool exact_dissipation = true;  // energy ledger: dashpots booked exactly (engine.hpp)
   double max_overlap_ratio = 0.5; // overlap / smaller radius that stops the run as unstable
   double overlap_tolerance = 0.01; // initial overlap of explicit particles accepted, / smaller radius
 };

@@ -34,6 +34,7 @@ json run_json(const RunConfig& r) {
           {"dt_safety", r.dt_safety},
           {"threads", r.threads},
           {"density_scaling", r.density_scaling},
+          {"exact_dissipation", r.exact_dissipation},
           {"max_overlap_ratio", r.max_overlap_ratio},
           {"overlap_tolerance", r.overlap_tolerance}};
 }

@@ -99,6 +99,7 @@ void read_run(const TableReader& root, ReadContext& c) {
       run.threads = static_cast<int>(*v);
   }
   if (auto v = r->boolean("density_scaling")) run.density_scaling = *v;
+  if (auto v = r->boolean("exact_dissipation")) run.exact_dissipation = *v;
   if (auto v = r->quantity("max_overlap_ratio")) run.max_overlap_ratio = *v;
   if (auto v = r->quantity("overlap_tolerance")) run.overlap_tolerance = *v;
 }

@@ -274,6 +274,7 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override) {
   o.dt_safety = s.run.dt_safety;
   o.threads = resolve_threads(threads_override > 0 ? threads_override : s.run.threads);
   o.density_scaling = s.run.density_scaling;
+  o.exact_dissipation = s.run.exact_dissipation;
   o.max_overlap_ratio = s.run.max_overlap_ratio;
   return out;
 }
