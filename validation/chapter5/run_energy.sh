@@ -5,8 +5,8 @@
 #   validation/chapter5/run_energy.sh [--reduced] [--bin FRAGDEM] [--out DIR] [--threads N]
 #                                     [--figures PREFIX]
 # --reduced: the 6 mm cell of tests/verification/test_oedometer_reduced.cpp (about 40 grains,
-# 2 minutes in all); default: the seed's 15 mm cell (about 15 minutes on two cores, plus the
-# three DEM compressions of the estimate).
+# about 30 s in all); default: the seed's 15 mm cell (about 10 minutes on two cores, plus the
+# three DEM compressions of the estimate, 4-8 minutes each).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
