@@ -21,34 +21,14 @@
 #include <vector>
 
 #include "fragdem/run/energy_command.hpp"
+#include "support/read_csv.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragdem;
 
 namespace {
 
-std::map<std::string, std::vector<double>> read_csv(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::vector<std::string> cells;
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    if (names.empty()) {
-      names = cells;
-      continue;
-    }
-    for (std::size_t k = 0; k < cells.size() && k < names.size(); ++k) {
-      char* end = nullptr;
-      const double v = std::strtod(cells[k].c_str(), &end);
-      cols[names[k]].push_back(end != cells[k].c_str() ? v : std::nan(""));
-    }
-  }
-  return cols;
-}
+using test_support::read_csv;
 
 constexpr double kTargetStress = 0.3e6;  // [Pa]
 constexpr double kRt = 0.25e-3;          // [m]

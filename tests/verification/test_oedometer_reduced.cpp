@@ -24,6 +24,7 @@
 #include <sstream>
 
 #include "fragdem/run/run_driver.hpp"
+#include "support/read_csv.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragdem;
@@ -33,30 +34,7 @@ namespace {
 constexpr double kCellRadius = 3e-3;  // [m]
 constexpr double kDensity = 2180;     // zeolite, seed table 4.2 [kg/m^3]
 
-// Rows of a CSV with a header (lines starting with '#' skipped), as name -> values.
-std::map<std::string, std::vector<double>> read_csv(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<std::string> cells;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (names.empty()) {
-      names = cells;
-      continue;
-    }
-    for (std::size_t k = 0; k < cells.size() && k < names.size(); ++k) {
-      char* end = nullptr;
-      const double v = std::strtod(cells[k].c_str(), &end);
-      cols[names[k]].push_back(end != cells[k].c_str() ? v : std::nan(""));
-    }
-  }
-  return cols;
-}
+using test_support::read_csv;
 
 double sum(const std::vector<double>& v) {
   double s = 0;

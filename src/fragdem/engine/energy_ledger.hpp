@@ -1,7 +1,7 @@
 // The energy ledger: every term of the work-energy balance of the particle system, in J.
 //   residual = boundary_work + gravity_work + mass_scaling + spring_stiffening + initial
 //              - (kinetic + strain + bond_strain + friction + viscous + local + bond_breakage
-//                 + replacement)
+//                 + replacement - viscous_in_flight - local_in_flight)
 // Work terms and dissipation are cumulative since the start of the run; kinetic and strain
 // are the current values.  A small residual is the evidence that the terms are complete.
 #pragma once
