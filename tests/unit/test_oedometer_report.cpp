@@ -33,7 +33,7 @@ world::World world_with_box_and_spheres() {
   std::uint32_t id[4][2];
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 2; ++j) id[i][j] = add({2 * kR * i, 2 * kR * j, 0}, kR);
-  world::ParallelBondParams bond;
+  world::BondParams bond;
   bond.radius = kR;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 2; ++j) {

@@ -14,8 +14,8 @@ using namespace fragdem::breakage;
 
 namespace {
 
-world::ParallelBondParams unit_bond(double ra, double rb) {
-  world::ParallelBondParams b;
+world::BondParams unit_bond(double ra, double rb) {
+  world::BondParams b;
   b.radius = std::min(ra, rb);
   b.kn = b.ks = 1e12;
   b.tensile_strength = b.shear_strength = 1e6;

@@ -17,7 +17,7 @@ struct BondCase {
   double contact_kn = 1e5;     // ball contact stiffness [N/m]
   double friction = 0.5;
   double local_damping = 0.0;
-  world::ParallelBondParams bond{1e-3, 5e12, 2e12, 100e6, 100e6, 0};
+  world::BondParams bond{1e-3, 5e12, 2e12, 100e6, 100e6, 0};
 
   [[nodiscard]] double area() const { return std::numbers::pi * std::pow(bond.radius, 2); }
   [[nodiscard]] double inertia() const { return 0.25 * std::numbers::pi * std::pow(bond.radius, 4); }

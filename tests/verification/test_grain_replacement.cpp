@@ -81,8 +81,8 @@ struct Rig {
 
 // Fragment bonds of the seed (sec. 4.5.1): lambda = 1.25, kn = E/(Ra+Rb), ks = G/(Ra+Rb),
 // strengths 3.3 MPa.
-world::ParallelBondParams seed_bond(double ra, double rb) {
-  world::ParallelBondParams b;
+world::BondParams seed_bond(double ra, double rb) {
+  world::BondParams b;
   b.radius = 1.25 * std::min(ra, rb);
   b.kn = kE / (ra + rb);
   b.ks = kG / (ra + rb);
@@ -91,7 +91,7 @@ world::ParallelBondParams seed_bond(double ra, double rb) {
 }
 
 lab::BondMaker seed_bonds() {
-  return [](std::uint32_t) { return std::function<world::ParallelBondParams(double, double)>(seed_bond); };
+  return [](std::uint32_t) { return std::function<world::BondParams(double, double)>(seed_bond); };
 }
 
 lab::GrainBreakageSettings settings(breakage::MassRule rule) {

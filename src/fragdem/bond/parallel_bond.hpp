@@ -23,6 +23,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fragdem/bond/bond_frame.hpp"
 #include "fragdem/core/vec3.hpp"
 
 namespace fragdem::bond {
@@ -69,20 +70,7 @@ struct ParallelBondResult {
 // ---------------------------------------------------------------------------------------------
 // The update of one bond in plain scalar components, so that the bond pass can run it over
 // SIMD lanes (engine/bond_forces.cpp: gather, vector kernel, scatter).  Branch-free: the two
-// rotations are applied as selects (an identity when there is nothing to turn: c = 1 and
-// h = 0 leave the vectors exactly as they were), the failure test is a mask.
-namespace detail {
-struct V3 {
-  double x, y, z;
-};
-[[gnu::always_inline]] inline V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-[[gnu::always_inline]] inline V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-[[gnu::always_inline]] inline V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-[[gnu::always_inline]] inline double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-[[gnu::always_inline]] inline V3 cross(V3 a, V3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-}  // namespace detail
+// rotations are applied as selects (bond/bond_frame.hpp), the failure test is a mask.
 
 struct ParallelBondLaneIn {
   detail::V3 d;       // xb - xa [m]
@@ -116,25 +104,10 @@ struct ParallelBondLaneOut {
   const V3 n = (1.0 / dist) * d;
   const V3 nsum = n0 + n;
   const V3 nm = (1.0 / std::sqrt(dot(nsum, nsum))) * nsum;  // the normal at mid-step
-  // Carry the shear force and bending moment into the new contact plane (Rodrigues; c >= 1
-  // only when the normal has not turned, and then nothing turns).
-  const double c0 = dot(n0, n);
-  const bool turn = c0 < 1.0;
-  const double c = turn ? c0 : 1.0;
-  const V3 ax = cross(n0, n);  // |axis| = sin(angle)
-  const V3 axis = {turn ? ax.x : 0.0, turn ? ax.y : 0.0, turn ? ax.z : 0.0};
-  const double k = 1.0 / (1.0 + c);
-  V3 fs = c * in.fs + cross(axis, in.fs) + (k * dot(axis, in.fs)) * axis;
-  V3 ms = c * in.ms + cross(axis, in.ms) + (k * dot(axis, in.ms)) * axis;
-  // Turn them about the normal by the pair's mean spin (Cayley, norm-preserving).
-  const double spin = 0.5 * dot(in.wa + in.wb, n) * dt;
-  const double h = 0.5 * spin, inv = 1.0 / (1.0 + h * h);
-  const double ca = (1.0 - h * h) * inv, cb = 2.0 * h * inv;
-  fs = ca * fs + cb * cross(n, fs);
-  ms = ca * ms + cb * cross(n, ms);
-  // Remove the round-off out-of-plane part so the decomposition stays exact.
-  fs = fs - dot(fs, n) * n;
-  ms = ms - dot(ms, n) * n;
+  // Carry the shear force and bending moment into the new contact plane, turned with the pair.
+  const auto carry = PlaneCarry::make(n0, n, 0.5 * dot(in.wa + in.wb, n) * dt);
+  V3 fs = carry.apply(in.fs);
+  V3 ms = carry.apply(in.ms);
 
   // Contact point halfway across the gap (or overlap) between the surfaces.
   const double aa = 0.5 * (dist + in.ra - in.rb), ab = dist - aa;

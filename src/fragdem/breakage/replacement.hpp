@@ -47,7 +47,7 @@ struct ReplacementOptions {
   const FragmentTemplate* fragments = nullptr;
   MassRule mass_rule = MassRule::kLose;
   // Properties of one new bond between fragment balls of radii R_a, R_b (bonded templates).
-  std::function<world::ParallelBondParams(double, double)> make_bond;
+  std::function<world::BondParams(double, double)> make_bond;
 };
 
 // What one replacement did (the grain-breakage log, grain_breaks.csv).

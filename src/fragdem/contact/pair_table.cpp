@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "fragdem/contact/restitution.hpp"
 
@@ -13,8 +15,11 @@ static double series(double a, double b) { return a + b > 0 ? a * b / (a + b) : 
 
 static double tangential_damping_ratio(const PairParams& p) {
   if (p.law == LawKind::kHertzMindlin) return p.e_star > 0 ? std::sqrt(4.0 * p.g_star / p.e_star) : 0.0;
+  if (p.kn_per_radius > 0) return std::sqrt(p.ks_per_radius / p.kn_per_radius);
   return p.kn > 0 ? std::sqrt(p.ks / p.kn) : 0.0;
 }
+
+static double harmonic(double a, double b) { return a + b > 0 ? 2.0 * a * b / (a + b) : 0.0; }
 
 static double damping_ratio(LawKind law, double e) {
   return law == LawKind::kLinear ? linear_damping_ratio(e) : hertz_damping_ratio(e);
@@ -28,6 +33,16 @@ PairParams mix(const world::Material& a, const world::Material& b) {
     p.law = LawKind::kHertzMindlin;
     p.e_star = 1.0 / ((1 - a.poisson * a.poisson) / a.young + (1 - b.poisson * b.poisson) / b.young);
     p.g_star = 1.0 / ((2 - a.poisson) / a.shear_modulus + (2 - b.poisson) / b.shear_modulus);
+  } else if (a.stiffness_from_moduli && b.stiffness_from_moduli) {
+    p.law = LawKind::kLinear;
+    p.kn_per_radius = 4.0 * harmonic(a.young, b.young);
+    p.ks_per_radius = 4.0 * harmonic(a.shear_modulus, b.shear_modulus);
+  } else if (a.stiffness_from_moduli || b.stiffness_from_moduli) {
+    // One side's spring depends on its radius, the other's does not: their series has no
+    // per-pair constant, and a silent guess would change the physics.  Only an
+    // [[interaction]] with kn and ks can define the pair (checked by PairTable).
+    p.law = LawKind::kLinear;
+    p.undefined = true;
   } else {
     p.law = LawKind::kLinear;
     const double kna = a.law == LawKind::kLinear ? a.kn : a.young;
@@ -53,12 +68,21 @@ PairTable::PairTable(const world::World& world) : n_(world.materials.size()) {
       PairParams& p = table_[i * n_ + j];
       if (o.friction >= 0) p.friction = o.friction;
       if (o.restitution >= 0) p.restitution = o.restitution;
-      if (o.kn >= 0) p.kn = o.kn;  // < 0: not overridden
-      if (o.ks >= 0) p.ks = o.ks;
+      if (o.kn >= 0) p.kn = o.kn, p.kn_per_radius = 0;  // < 0: not overridden
+      if (o.ks >= 0) p.ks = o.ks, p.ks_per_radius = 0;
+      if (o.kn >= 0 && o.ks >= 0) p.undefined = false;
       p.zeta = damping_ratio(p.law, p.restitution);
       p.damping_ratio_t = tangential_damping_ratio(p);
     }
   }
+  for (std::size_t i = 0; i < n_; ++i)
+    for (std::size_t j = i; j < n_; ++j)
+      if (table_[i * n_ + j].undefined)
+        throw std::invalid_argument("materials \"" + world.materials[i].name + "\" and \"" +
+                                    world.materials[j].name +
+                                    "\" define their linear stiffness differently (one from `young`, the other "
+                                    "from `kn` or the hertz-mindlin law), so their contact stiffness is undefined; "
+                                    "give both the same form, or an [[interaction]] with kn and ks for the pair");
 }
 
 bool PairTable::uniform_law(world::LawKind* law) const {

@@ -39,38 +39,67 @@ struct alignas(64) BondChunk {
 
 void Engine::bond_forces() {
   auto& b = world_.bonds;
-  const std::size_t nb = b.size();
   diag_.bonds_broken = 0;
-  diag_.bonds = nb;
-  if (nb == 0) return;
-  auto& p = world_.particles;
-  const std::size_t n = p.size();
+  diag_.bonds = b.size();
+  if (b.empty()) return;
   const auto nt = static_cast<std::size_t>(threads_);
   bond_force_over_.resize(nt);
   bond_torque_over_.resize(nt);
   bond_breaks_.resize(nt);
+  if (b.model == world::BondModel::kSoftening)
+    softening_bond_pass();
+  else
+    parallel_bond_pass();
+  auto& p = world_.particles;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::size_t end = ranges_[t].end;
+    const auto& bf = bond_force_over_[t];
+    const auto& bt = bond_torque_over_[t];
+    for (std::size_t k = 0; k < bf.size(); ++k) {
+      p.f[end + k] += bf[k];
+      p.torque[end + k] += bt[k];
+    }
+  }
+  apply_bond_breaks();
+}
+
+Engine::BondThreadSpan Engine::begin_bond_thread(std::size_t t) {
+  const auto& b = world_.bonds;
+  const ThreadRange range = ranges_[t];
+  BondThreadSpan s;
+  // This thread's bonds: lower slot in [begin, end).
+  s.lo = static_cast<std::size_t>(
+      std::lower_bound(b.slot_a.begin(), b.slot_a.end(), static_cast<std::uint32_t>(range.begin)) - b.slot_a.begin());
+  s.hi = static_cast<std::size_t>(
+      std::lower_bound(b.slot_a.begin(), b.slot_a.end(), static_cast<std::uint32_t>(range.end)) - b.slot_a.begin());
+  std::uint32_t reach = static_cast<std::uint32_t>(range.end);
+  for (std::size_t k = s.lo; k < s.hi; ++k) reach = std::max(reach, b.slot_b[k] + 1u);
+  auto& f_over_v = bond_force_over_[t];
+  auto& t_over_v = bond_torque_over_[t];
+  f_over_v.assign(reach - range.end, Vec3::Zero());
+  t_over_v.assign(reach - range.end, Vec3::Zero());
+  s.end = range.end;
+  s.f_over = f_over_v.data() - range.end;  // index by slot
+  s.t_over = t_over_v.data() - range.end;
+  bond_breaks_[t].clear();
+  return s;
+}
+
+void Engine::parallel_bond_pass() {
+  auto& b = world_.bonds;
+  auto& p = world_.particles;
+  const std::size_t n = p.size();
   const double dt = increment_dt_;
   const bool diag = want_diagnostics_;
   const bool scaled = opt_.density_scaling;
 #pragma omp parallel num_threads(threads_)
   {
     const auto t = static_cast<std::size_t>(thread_index());
-    const ThreadRange range = ranges_[t];
-    // This thread's bonds: lower slot in [begin, end).
-    const auto lo = static_cast<std::size_t>(
-        std::lower_bound(b.slot_a.begin(), b.slot_a.end(), static_cast<std::uint32_t>(range.begin)) - b.slot_a.begin());
-    const auto hi = static_cast<std::size_t>(
-        std::lower_bound(b.slot_a.begin(), b.slot_a.end(), static_cast<std::uint32_t>(range.end)) - b.slot_a.begin());
-    std::uint32_t reach = static_cast<std::uint32_t>(range.end);
-    for (std::size_t k = lo; k < hi; ++k) reach = std::max(reach, b.slot_b[k] + 1u);
-    auto& f_over_v = bond_force_over_[t];
-    auto& t_over_v = bond_torque_over_[t];
-    f_over_v.assign(reach - range.end, Vec3::Zero());
-    t_over_v.assign(reach - range.end, Vec3::Zero());
-    Vec3* f_over = f_over_v.data() - range.end;  // index by slot
-    Vec3* t_over = t_over_v.data() - range.end;
+    const BondThreadSpan span = begin_bond_thread(t);
+    const std::size_t lo = span.lo, hi = span.hi;
+    Vec3* f_over = span.f_over;
+    Vec3* t_over = span.t_over;
     auto& breaks = bond_breaks_[t];
-    breaks.clear();
     const Vec3* x = p.x.data();
     const Vec3* v = p.v.data();
     const Vec3* w = p.w.data();
@@ -188,7 +217,7 @@ void Engine::bond_forces() {
         f[i] -= fb;
         tq[i] += Vec3(out[kTax][l], out[kTay][l], out[kTaz][l]);
         const Vec3 tb(out[kTbx][l], out[kTby][l], out[kTbz][l]);
-        if (j < range.end) {
+        if (j < span.end) {
           f[j] += fb;
           tq[j] += tb;
         } else {
@@ -215,17 +244,8 @@ void Engine::bond_forces() {
     }
     tally_[t].bond_strain = strain;
     tally_[t].bond_force_sum = force_sum;
+    tally_[t].bond_dissipated = 0;
   }
-  for (std::size_t t = 0; t < nt; ++t) {
-    const std::size_t end = ranges_[t].end;
-    const auto& bf = bond_force_over_[t];
-    const auto& bt = bond_torque_over_[t];
-    for (std::size_t k = 0; k < bf.size(); ++k) {
-      p.f[end + k] += bf[k];
-      p.torque[end + k] += bt[k];
-    }
-  }
-  apply_bond_breaks();
 }
 
 void Engine::apply_bond_breaks() {

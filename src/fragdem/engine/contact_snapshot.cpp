@@ -62,7 +62,7 @@ ParticleContacts gather_particle_contacts(const Engine& engine, std::span<const 
     const Vec3 nrm = b.normal[k];
     const double dist = (p.x[j] - p.x[i]).norm();
     const Vec3 point = p.x[i] + 0.5 * (dist + p.radius[i] - p.radius[j]) * nrm;
-    const Vec3 force_b = b.fs[k] - b.fn[k] * nrm;
+    const Vec3 force_b = b.force_on_b(k);
     if (wanted(i)) out.contacts[fill[i]++] = {point, -force_b};
     if (wanted(j)) out.contacts[fill[j]++] = {point, force_b};
   }

@@ -13,7 +13,9 @@ struct EnergyLedger {
   double kinetic_rotational = 0;     // sum I w^2 / 2
   double strain = 0;                 // stored in contacts now (normal + tangential springs)
   double bond_strain = 0;            // stored in intact bonds now
-  double bond_breakage = 0;          // released by bonds when they failed
+  // Released by bonds when they failed, and dissipated by the damage of softening bonds as
+  // they soften (bond/softening_bond.hpp): a softening bond pulled to failure books G_f A0.
+  double bond_breakage = 0;
   double friction = 0;               // dissipated by Coulomb slip
   double viscous = 0;                // dissipated by normal and tangential dashpots
   double local_damping = 0;          // dissipated by Cundall's local non-viscous damping

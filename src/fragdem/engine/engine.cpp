@@ -267,9 +267,11 @@ void Engine::compute_forces() {
   body_forces();
   // Ledger terms from the per-thread tallies, summed in thread order (deterministic).
   double strain = 0, slip = 0, fsum = 0, ratio = 0, bond_strain = 0, bond_fsum = 0, stiffening = 0;
+  double bond_damage = 0;
   std::size_t contacts = 0;
   for (const auto& t : tally_) {
     bond_strain += t.bond_strain;
+    bond_damage += t.bond_dissipated;
     bond_fsum += t.bond_force_sum;
     strain += t.strain;
     slip += t.slip;
@@ -286,6 +288,7 @@ void Engine::compute_forces() {
   // loses energy that is part of the change the caller books (engine_topology.cpp).
   if (increment_dt_ > 0) ledger_.friction += slip;
   ledger_.spring_stiffening += stiffening;
+  ledger_.bond_breakage += bond_damage;
   diag_.contacts = contacts;
   // Bonds carry load like contacts: both enter the mean force of the unbalanced-force ratio.
   const std::size_t carriers = contacts + diag_.bonds;
@@ -578,9 +581,7 @@ void Engine::refresh_energies() {
   ledger_.strain = strain;
   const auto& b = world_.bonds;
   double bond_strain = 0;
-  for (std::size_t k = 0; k < b.size(); ++k)
-    bond_strain += bond::parallel_bond_energy(b.kn[k], b.ks[k], bond::ParallelBondSection::of(b.radius[k]),
-                                              b.fn[k], b.fs[k], b.mn[k], b.ms[k]);
+  for (std::size_t k = 0; k < b.size(); ++k) bond_strain += b.stored_energy(k);
   ledger_.bond_strain = bond_strain;
   compute_kinetic();
 }

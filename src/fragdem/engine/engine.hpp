@@ -148,7 +148,15 @@ class Engine {
   void compute_forces();
   template <class Law, bool kScaled, bool kDiag>
   void pair_forces();
-  void bond_forces();
+  void bond_forces();         // bond_forces.cpp: dispatches on the store's model
+  struct BondThreadSpan {
+    std::size_t lo = 0, hi = 0, end = 0;    // the thread's bonds [lo, hi); its slot range's end
+    Vec3* f_over = nullptr;                 // overflow buffers, indexed by slot (>= end)
+    Vec3* t_over = nullptr;
+  };
+  BondThreadSpan begin_bond_thread(std::size_t t);
+  void parallel_bond_pass();
+  void softening_bond_pass();  // softening_bond_forces.cpp
   void apply_bond_breaks();
   void wall_forces();
   void body_forces();
@@ -198,6 +206,7 @@ class Engine {
     double slip = 0;           // dissipated by sliding this step [J]
     double kinetic_translational = 0, kinetic_rotational = 0;
     double bond_strain = 0, bond_force_sum = 0;
+    double bond_dissipated = 0;  // by softening-bond damage this step [J]
     std::size_t free_count = 0;
     std::size_t contacts = 0;
     std::uint32_t worst_i = 0, worst_j = 0;

@@ -31,19 +31,26 @@ double critical_step(const world::World& world, const contact::PairTable& table)
                          (0.1631 * mat.poisson + 0.8766);
         best = std::min(best, t);
       } else {
-        best = std::min(best, std::sqrt(p.mass[i] / std::max(pp.kn, pp.ks)));
+        // From moduli, k grows with R* <= R_i (a wall contact has R* = R_i).
+        const double r = p.radius[i];
+        best = std::min(best, std::sqrt(p.mass[i] / std::max(pp.kn + pp.kn_per_radius * r, pp.ks + pp.ks_per_radius * r)));
       }
     }
   }
   // Bonds act in parallel with the contact of their two balls: sqrt(m / k) with the summed
   // normal stiffness for translation, and sqrt(I / k_rot) for rotation, where the bond's
-  // bending stiffness kn I and its shear force's lever arm ks A a^2 resist a ball's spin.
+  // bending stiffness kn I and its shear force's lever arm ks A a^2 resist a ball's spin
+  // (a softening bond: k_nl, k_sl at the contact point, no moment).
   const auto& b = world.bonds;
+  const bool softening = b.model == world::BondModel::kSoftening;
   for (std::size_t k = 0; k < b.size(); ++k) {
     const std::uint32_t i = p.slot_of(b.id_a[k]), j = p.slot_of(b.id_b[k]);
-    const auto sec = bond::ParallelBondSection::of(b.radius[k]);
+    const auto sec = softening ? bond::ParallelBondSection{1.0, 0.0, 0.0} : bond::ParallelBondSection::of(b.radius[k]);
     const auto& pp = table(p.material[i], p.material[j]);
-    const double k_contact = pp.law == world::LawKind::kLinear ? std::max(pp.kn, pp.ks) : 0.0;
+    const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+    const double k_contact = pp.law == world::LawKind::kLinear
+                                 ? std::max(pp.kn + pp.kn_per_radius * r_eff, pp.ks + pp.ks_per_radius * r_eff)
+                                 : 0.0;
     for (std::uint32_t s : {i, j}) {
       if (p.fixed[s]) continue;
       const double a = p.radius[s];

@@ -5,6 +5,48 @@
 
 namespace fragdem::io {
 
+namespace {
+
+void check_parallel_keys(const TableReader& r, const BondTypeConfig& b, ReadContext& c) {
+  if (b.kn && b.young)
+    r.report("young", "both normal_stiffness and young given; expected one way of setting the bond stiffness");
+  else if (!b.kn && !b.young)
+    c.issues.add(r.where(), r.path(),
+                 "no bond stiffness; expected normal_stiffness (e.g. \"1.6e13 N/m^3\") or young "
+                 "(kn = E / (R_a + R_b))");
+  if (b.ks && b.young)
+    r.report("shear_stiffness", "shear_stiffness goes with normal_stiffness; with young give shear_modulus");
+  if (b.shear_modulus && !b.young)
+    r.report("shear_modulus", "shear_modulus goes with young; with normal_stiffness give shear_stiffness");
+  for (const char* key : {"strength_ratio", "stiffness_ratio", "fracture_energy", "ultimate_opening"})
+    if (r.has(key)) r.report(key, "applies to model = \"softening\" only");
+}
+
+// Softening contact bond (seed sec. 6.3.1): k_nl from young, k_sl = k_nl / stiffness_ratio,
+// tau from shear_strength or strength_ratio, and the softening branch from G_f or u_f.
+void read_softening_keys(const TableReader& r, BondTypeConfig& b, ReadContext& c) {
+  for (const char* key : {"normal_stiffness", "shear_stiffness", "shear_modulus", "radius_multiplier"})
+    if (r.has(key))
+      r.report(key, "does not apply to model = \"softening\" (k_nl = 2 E (R_a + R_b) from young, k_sl = k_nl / "
+                    "stiffness_ratio, A0 = pi (R_a + R_b)^2 / 4)");
+  if (!b.young && !r.has("young"))
+    c.issues.add(r.where(), r.key_path("young"),
+                 "model = \"softening\" needs `young` (k_nl = 2 E (R_a + R_b), seed eq. 6.6), e.g. young = \"36.8 GPa\"");
+  if (auto v = r.quantity("stiffness_ratio")) b.stiffness_ratio = *v;
+  b.strength_ratio = r.quantity("strength_ratio");
+  if (b.strength_ratio && r.has("shear_strength"))
+    r.report("strength_ratio", "give shear_strength or strength_ratio, not both");
+  b.fracture_energy = r.quantity("fracture_energy");
+  b.ultimate_opening = r.quantity("ultimate_opening");
+  if (r.has("fracture_energy") && r.has("ultimate_opening"))
+    r.report("ultimate_opening", "give fracture_energy or ultimate_opening, not both");
+  else if (!r.has("fracture_energy") && !r.has("ultimate_opening"))
+    c.issues.add(r.where(), r.key_path("fracture_energy"),
+                 "model = \"softening\" needs fracture_energy (G_f, e.g. \"80 N/m\") or ultimate_opening (u_f)");
+}
+
+}  // namespace
+
 void read_bond_types(const TableReader& root, ReadContext& c) {
   for (const auto& r : entries(root, "bond_type")) {
     BondTypeConfig b;
@@ -13,22 +55,16 @@ void read_bond_types(const TableReader& root, ReadContext& c) {
       c.bond_types.add(r, "name", *v);
       b.name = *v;
     }
-    (void)r.choice("model");
+    if (auto v = r.choice("model"); v && *v == "softening") b.model = world::BondModel::kSoftening;
     if (auto v = r.quantity("radius_multiplier")) b.radius_multiplier = *v;
     b.kn = r.quantity("normal_stiffness");
     b.ks = r.quantity("shear_stiffness");
     b.young = r.quantity("young");
     b.shear_modulus = r.quantity("shear_modulus");
-    if (b.kn && b.young)
-      r.report("young", "both normal_stiffness and young given; expected one way of setting the bond stiffness");
-    else if (!b.kn && !b.young)
-      c.issues.add(r.where(), r.path(),
-                   "no bond stiffness; expected normal_stiffness (e.g. \"1.6e13 N/m^3\") or young "
-                   "(kn = E / (R_a + R_b))");
-    if (b.ks && b.young)
-      r.report("shear_stiffness", "shear_stiffness goes with normal_stiffness; with young give shear_modulus");
-    if (b.shear_modulus && !b.young)
-      r.report("shear_modulus", "shear_modulus goes with young; with normal_stiffness give shear_stiffness");
+    if (b.model == world::BondModel::kSoftening)
+      read_softening_keys(r, b, c);
+    else
+      check_parallel_keys(r, b, c);
     if (auto v = r.quantity("tensile_strength")) b.tensile_strength = *v;
     b.shear_strength = r.quantity("shear_strength");
     if (auto v = r.choice("strength_distribution")) {
@@ -43,6 +79,9 @@ void read_bond_types(const TableReader& root, ReadContext& c) {
     if (b.distribution == StrengthDistribution::kNormal && !r.has("strength_cv"))
       c.issues.add(r.where(), r.path(),
                    "strength_distribution = \"normal\" needs strength_cv (standard deviation / mean, e.g. 0.1)");
+    if (!c.scenario.bond_types.empty() && c.scenario.bond_types.front().model != b.model)
+      r.report("model", "every [[bond_type]] of a scenario must have the same model (the bond pass is chosen "
+                        "once); the first one is \"" + std::string(b.model == world::BondModel::kSoftening ? "parallel" : "softening") + "\"");
     c.scenario.bond_types.push_back(std::move(b));
   }
 }

@@ -12,6 +12,7 @@
 #include "fragdem/core/vec3.hpp"
 #include "fragdem/genesis/random_fill.hpp"
 #include "fragdem/genesis/size_distribution.hpp"
+#include "fragdem/world/bond_store.hpp"
 #include "fragdem/world/material.hpp"
 #include "fragdem/world/wall.hpp"
 
@@ -123,15 +124,21 @@ using GeneratorConfig =
 
 enum class StrengthDistribution { kConstant, kNormal, kWeibull };
 
-// [[bond_type]]: parallel-bond properties (Potyondy & Cundall 2004; seed table 3.1).
+// [[bond_type]]: parallel-bond properties (Potyondy & Cundall 2004; seed table 3.1) or a
+// displacement-softening contact bond (seed sec. 6.3.1, table 6.2).
 struct BondTypeConfig {
   std::string name;
+  world::BondModel model = world::BondModel::kParallel;
   double radius_multiplier = 1.0;       // bond radius / smaller ball radius
   std::optional<double> kn, ks;         // stiffness per unit area [N/m^3]
   std::optional<double> young;          // or from moduli: kn = E / (R_a + R_b) ...
   std::optional<double> shear_modulus;  // ... ks = G / (R_a + R_b)   (seed ch. 4)
   double tensile_strength = 0;          // sigma_c [Pa]
   std::optional<double> shear_strength; // tau_c [Pa]; default = tensile
+  std::optional<double> strength_ratio; // softening: tau / sigma_t [-]
+  double stiffness_ratio = 1.0;         // softening: k_nl / k_sl [-]
+  std::optional<double> fracture_energy;   // softening: G_f [N/m]
+  std::optional<double> ultimate_opening;  // softening: u_f [m], or G_f = sigma_t u_f / 2
   StrengthDistribution distribution = StrengthDistribution::kConstant;
   double strength_cv = 0;               // normal: standard deviation / mean
   double weibull_modulus = 0;           // weibull: shape m (scale gives the stated mean)

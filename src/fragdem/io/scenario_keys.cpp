@@ -109,13 +109,14 @@ std::vector<KeySpec> build_keys() {
   k.push_back(choice("material[].law", false, "\"hertz-mindlin\"", {"hertz-mindlin", "linear"},
                      "Contact law."));
   k.push_back(quantity("material[].young", kPressure, kPositive, false, "",
-                       "Young's modulus E (hertz-mindlin: young or shear_modulus required)."));
-  k.push_back(quantity("material[].shear_modulus", kPressure, kPositive, false, "",
-                       "Shear modulus G (hertz-mindlin)."));
+                       "Young's modulus E (hertz-mindlin: young or shear_modulus required; linear: "
+                       "instead of kn, each ball gets k_n = 4 R E, seed eq. 6.6)."));
+  k.push_back(quantity("material[].shear_modulus", kPressure, kPositive, false, "young / (2 (1 + poisson))",
+                       "Shear modulus G (hertz-mindlin; linear from moduli: k_s = 4 R G, seed eq. 6.7)."));
   k.push_back(quantity("material[].poisson", kDimensionless, kPoisson, false, "0.25",
                        "Poisson's ratio nu."));
   k.push_back(quantity("material[].kn", kStiffness, kPositive, false, "",
-                       "Normal contact stiffness (linear law: required)."));
+                       "Normal contact stiffness (linear law: kn or young required)."));
   k.push_back(quantity("material[].ks", kStiffness, kNonNegative, false, "",
                        "Tangential contact stiffness (linear law)."));
   k.push_back(quantity("material[].friction", kDimensionless, kNonNegative, false, "0.5",
@@ -274,9 +275,13 @@ std::vector<KeySpec> build_keys() {
   k.push_back(vector("generate[].velocity", kVelocity, false, "[0, 0, 0]", "Initial velocity."));
 
   // [[bond_type]], [[bond]]
-  k.push_back(entries("bond_type", "Parallel-bond properties (Potyondy & Cundall 2004, seed eqs. 3.5-3.7)."));
+  k.push_back(entries("bond_type", "Bond properties: parallel bonds (Potyondy & Cundall 2004, seed eqs. 3.5-3.7) "
+                                   "or displacement-softening contact bonds (seed sec. 6.3.1)."));
   k.push_back(text("bond_type[].name", true, "", "Unique name, used by generators and [[bond]]."));
-  k.push_back(choice("bond_type[].model", false, "\"parallel\"", {"parallel"}, "Bond model."));
+  k.push_back(choice("bond_type[].model", false, "\"parallel\"", {"parallel", "softening"},
+                     "Bond model: \"parallel\" (a bonded cylinder carrying force and moment) or "
+                     "\"softening\" (a contact bond whose force softens linearly after its peak, seed fig. 6.6). "
+                     "One model per scenario."));
   k.push_back(quantity("bond_type[].radius_multiplier", kDimensionless, kPositive, false, "1",
                        "Bond radius / smaller ball radius."));
   k.push_back(quantity("bond_type[].normal_stiffness", kStiffnessPerArea, kPositive, false, "",
@@ -284,13 +289,26 @@ std::vector<KeySpec> build_keys() {
   k.push_back(quantity("bond_type[].shear_stiffness", kStiffnessPerArea, kPositive, false,
                        "normal_stiffness", "Shear stiffness per unit area ks."));
   k.push_back(quantity("bond_type[].young", kPressure, kPositive, false, "",
-                       "Bond modulus: kn = E / (R_a + R_b) per bond (seed ch. 4)."));
+                       "Bond modulus: parallel kn = E / (R_a + R_b) per bond (seed ch. 4); softening (required): "
+                       "k_nl = the mean of the balls' 4 R E = 2 E (R_a + R_b) (seed eq. 6.6 and sec. 6.3.1)."));
   k.push_back(quantity("bond_type[].shear_modulus", kPressure, kPositive, false, "young / 2.5",
                        "ks = G / (R_a + R_b) per bond, with young."));
   k.push_back(quantity("bond_type[].tensile_strength", kPressure, kPositive, true, "",
-                       "Normal strength sigma_c (mean when scattered)."));
+                       "Normal strength sigma_c (mean when scattered); softening: sigma_t, F_max = A0 sigma_t with "
+                       "A0 = pi (R_a + R_b)^2 / 4 (seed eq. 6.3)."));
   k.push_back(quantity("bond_type[].shear_strength", kPressure, kPositive, false, "tensile_strength",
                        "Shear strength tau_c (mean when scattered)."));
+  k.push_back(quantity("bond_type[].strength_ratio", kDimensionless, kPositive, false, "",
+                       "softening: tau / sigma_t, instead of shear_strength; applies to each bond's drawn "
+                       "sigma_t (seed table 6.2: 20)."));
+  k.push_back(quantity("bond_type[].stiffness_ratio", kDimensionless, kPositive, false, "1",
+                       "softening: k_nl / k_sl (seed table 6.2: 6)."));
+  k.push_back(quantity("bond_type[].fracture_energy", kStiffness, kPositive, false, "",
+                       "softening: G_f; the area under the normal force-opening curve is G_f A0, which sets the "
+                       "softening stiffness (seed eq. 6.9; table 6.2: 80 N/m).  Give this or ultimate_opening."));
+  k.push_back(quantity("bond_type[].ultimate_opening", kLength, kPositive, false, "",
+                       "softening: the opening u_f at which the force is back to zero, so G_f = sigma_t u_f / 2 "
+                       "scales with the strength (the seed's aggregates, sec. 6.4.2)."));
   k.push_back(choice("bond_type[].strength_distribution", false, "\"constant\"",
                      {"constant", "normal", "weibull"},
                      "Per-bond scatter of both strengths, drawn from run.seed."));

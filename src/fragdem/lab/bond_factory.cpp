@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "fragdem/bond/softening_bond.hpp"
+#include "fragdem/core/error.hpp"
 #include "fragdem/core/random.hpp"
 
 namespace fragdem::lab {
@@ -33,8 +37,9 @@ double BondFactory::draw(double mean) {
   return mean;
 }
 
-world::ParallelBondParams BondFactory::make(double ra, double rb) {
-  world::ParallelBondParams p;
+world::BondParams BondFactory::make(double ra, double rb) {
+  if (t_.model == world::BondModel::kSoftening) return make_softening(ra, rb);
+  world::BondParams p;
   p.radius = t_.radius_multiplier * std::min(ra, rb);
   if (t_.kn) {
     p.kn = *t_.kn;
@@ -48,6 +53,35 @@ world::ParallelBondParams BondFactory::make(double ra, double rb) {
   }
   p.tensile_strength = draw(t_.tensile_strength);
   p.shear_strength = draw(t_.shear_strength.value_or(t_.tensile_strength));
+  p.type = index_;
+  return p;
+}
+
+// Seed sec. 6.3.1: k_nl is the mean of the two balls' k_n = 4 R E (eq. 6.6), k_sl = k_nl /
+// (k_nl / k_sl), F_max = A0 sigma_t (eq. 6.3), F_max^s = (tau / sigma_t) F_max, and the
+// softening stiffnesses from eq. 6.9, the shear one for the same shape (u_f / u_p).
+world::BondParams BondFactory::make_softening(double ra, double rb) {
+  world::BondParams p;
+  p.model = world::BondModel::kSoftening;
+  p.radius = 0.5 * (ra + rb);
+  const double area = bond::softening_bond_area(ra, rb);
+  p.kn = 2.0 * t_.young.value_or(0.0) * (ra + rb);
+  p.ks = p.kn / t_.stiffness_ratio;
+  p.tensile_strength = draw(t_.tensile_strength);
+  p.shear_strength = t_.strength_ratio ? *t_.strength_ratio * p.tensile_strength
+                                       : draw(t_.shear_strength.value_or(t_.tensile_strength));
+  const double fracture_energy =
+      t_.fracture_energy ? *t_.fracture_energy : 0.5 * p.tensile_strength * t_.ultimate_opening.value_or(0.0);
+  const double f_max = area * p.tensile_strength;
+  p.kn_soft = bond::softening_stiffness(f_max, p.kn, fracture_energy * area);
+  if (p.kn_soft < 0)
+    throw ScenarioError({{t_.where, "bond_type." + t_.name,
+                          fmt::format("the fracture energy {:.4g} N/m is too small for a softening branch between "
+                                      "balls of radii {:.4g} and {:.4g} m: the elastic part alone stores "
+                                      "sigma_t^2 A0 / (2 k_nl) = {:.4g} N/m per unit area; expected G_f above that "
+                                      "(seed eq. 6.9)",
+                                      fracture_energy, ra, rb, f_max * f_max / (2.0 * p.kn * area))}});
+  p.ks_soft = p.kn_soft * p.ks / p.kn;
   p.type = index_;
   return p;
 }

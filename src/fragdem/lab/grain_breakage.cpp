@@ -207,7 +207,7 @@ std::unique_ptr<GrainBreakage> grain_breakage_from_scenario(const io::Scenario& 
     const std::uint64_t seed = scenario.run.seed;
     maker = [type, index, seed](std::uint32_t grain_id) {
       auto factory = std::make_shared<BondFactory>(type, index, mix_seed(seed ^ hash_name("fragment bonds")) ^ grain_id);
-      return std::function<world::ParallelBondParams(double, double)>(
+      return std::function<world::BondParams(double, double)>(
           [factory](double ra, double rb) { return factory->make(ra, rb); });
     };
   }

@@ -48,7 +48,7 @@ struct GrainBreakageSettings {
 // function giving the parallel-bond properties for two fragment balls of radii (R_a, R_b).
 // Per event, so that scattered bond strengths follow from (seed, grain id) alone and a resumed
 // run draws the same ones.
-using BondMaker = std::function<std::function<world::ParallelBondParams(double, double)>(std::uint32_t)>;
+using BondMaker = std::function<std::function<world::BondParams(double, double)>(std::uint32_t)>;
 
 class GrainBreakage {
  public:

@@ -47,6 +47,7 @@ static world::Material to_material(const io::MaterialConfig& m) {
   }
   out.kn = m.kn.value_or(0.0);
   out.ks = m.ks.value_or(out.kn);
+  out.stiffness_from_moduli = m.law == world::LawKind::kLinear && !m.kn && (m.young || m.shear_modulus);
   out.friction = m.friction;
   out.restitution = m.restitution;
   out.local_damping = m.local_damping;

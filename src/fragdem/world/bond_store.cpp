@@ -4,19 +4,20 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "fragdem/bond/parallel_bond.hpp"
 #include "fragdem/world/particle_store.hpp"
 
 namespace fragdem::world {
 
 void BondStore::reserve(std::size_t n) {
-  for (auto* v : {&id_a, &id_b, &slot_a, &slot_b}) v->reserve(n);
-  for (auto* v : {&radius, &kn, &ks, &tensile_strength, &shear_strength, &rest_length, &fn, &mn}) v->reserve(n);
-  for (auto* v : {&fs, &ms, &normal}) v->reserve(n);
-  type.reserve(n);
+  for_each_array([n](auto& v) { v.reserve(n); });
 }
 
-void BondStore::add(std::uint32_t a, std::uint32_t b, const ParallelBondParams& p, const Vec3& d) {
+void BondStore::add(std::uint32_t a, std::uint32_t b, const BondParams& p, const Vec3& d) {
   if (a == b) throw std::invalid_argument("a bond needs two different particles");
+  if (empty()) model = p.model;
+  if (p.model != model)
+    throw std::invalid_argument("parallel and softening bonds cannot be mixed in one model");
   id_a.push_back(a);
   id_b.push_back(b);
   slot_a.push_back(a);
@@ -27,18 +28,28 @@ void BondStore::add(std::uint32_t a, std::uint32_t b, const ParallelBondParams& 
   tensile_strength.push_back(p.tensile_strength);
   shear_strength.push_back(p.shear_strength);
   type.push_back(p.type);
-  fn.push_back(0.0);
-  mn.push_back(0.0);
-  fs.push_back(Vec3::Zero());
-  ms.push_back(Vec3::Zero());
   normal.push_back(d.normalized());
-  rest_length.push_back(d.norm());
+  if (model == BondModel::kParallel) {
+    fn.push_back(0.0);
+    mn.push_back(0.0);
+    fs.push_back(Vec3::Zero());
+    ms.push_back(Vec3::Zero());
+    rest_length.push_back(d.norm());
+  } else {
+    kn_soft.push_back(p.kn_soft);
+    ks_soft.push_back(p.ks_soft);
+    damage.push_back(0.0);
+    opening.push_back(0.0);
+    shear_displacement.push_back(Vec3::Zero());
+  }
 }
 
 namespace {
-// Applies a gather `order` (new k <- old order[k]) to one array.
+// Applies a gather `order` (new k <- old order[k]) to one array; the arrays of the other
+// model are empty and stay so.
 template <class T>
 void gather(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+  if (v.empty()) return;
   std::vector<T> out;
   out.reserve(order.size());
   for (std::uint32_t k : order) out.push_back(v[k]);
@@ -52,10 +63,7 @@ void BondStore::remove(std::span<const std::uint8_t> flag) {
   for (std::uint32_t k = 0; k < size(); ++k)
     if (!flag[k]) keep.push_back(k);
   if (keep.size() == size()) return;
-  gather(id_a, keep), gather(id_b, keep), gather(slot_a, keep), gather(slot_b, keep);
-  gather(radius, keep), gather(kn, keep), gather(ks, keep);
-  gather(tensile_strength, keep), gather(shear_strength, keep), gather(type, keep), gather(rest_length, keep);
-  gather(fn, keep), gather(mn, keep), gather(fs, keep), gather(ms, keep), gather(normal, keep);
+  for_each_array([&keep](auto& v) { gather(v, keep); });
 }
 
 void BondStore::refresh_slots(const ParticleStore& p) {
@@ -69,9 +77,13 @@ void BondStore::refresh_slots(const ParticleStore& p) {
       std::swap(sa, sb);
       std::swap(id_a[k], id_b[k]);
       normal[k] = -normal[k];
-      fs[k] = -fs[k];
-      ms[k] = -ms[k];
-      mn[k] = mn[k];  // a twist about n on b equals the twist about -n on a: unchanged
+      if (model == BondModel::kParallel) {
+        fs[k] = -fs[k];
+        ms[k] = -ms[k];
+        // mn: a twist about n on b equals the twist about -n on a, unchanged
+      } else {
+        shear_displacement[k] = -shear_displacement[k];  // of b relative to a
+      }
     }
     slot_a[k] = sa;
     slot_b[k] = sb;
@@ -83,10 +95,20 @@ void BondStore::refresh_slots(const ParticleStore& p) {
   std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
     return slot_a[x] != slot_a[y] ? slot_a[x] < slot_a[y] : slot_b[x] < slot_b[y];
   });
-  gather(id_a, order), gather(id_b, order), gather(slot_a, order), gather(slot_b, order);
-  gather(radius, order), gather(kn, order), gather(ks, order);
-  gather(tensile_strength, order), gather(shear_strength, order), gather(type, order), gather(rest_length, order);
-  gather(fn, order), gather(mn, order), gather(fs, order), gather(ms, order), gather(normal, order);
+  for_each_array([&order](auto& v) { gather(v, order); });
+}
+
+Vec3 BondStore::force_on_b(std::size_t k) const {
+  if (model == BondModel::kParallel) return fs[k] - fn[k] * normal[k];
+  const double keep = 1.0 - damage[k];
+  return -keep * (ks[k] * shear_displacement[k] + kn[k] * std::max(opening[k], 0.0) * normal[k]);
+}
+
+double BondStore::stored_energy(std::size_t k) const {
+  if (model == BondModel::kParallel)
+    return bond::parallel_bond_energy(kn[k], ks[k], bond::ParallelBondSection::of(radius[k]), fn[k], fs[k], mn[k], ms[k]);
+  const double u = std::max(opening[k], 0.0);
+  return 0.5 * (1.0 - damage[k]) * (kn[k] * u * u + ks[k] * shear_displacement[k].squaredNorm());
 }
 
 }  // namespace fragdem::world

@@ -14,14 +14,25 @@ namespace fragdem::world {
 
 class ParticleStore;
 
-// The properties of one parallel bond (Potyondy & Cundall 2004; seed eqs. 3.5-3.7).
-struct ParallelBondParams {
-  double radius = 0;            // bond radius R = multiplier x min(R_a, R_b) [m]
-  double kn = 0;                // normal stiffness per unit area [N/m^3]
-  double ks = 0;                // shear stiffness per unit area [N/m^3]
-  double tensile_strength = 0;  // sigma_c [Pa]
-  double shear_strength = 0;    // tau_c [Pa]
+// The two bond models.  A World holds bonds of one model (the bond pass is chosen once, not
+// per bond).
+enum class BondModel : std::uint8_t {
+  kParallel,   // Potyondy & Cundall (2004), seed eqs. 3.5-3.7: bond/parallel_bond.hpp
+  kSoftening,  // displacement-softening contact bond, seed sec. 6.3.1: bond/softening_bond.hpp
+};
+
+// The properties of one bond.
+struct BondParams {
+  // Parallel: R = multiplier x min(R_a, R_b).  Softening: the mean radius (R_a + R_b) / 2,
+  // so that pi R^2 is the A0 of seed eq. 6.3.  [m]
+  double radius = 0;
+  // Parallel: per unit area [N/m^3].  Softening: the loading stiffnesses k_nl, k_sl [N/m].
+  double kn = 0, ks = 0;
+  double tensile_strength = 0;  // sigma_c, sigma_t [Pa]
+  double shear_strength = 0;    // tau_c, tau [Pa]
   int type = 0;                 // index of the scenario's [[bond_type]], for outputs
+  double kn_soft = 0, ks_soft = 0;  // softening stiffnesses k_ns, k_ss [N/m] (softening only)
+  BondModel model = BondModel::kParallel;
 };
 
 // What a bond held when it failed (the break log, seed ch. 3 "broken bonds").
@@ -30,7 +41,7 @@ struct BondBreak {
   long long step = 0;
   Vec3 position = Vec3::Zero(); // contact point [m]
   std::uint32_t id_a = 0, id_b = 0;
-  bool tensile = true;          // failure mode: tension (sigma >= sigma_c) or shear
+  bool tensile = true;          // failure mode: tension (sigma >= sigma_c; softening: u_n reached u_f) or shear
   double sigma = 0, tau = 0;    // max tensile and shear stress at failure [Pa]
   double energy = 0;            // strain energy released [J]
   double area = 0;              // bond cross-section pi R_b^2 [m^2]: the crack opens two faces
@@ -44,11 +55,18 @@ class BondStore {
   void reserve(std::size_t n);
   // A new, unloaded bond between stable ids a and b (a != b).
   // `d` is the vector from a's centre to b's: its length is the bond's rest length.
-  void add(std::uint32_t a, std::uint32_t b, const ParallelBondParams& p, const Vec3& d);
+  // The first bond sets the store's model; a bond of the other model throws.
+  void add(std::uint32_t a, std::uint32_t b, const BondParams& p, const Vec3& d);
   // Removes the bonds whose flag is non-zero, keeping the order of the others.
   void remove(std::span<const std::uint8_t> flag);
   // Re-derives the slots from the stable ids and sorts by (lower slot, upper slot).
   void refresh_slots(const ParticleStore& particles);
+  // The force bond k exerts on its particle b as its stored state stands (a gets the
+  // opposite) [N], and the elastic energy it stores [J]; either model.
+  [[nodiscard]] Vec3 force_on_b(std::size_t k) const;
+  [[nodiscard]] double stored_energy(std::size_t k) const;
+
+  BondModel model = BondModel::kParallel;
 
   // Identity: stable ids, and the slots they occupy now (slot_a < slot_b after refresh_slots).
   std::vector<std::uint32_t> id_a, id_b;
@@ -60,8 +78,23 @@ class BondStore {
   // State: accumulated force and moment carried by the bond, in the frame of `normal`
   // (from a to b).  fn > 0 is tension; fs, mn (about the normal) and ms act on b, the
   // opposite on a.
+  // Both models: normal (unit, from a to b, of the last step), section radius, stiffnesses and
+  // strengths.  Parallel only (empty for softening): fn, mn, fs, ms, rest_length.
   std::vector<double> fn, mn;
   std::vector<Vec3> fs, ms, normal;
+  // Softening only (empty for parallel): the softening stiffnesses [N/m], the damage D, the
+  // normal opening u_n [m] and the shear displacement u_s [m] of the last step.
+  std::vector<double> kn_soft, ks_soft, damage, opening;
+  std::vector<Vec3> shear_displacement;
+
+ private:
+  // Applies f to every per-bond array, so that removal, sorting and reserving cannot forget one.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(id_a), f(id_b), f(slot_a), f(slot_b), f(radius), f(kn), f(ks), f(tensile_strength), f(shear_strength);
+    f(rest_length), f(type), f(fn), f(mn), f(fs), f(ms), f(normal);
+    f(kn_soft), f(ks_soft), f(damage), f(opening), f(shear_displacement);
+  }
 };
 
 }  // namespace fragdem::world

@@ -16,6 +16,10 @@ struct Material {
   double poisson = 0.25;     // nu [-]
   double kn = 0;             // linear normal stiffness [N/m]
   double ks = 0;             // linear tangential stiffness [N/m]
+  // Linear law from moduli (Potyondy & Cundall 2004; seed eqs. 6.6-6.7): a ball of radius R
+  // has k_n = 4 R E and k_s = 4 R G, and a contact joins its two balls' springs in series.
+  // True when `young` (not kn) defines the linear law; kn, ks are then unused.
+  bool stiffness_from_moduli = false;
   double friction = 0.5;     // mu [-]
   double restitution = 1.0;  // e [-]
   double local_damping = 0;  // alpha [-] (Cundall's local non-viscous damping)
