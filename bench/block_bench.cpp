@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
     const auto pairs = fragdem::genesis::touching_pairs(spheres.x, spheres.r, gap);
     world.bonds.reserve(pairs.size());
     for (const auto& [a, b] : pairs) {
-      fw::ParallelBondParams bp;
+      fw::BondParams bp;
       bp.radius = std::min(spheres.r[a], spheres.r[b]);
       const double area = std::numbers::pi * bp.radius * bp.radius;
       bp.kn = bond_k / area;
