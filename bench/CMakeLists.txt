@@ -13,3 +13,7 @@ set_target_properties(fragdem_bench_settle fragdem_bench_block PROPERTIES RUNTIM
 add_executable(fragdem_bench_crush crush_bench.cpp)
 target_link_libraries(fragdem_bench_crush PRIVATE fragdem CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(fragdem_bench_crush PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+# Specimen compaction (lab/compacted_assembly.hpp): wall time at a given size and thread count.
+add_executable(fragdem_bench_compaction compaction_bench.cpp)
+target_link_libraries(fragdem_bench_compaction PRIVATE fragdem_lab CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(fragdem_bench_compaction PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

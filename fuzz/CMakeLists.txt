@@ -27,6 +27,7 @@ add_executable(fuzz_scenario_reader
   ${io}/read_lab.cpp
   ${io}/read_breakage.cpp
   ${io}/read_random_fill.cpp
+  ${io}/read_bonded_specimen.cpp
   ${fragdem_src}/fragdem/genesis/size_distribution.cpp
   ${fragdem_src}/fragdem/genesis/random_fill.cpp
   ${io}/particle_checks.cpp

@@ -1,4 +1,5 @@
 // fragdem command line: subcommands only; all physics lives in the library.
+#include <algorithm>
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -7,6 +8,7 @@
 #include "fragdem/io/scenario_keys.hpp"
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/lab/world_builder.hpp"
+#include "fragdem/run/aggregate_command.hpp"
 #include "fragdem/run/breakage_model_command.hpp"
 #include "fragdem/run/energy_command.hpp"
 #include "fragdem/run/plot.hpp"
@@ -22,13 +24,16 @@ using namespace fragdem;
 static int check(const std::string& file, const std::vector<std::string>& overrides) {
   try {
     const auto s = io::read_scenario_file(file, overrides);
-    auto built = lab::build_world(s);
+    auto built = lab::build_world(s, 0, /*run_genesis=*/false);
     engine::Engine e(built.world, built.options);
     e.refresh_materials();
     std::cout << file << ": valid; " << built.world.particles.size() << " particles, "
               << built.world.materials.size() << " materials, " << built.world.walls.size()
               << " walls, " << s.stages.size() << " stages; critical time step "
               << e.critical_time_step() << " s\n";
+    if (std::any_of(s.generators.begin(), s.generators.end(),
+                    [](const auto& g) { return std::holds_alternative<io::BondedSpecimenGenerator>(g); }))
+      std::cout << "  (bonded_specimen generators are checked, not made: their genesis runs with `fragdem run`)\n";
     return 0;
   } catch (const ScenarioError& e) {
     std::cerr << e.what();
@@ -148,6 +153,13 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   eng->add_flag("--quiet,-q", energy.quiet, "no output but the files");
 
+  run::AggregateRequest aggregates;
+  auto* agg = app.add_subcommand("aggregates", "write synthetic aggregate templates as PLY files (seed sec. 6.3.3)");
+  agg->add_option("--out,-o", aggregates.out_dir, "output directory (granite_NN.ply, README.md)")->required();
+  agg->add_option("--count", aggregates.count, "number of templates (default 20)")->check(CLI::Range(1, 999));
+  agg->add_option("--seed", aggregates.seed, "random seed (default 6)");
+  agg->add_flag("--quiet,-q", aggregates.quiet, "no summary line");
+
   CLI11_PARSE(app, argc, argv);
 
   if (*run) {
@@ -170,6 +182,7 @@ int main(int argc, char** argv) {
   }
   if (*plt) return run::plot_dir(plot_request);
   if (*eng) return run::run_energy(energy);
+  if (*agg) return run::run_aggregates(aggregates);
   if (*bm) {
     if (breakage_request.out_dir.empty())
       breakage_request.out_dir = "out/" + std::filesystem::path(breakage_request.file).stem().string();

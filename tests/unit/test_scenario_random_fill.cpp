@@ -352,9 +352,13 @@ TEST(ScenarioRandomFill, SharedKeyPathsAreSplitByKind) {
       EXPECT_FALSE(s->applies_to.empty()) << path;
       for (const auto& k : s->applies_to) EXPECT_TRUE(kinds.insert(k).second) << path << " " << k;
     }
-    EXPECT_EQ(find_key_spec(path, "random_fill"), specs.back()) << path;
+    // Each kind finds the entry that names it.
+    for (const KeySpec* s : specs)
+      for (const auto& k : s->applies_to) EXPECT_EQ(find_key_spec(path, k), s) << path << " " << k;
   }
-  EXPECT_EQ(shared, 3);  // generate[].center, radius, count
+  // generate[].center, radius, count (random_fill); diameter, porosity, bond, bond_gap
+  // (bonded_specimen, like hcp_cluster's but with other meanings or defaults).
+  EXPECT_EQ(shared, 7);
 }
 
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }

@@ -158,7 +158,9 @@ TEST(SofteningBond, ShearBranchHasTheSameShapeScaledByTheRatios) {
   for (int i = 1; i <= steps && !d.broken(); ++i) {
     const auto o = d.step(0, i * du);
     const double f = o.broken ? 0.0 : -o.force_b.y;
-    if (i == 10) EXPECT_NEAR(f / (i * du), ks, 1e-6 * ks) << "initial shear stiffness k_nl / ratio";
+    if (i == 10) {
+      EXPECT_NEAR(f / (i * du), ks, 1e-6 * ks) << "initial shear stiffness k_nl / ratio";
+    }
     peak = std::max(peak, f);
     work += 0.5 * (f + f_prev) * du;
     f_prev = f;

@@ -9,6 +9,8 @@ fragdem_module(io
   read_materials.cpp
   read_bodies.cpp
   read_random_fill.cpp
+  read_bonded_specimen.cpp
+  crack_vtk.cpp
   read_walls.cpp
   read_stages.cpp
   read_bonds.cpp
@@ -25,6 +27,8 @@ fragdem_module(io
   vtk_writer.cpp
   pvd_series.cpp
   progress.cpp
+  # aggregate templates: point clouds (.xyz, .ply, .stl) and PLY meshes
+  point_cloud_reader.cpp ply_reader.cpp stl_reader.cpp aggregate_library.cpp
 )
 target_link_libraries(fragdem_io PUBLIC fragdem_world PkgConfig::TOMLPP nlohmann_json::nlohmann_json fmt::fmt)
 # The random_fill generator keeps its region and size distribution as genesis types.

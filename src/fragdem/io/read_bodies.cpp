@@ -125,6 +125,8 @@ void read_generators(const TableReader& root, ReadContext& c) {
       read_hcp_cluster(r, c, material);
     else if (*kind == "random_fill")
       read_random_fill(r, c, material);
+    else if (*kind == "bonded_specimen")
+      read_bonded_specimen(r, c, material);
     else
       read_particle_file(r, c, material);
   }

@@ -63,6 +63,37 @@ void read_oedometer(const TableReader& t, ReadContext& c) {
   }
 }
 
+// test = "brazilian" | "uniaxial" (seed sec. 6.2): a bonded_specimen between two platens.
+void read_concrete_test(const TableReader& t, ReadContext& c, const std::string& test) {
+  LabConfig& lab = c.scenario.lab;
+  lab.test = test == "brazilian" ? LabTest::kBrazilian : LabTest::kUniaxial;
+  const BondedSpecimenGenerator* specimen = nullptr;
+  for (const auto& g : c.scenario.generators)
+    if (const auto* b = std::get_if<BondedSpecimenGenerator>(&g)) {
+      specimen = b;
+      break;
+    }
+  if (!specimen)
+    c.issues.add(t.where(), "lab.test",
+                 fmt::format("lab test \"{}\" loads a bonded specimen; expected a [[generate]] entry with kind = "
+                             "\"bonded_specimen\"", test));
+  else if ((lab.test == LabTest::kBrazilian) != (specimen->shape == SpecimenShape::kDisc))
+    c.issues.add(specimen->where, "generate.shape",
+                 fmt::format("lab test \"{}\" needs shape = \"{}\"", test,
+                             lab.test == LabTest::kBrazilian ? "disc" : "cylinder"));
+  if (auto v = t.string("platen_material")) {
+    c.materials.check(t, "platen_material", *v);
+    lab.platen_material = *v;
+  }
+  if (auto v = t.quantity("platen_velocity")) lab.platen_velocity = *v;
+  if (auto v = t.boolean("bottom_fixed")) lab.bottom_fixed = *v;
+  if (auto v = t.quantity("force_drop")) lab.force_drop = *v;
+  lab.post_peak_displacement = t.quantity("post_peak_displacement");
+  lab.max_displacement = t.quantity("max_displacement");
+  lab.wall_friction = t.quantity("wall_friction");
+  if (auto v = t.integer("settle_steps")) lab.settle_steps = static_cast<int>(std::min<std::int64_t>(*v, 1'000'000'000));
+}
+
 void read_lab(const TableReader& root, ReadContext& c) {
   auto t = root.subtable("lab");
   if (!t) return;
@@ -72,6 +103,7 @@ void read_lab(const TableReader& root, ReadContext& c) {
   if (!test) return;
   t->set_kind(*test);
   if (*test == "oedometer") return read_oedometer(*t, c);
+  if (*test == "brazilian" || *test == "uniaxial") return read_concrete_test(*t, c, *test);
   lab.test = *test == "shielding" ? LabTest::kShielding : LabTest::kSingleGrainCrush;
   const bool has_grain = std::any_of(c.scenario.generators.begin(), c.scenario.generators.end(),
                                      [](const auto& g) { return std::holds_alternative<HcpClusterGenerator>(g); });

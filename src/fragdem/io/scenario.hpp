@@ -119,8 +119,31 @@ struct RandomFillGenerator {
   SourcePosition where;
 };
 
-using GeneratorConfig =
-    std::variant<LatticeGenerator, XyzrFileGenerator, HcpClusterGenerator, RandomFillGenerator>;
+// [[generate]] kind = "bonded_specimen": a bonded-particle specimen made by the Potyondy &
+// Cundall (2004) genesis (seed sec. 6.3.2): a box compacted to an isotropic stress, floaters
+// grown, every contact bonded, walls removed and relaxed, then cut to a disc (axis y, for the
+// Brazilian test) or a cylinder (axis z, for uniaxial compression) centred on `center`.
+enum class SpecimenShape { kDisc, kCylinder };
+struct BondedSpecimenGenerator {
+  std::string material;
+  SpecimenShape shape = SpecimenShape::kCylinder;
+  double diameter = 0;                  // D [m]
+  double length = 0;                    // disc thickness t or cylinder height L [m]
+  Vec3 center = Vec3::Zero();           // [m]
+  double min_radius = 0;                // R_min [m] (seed: 1 mm)
+  double radius_ratio = 1.66;           // R_max / R_min (seed)
+  double porosity = 0.35;               // of the initial cloud (seed: about 35 %)
+  double genesis_stress = 0;            // isotropic stress of the compaction [Pa] (seed: 1 % of UCS)
+  std::optional<double> material_density;  // rho_mat: balls get (1 + n) rho_mat (seed eq. 6.8)
+  std::string bond;                     // [[bond_type]] installed on every contact
+  double bond_gap = 0;                  // surfaces closer than this are bonded [m]
+  double relax_ratio = 1e-3;            // relaxation ends below this unbalanced-force ratio
+  std::string genesis_cache;            // folder of cached compactions, relative to the scenario; empty: none
+  SourcePosition where;
+};
+
+using GeneratorConfig = std::variant<LatticeGenerator, XyzrFileGenerator, HcpClusterGenerator, RandomFillGenerator,
+                                     BondedSpecimenGenerator>;
 
 enum class StrengthDistribution { kConstant, kNormal, kWeibull };
 
@@ -152,7 +175,7 @@ struct BondConfig {
   SourcePosition where;
 };
 
-enum class LabTest { kNone, kSingleGrainCrush, kShielding, kOedometer };
+enum class LabTest { kNone, kSingleGrainCrush, kShielding, kOedometer, kBrazilian, kUniaxial };
 
 // [lab]: a laboratory preset that adds walls, stages and results (seed ch. 3).
 struct LabConfig {

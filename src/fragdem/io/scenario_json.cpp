@@ -119,6 +119,22 @@ json generator_json(const GeneratorConfig& g) {
             {"flatten", h->flatten},  {"porosity", h->porosity},      {"flaw_count", h->flaw_count},
             {"flaw_size", h->flaw_size}, {"bond", h->bond},           {"bond_gap", h->bond_gap},
             {"velocity", vec(h->velocity)}};
+  if (const auto* b = std::get_if<BondedSpecimenGenerator>(&g))
+    return {{"kind", "bonded_specimen"},
+            {"material", b->material},
+            {"shape", b->shape == SpecimenShape::kDisc ? "disc" : "cylinder"},
+            {"diameter", b->diameter},
+            {"length", b->length},
+            {"center", vec(b->center)},
+            {"min_radius", b->min_radius},
+            {"radius_ratio", b->radius_ratio},
+            {"porosity", b->porosity},
+            {"genesis_stress", b->genesis_stress},
+            {"material_density", optional(b->material_density)},
+            {"bond", b->bond},
+            {"bond_gap", b->bond_gap},
+            {"relax_ratio", b->relax_ratio},
+            {"genesis_cache", b->genesis_cache}};
   const auto& f = std::get<XyzrFileGenerator>(g);
   return {
       {"kind", "file"}, {"material", f.material}, {"path", f.path}, {"velocity", vec(f.velocity)}};
@@ -228,6 +244,8 @@ json lab_json(const LabConfig& l) {
   if (l.test == LabTest::kNone) return nullptr;
   const char* test = l.test == LabTest::kShielding    ? "shielding"
                      : l.test == LabTest::kOedometer ? "oedometer"
+                     : l.test == LabTest::kBrazilian ? "brazilian"
+                     : l.test == LabTest::kUniaxial  ? "uniaxial"
                                                      : "single_grain_crush";
   json j = {{"test", test},
             {"platen_material", l.platen_material},
@@ -247,6 +265,7 @@ json lab_json(const LabConfig& l) {
     j["shield_velocity"] = optional(l.shield_velocity);
     j["shield_max_travel"] = optional(l.shield_max_travel);
   }
+  if (l.test == LabTest::kBrazilian || l.test == LabTest::kUniaxial) j["wall_friction"] = optional(l.wall_friction);
   if (l.test == LabTest::kOedometer) {
     j["cell_diameter"] = l.cell_diameter;
     j["cell_height"] = l.cell_height;

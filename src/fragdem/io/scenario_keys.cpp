@@ -153,10 +153,12 @@ std::vector<KeySpec> build_keys() {
   const std::vector<std::string> lattice{"lattice"};
   k.push_back(entries("generate", "Particle generators, appended after explicit particles."));
   const std::vector<std::string> hcp{"hcp_cluster"};
-  k.push_back(choice("generate[].kind", true, "", {"lattice", "file", "hcp_cluster", "random_fill"},
+  k.push_back(choice("generate[].kind", true, "", {"lattice", "file", "hcp_cluster", "random_fill", "bonded_specimen"},
                      "\"lattice\": simple cubic lattice; \"file\": \"id x y z r\" rows in SI; "
                      "\"hcp_cluster\": a crushable grain of equal balls on a hexagonal close packing; "
-                     "\"random_fill\": grains of a size distribution placed without overlap in a region."));
+                     "\"random_fill\": grains of a size distribution placed without overlap in a region; "
+                     "\"bonded_specimen\": a bonded-particle disc or cylinder by the Potyondy & Cundall genesis "
+                     "(seed sec. 6.3.2)."));
   k.push_back(text("generate[].material", true, "", "Material name."));
   k.push_back(only_for(
       quantity("generate[].radius", kLength, kPositive, true, "", "Sphere (ball) radius."),
@@ -199,6 +201,41 @@ std::vector<KeySpec> build_keys() {
   k.push_back(only_for(quantity("generate[].jitter", kDimensionless, kJitter, false, "0",
                                 "Random offset, fraction of spacing, drawn from run.seed."),
                        lattice));
+  // bonded_specimen (seed sec. 6.3.2; lab/bonded_specimen.hpp).  diameter, center and porosity
+  // are listed again: their meaning differs from the grain's.
+  const std::vector<std::string> specimen{"bonded_specimen"};
+  k.push_back(only_for(choice("generate[].shape", false, "\"cylinder\"", {"disc", "cylinder"},
+                              "\"disc\": axis along y (a Brazilian disc loaded along z); \"cylinder\": axis along z."),
+                       specimen));
+  k.push_back(only_for(quantity("generate[].diameter", kLength, kPositive, true, "",
+                                "Specimen diameter D (seed: 150 mm disc, 100 mm cylinder)."), specimen));
+  k.push_back(only_for(quantity("generate[].length", kLength, kPositive, true, "",
+                                "Disc thickness t or cylinder height L (seed: 100 mm, 200 mm)."), specimen));
+  k.push_back(only_for(vector("generate[].center", kLength, false, "[0, 0, 0]", "Specimen centre."), specimen));
+  k.push_back(only_for(quantity("generate[].min_radius", kLength, kPositive, true, "",
+                                "Smallest ball radius R_min (seed: 1 mm)."), specimen));
+  k.push_back(only_for(quantity("generate[].radius_ratio", kDimensionless, Interval{1, kInf, true, true}, false,
+                                "1.66", "R_max / R_min; radii uniform between (Potyondy & Cundall 2004)."),
+                       specimen));
+  k.push_back(only_for(quantity("generate[].porosity", kDimensionless, kUnitOpen, false, "0.35",
+                                "Porosity of the initial cloud, which sets the ball count."), specimen));
+  k.push_back(only_for(quantity("generate[].genesis_stress", kPressure, kPositive, true, "",
+                                "Isotropic stress of the compaction (seed: 1 % of the UCS)."), specimen));
+  k.push_back(only_for(quantity("generate[].material_density", kDensity, kPositive, false, "",
+                                "rho_mat: the balls get (1 + n) rho_mat, n the compacted porosity (seed eq. 6.8), "
+                                "instead of the material's density."),
+                       specimen));
+  k.push_back(only_for(text("generate[].bond", true, "", "Bond type installed on every contact."), specimen));
+  k.push_back(only_for(quantity("generate[].bond_gap", kLength, kNonNegative, false, "1e-6 x min_radius",
+                                "Surfaces closer than this are bonded."),
+                       specimen));
+  k.push_back(only_for(text("generate[].genesis_cache", false, "",
+                            "Folder (relative to the scenario file) where compacted boxes are kept and reused: "
+                            "a run with the same box, balls, material, stress, seed and threads skips the compaction."),
+                       specimen));
+  k.push_back(only_for(quantity("generate[].relax_ratio", kDimensionless, kPositive, false, "1e-3",
+                                "The bonded box relaxes without walls until the unbalanced-force ratio is below this."),
+                       specimen));
   k.push_back(
       only_for(text("generate[].path", true, "",
                     "Text file of \"id x y z r\" rows (SI), relative to the scenario file."),
@@ -324,8 +361,9 @@ std::vector<KeySpec> build_keys() {
   // [lab]
   const std::vector<std::string> shield{"shielding"};
   k.push_back(table("lab", "Laboratory preset: adds walls, stages and results (seed ch. 3)."));
-  k.push_back(choice("lab.test", true, "", {"single_grain_crush", "shielding", "oedometer"},
-                     "The test; single_grain_crush and shielding crush the first hcp_cluster generator's grain."));
+  k.push_back(choice("lab.test", true, "", {"single_grain_crush", "shielding", "oedometer", "brazilian", "uniaxial"},
+                     "The test; single_grain_crush and shielding crush the first hcp_cluster generator's grain; "
+                     "brazilian and uniaxial load the first bonded_specimen (seed sec. 6.2, lab/concrete_lab.hpp)."));
   k.push_back(text("lab.platen_material", false, "the grain's material", "Material of the platens."));
   k.push_back(quantity("lab.platen_velocity", kVelocity, kPositive, true, "",
                        "Approach speed of each moving platen."));
@@ -380,7 +418,9 @@ std::vector<KeySpec> build_keys() {
                                 "fragment clusters then get the inertia this step needs (docs/user-guide.md)."),
                        oedo));
   k.push_back(only_for(quantity("lab.wall_friction", kDimensionless, kNonNegative, false, "mixing rule",
-                                "Friction coefficient between the grains and the cell and platens."), oedo));
+                                "Friction coefficient between the grains and the cell and platens (brazilian, "
+                                "uniaxial: the platens; a large value makes the seed's fixed ends)."),
+                       {"oedometer", "brazilian", "uniaxial"}));
   k.push_back(only_for(of_type(quantity("lab.psd_strains", kDimensionless, kAny, false, "",
                                         "Axial strains at which psd/psd_<k>.csv is written (seed: 0, 4.40, "
                                         "7.12, 11.28, 15.48 %)."),

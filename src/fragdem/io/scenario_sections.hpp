@@ -50,6 +50,8 @@ void read_particles(const TableReader& root, ReadContext& c);
 void read_generators(const TableReader& root, ReadContext& c);
 // One [[generate]] kind = "random_fill" entry (read_random_fill.cpp).
 void read_random_fill(const TableReader& r, ReadContext& c, const std::string& material);
+// One [[generate]] kind = "bonded_specimen" entry (read_bonded_specimen.cpp).
+void read_bonded_specimen(const TableReader& r, ReadContext& c, const std::string& material);
 void read_walls(const TableReader& root, ReadContext& c);
 void read_stages(const TableReader& root, ReadContext& c);
 void read_output(const TableReader& root, ReadContext& c);

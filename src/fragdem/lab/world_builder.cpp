@@ -1,6 +1,7 @@
 #include "fragdem/lab/world_builder.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -13,6 +14,7 @@
 #include "fragdem/genesis/hcp_cluster.hpp"
 #include "fragdem/genesis/touching_pairs.hpp"
 #include "fragdem/lab/bond_factory.hpp"
+#include "fragdem/lab/bonded_specimen.hpp"
 #include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/random_fill_generator.hpp"
 
@@ -190,7 +192,54 @@ static void check_generated_inside_cylinders(const io::Scenario& s, const world:
   }
 }
 
-BuiltWorld build_world(const io::Scenario& s, int threads_override) {
+// A bonded-particle specimen (seed sec. 6.3.2): genesis in a world of its own, then its balls
+// and relaxed bonds join this one.  With material_density the balls get (1 + n) rho_mat, n the
+// specimen's porosity (seed eq. 6.8).
+static void add_bonded_specimen(world::World& w, const io::Scenario& s, const io::BondedSpecimenGenerator& g,
+                                int index, int threads, std::vector<SpecimenReport>& reports) {
+  const auto started = std::chrono::steady_clock::now();
+  const int mat = w.material_index(g.material);
+  auto& material = w.materials[static_cast<std::size_t>(mat)];
+  const int type = bond_type_index(s, g.bond);
+  BondFactory factory(s.bond_types[static_cast<std::size_t>(type)], type, s.run.seed);
+  const std::uint64_t seed = mix_seed(s.run.seed ^ hash_name("bonded_specimen." + std::to_string(index)));
+  BondedSpecimen specimen;
+  try {
+    const std::string cache =
+        g.genesis_cache.empty() ? "" : (std::filesystem::path(s.file).parent_path() / g.genesis_cache).string();
+    specimen = make_bonded_specimen(g, material, [&](double ra, double rb) { return factory.make(ra, rb); }, seed,
+                                    threads, cache);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ScenarioError({{g.where, "generate", std::string("specimen genesis failed: ") + e.what()}});
+  }
+  if (g.material_density) material.density = (1.0 + specimen.porosity) * *g.material_density;
+  std::vector<std::uint32_t> ids(specimen.centres.size());
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = w.particles.add({specimen.radii[i], specimen.centres[i], Vec3::Zero(), Vec3::Zero(), mat, false,
+                              material.density});
+  const auto& b = specimen.bonds;
+  if (!w.bonds.empty() && w.bonds.model != b.model)
+    throw ScenarioError({{g.where, "generate.bond", "the specimen's bonds and the scenario's other bonds have "
+                                                    "different models; expected one bond model per scenario"}});
+  w.bonds.reserve(w.bonds.size() + b.size());
+  for (std::size_t k = 0; k < b.size(); ++k)
+    w.bonds.add_copy(b, k, ids[b.id_a[k]], ids[b.id_b[k]], specimen.centres[b.id_b[k]] - specimen.centres[b.id_a[k]]);
+  reports.push_back(specimen_report(specimen, material.density, w.bonds.size(),
+                                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()));
+}
+
+// What `check` can test of a specimen without making it: its bond type makes a valid bond
+// between the smallest and between the largest balls (eq. 6.9 holds for both).
+static void check_bonded_specimen(const io::Scenario& s, const io::BondedSpecimenGenerator& g) {
+  const int type = bond_type_index(s, g.bond);
+  BondFactory factory(s.bond_types[static_cast<std::size_t>(type)], type, s.run.seed);
+  (void)factory.make(g.min_radius, g.min_radius);
+  (void)factory.make(g.radius_ratio * g.min_radius, g.radius_ratio * g.min_radius);
+}
+
+BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_genesis) {
   BuiltWorld out;
   world::World& w = out.world;
   for (const auto& m : s.materials) w.materials.push_back(to_material(m));
@@ -215,9 +264,16 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override) {
                      w.materials[static_cast<std::size_t>(mat)].density});
   }
   std::vector<ScenarioIssue> issues;
+  const int threads = resolve_threads(threads_override > 0 ? threads_override : s.run.threads);
   for (std::size_t k = 0; k < s.generators.size(); ++k) {
     if (const auto* l = std::get_if<io::LatticeGenerator>(&s.generators[k]))
       add_lattice(w, *l, s.run.seed, static_cast<int>(k));
+    else if (const auto* b = std::get_if<io::BondedSpecimenGenerator>(&s.generators[k])) {
+      if (run_genesis)
+        add_bonded_specimen(w, s, *b, static_cast<int>(k), threads, out.specimens);
+      else
+        check_bonded_specimen(s, *b);
+    }
     else if (const auto* h = std::get_if<io::HcpClusterGenerator>(&s.generators[k]))
       add_hcp_cluster(w, s, *h, static_cast<int>(k));
     else if (const auto* f = std::get_if<io::RandomFillGenerator>(&s.generators[k])) {

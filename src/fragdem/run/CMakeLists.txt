@@ -8,5 +8,7 @@ fragdem_module(run run_driver.cpp checkpoint.cpp run_units.cpp
   # fragdem breakage-model: the breakage mechanics material point (seed sec. 5.2)
   breakage_model_config.cpp breakage_model_command.cpp
   # fragdem energy: the energy estimation of seed sec. 5.3
-  energy_command.cpp)
+  energy_command.cpp
+  # fragdem aggregates: synthetic aggregate templates (seed sec. 6.3.3)
+  aggregate_command.cpp)
 target_link_libraries(fragdem_run PUBLIC fragdem_lab fragdem_io fragdem_theory)

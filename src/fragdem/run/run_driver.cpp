@@ -25,6 +25,7 @@
 #include "fragdem/io/scenario_json.hpp"
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/io/vtk_writer.hpp"
+#include "fragdem/lab/concrete_lab.hpp"
 #include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/grain_breakage.hpp"
 #include "fragdem/lab/oedometer_lab.hpp"
@@ -34,6 +35,7 @@
 #include "fragdem/lab/world_builder.hpp"
 #include "fragdem/run/checkpoint.hpp"
 #include "fragdem/run/run_units.hpp"
+#include "fragdem/run/sweep_csv.hpp"
 
 namespace fragdem::run {
 
@@ -203,6 +205,26 @@ void write_oedometer_report(Session& s) {
   s.final_report = std::move(report.results);
 }
 
+// Strength, modulus and crack maps at the end of a Brazilian or uniaxial test (seed sec. 6.4),
+// from the loading curve of history.csv and the break log.
+void write_concrete_report(Session& s) {
+  s.history->flush();
+  const auto table = run::read_csv((fs::path(s.out) / "history.csv").string());
+  const int t = table.column("time"), e = table.column("lab.strain"), st = table.column("lab.stress"),
+            f = table.column("lab.platen_force");
+  std::vector<lab::LoadPoint> curve;
+  if (t >= 0 && e >= 0 && st >= 0 && f >= 0)
+    for (const auto& row : table.rows) {
+      try {
+        curve.push_back({std::stod(row[static_cast<std::size_t>(t)]), std::stod(row[static_cast<std::size_t>(e)]),
+                         std::stod(row[static_cast<std::size_t>(st)]), std::stod(row[static_cast<std::size_t>(f)])});
+      } catch (const std::exception&) {
+        // a partial last line of a killed run: skip it
+      }
+    }
+  s.final_report = lab::concrete_results(s.scenario, s.world(), s.d.crush, curve, s.out).values;
+}
+
 bool snapshot_due(Session& s) {
   const auto& o = s.scenario.output;
   if (o.snapshot_every_steps) return s.world().step % *o.snapshot_every_steps == 0;
@@ -214,6 +236,16 @@ bool snapshot_due(Session& s) {
     }
   }
   return false;
+}
+
+nlohmann::json specimens_json(const std::vector<lab::SpecimenReport>& reports) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& r : reports) {
+    nlohmann::json o = nlohmann::json::object();
+    for (const auto& [k, v] : r.values) o[k] = v;
+    a.push_back(o);
+  }
+  return a;
 }
 
 nlohmann::json run_json(Session& s, const std::string& status, const std::string& message) {
@@ -262,6 +294,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         {"energy_residual", e.residual()},
         {"unbalanced_force_ratio", s.engine->diagnostics().unbalanced_force_ratio()}}},
       {"history_units", history_units(s.history->columns())},
+      {"specimens", specimens_json(s.built.specimens)},
       {"scenario", io::scenario_to_json(s.scenario)},
   };
   if (s.scenario.run.density_scaling) j["final"]["scaled_mass_ratio"] = s.engine->diagnostics().scaled_mass_ratio;
@@ -372,6 +405,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
     io::write_file_atomic((fs::path(s.out) / "grain_breaks.csv").string(), lab::grain_breaks_csv(s.breakage->events()));
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
   if (lab::is_oedometer(s.scenario)) write_oedometer_report(s);
+  if (lab::is_concrete_test(s.scenario)) write_concrete_report(s);
   s.history->flush();
   write_run_json(s, "completed");
   return kExitCompleted;

@@ -111,4 +111,37 @@ double BondStore::stored_energy(std::size_t k) const {
   return 0.5 * (1.0 - damage[k]) * (kn[k] * u * u + ks[k] * shear_displacement[k].squaredNorm());
 }
 
+BondParams BondStore::params(std::size_t k) const {
+  BondParams p;
+  p.model = model;
+  p.radius = radius[k];
+  p.kn = kn[k];
+  p.ks = ks[k];
+  p.tensile_strength = tensile_strength[k];
+  p.shear_strength = shear_strength[k];
+  p.type = type[k];
+  if (model == BondModel::kSoftening) {
+    p.kn_soft = kn_soft[k];
+    p.ks_soft = ks_soft[k];
+  }
+  return p;
+}
+
+void BondStore::add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b, const Vec3& d) {
+  add(a, b, src.params(k), d);
+  const std::size_t n = size() - 1;
+  normal[n] = src.normal[k];
+  if (model == BondModel::kSoftening) {
+    damage[n] = src.damage[k];
+    opening[n] = src.opening[k];
+    shear_displacement[n] = src.shear_displacement[k];
+  } else {
+    rest_length[n] = src.rest_length[k];
+    fn[n] = src.fn[k];
+    mn[n] = src.mn[k];
+    fs[n] = src.fs[k];
+    ms[n] = src.ms[k];
+  }
+}
+
 }  // namespace fragdem::world

@@ -57,6 +57,11 @@ class BondStore {
   // `d` is the vector from a's centre to b's: its length is the bond's rest length.
   // The first bond sets the store's model; a bond of the other model throws.
   void add(std::uint32_t a, std::uint32_t b, const BondParams& p, const Vec3& d);
+  // Bond k of `src`, its properties and its state, as a bond between stable ids a and b of
+  // this store (d: from a's centre to b's, for the parallel model's rest length when new).
+  void add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b, const Vec3& d);
+  // The properties of bond k.
+  [[nodiscard]] BondParams params(std::size_t k) const;
   // Removes the bonds whose flag is non-zero, keeping the order of the others.
   void remove(std::span<const std::uint8_t> flag);
   // Re-derives the slots from the stable ids and sorts by (lower slot, upper slot).

@@ -1,0 +1,50 @@
+// [[generate]] kind = "bonded_specimen" (seed sec. 6.3.2): the specimen's shape and size, the
+// genesis parameters and the bond installed on every contact.  The genesis itself runs when the
+// world is built (lab/bonded_specimen.hpp).
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "fragdem/io/scenario_sections.hpp"
+
+namespace fragdem::io {
+
+void read_bonded_specimen(const TableReader& r, ReadContext& c, const std::string& material) {
+  BondedSpecimenGenerator g;
+  g.material = material;
+  g.where = r.where();
+  if (auto v = r.choice("shape")) g.shape = *v == "disc" ? SpecimenShape::kDisc : SpecimenShape::kCylinder;
+  if (auto v = r.quantity("diameter")) g.diameter = *v;
+  if (auto v = r.quantity("length")) g.length = *v;
+  if (auto v = r.vector("center")) g.center = *v;
+  if (auto v = r.quantity("min_radius")) g.min_radius = *v;
+  if (auto v = r.quantity("radius_ratio")) g.radius_ratio = *v;
+  if (auto v = r.quantity("porosity")) g.porosity = *v;
+  if (auto v = r.quantity("genesis_stress")) g.genesis_stress = *v;
+  g.material_density = r.quantity("material_density");
+  if (auto v = r.quantity("relax_ratio")) g.relax_ratio = *v;
+  if (auto v = r.string("genesis_cache")) g.genesis_cache = *v;
+  if (auto v = r.string("bond")) {
+    c.bond_types.check(r, "bond", *v);
+    g.bond = *v;
+  }
+  g.bond_gap = r.quantity("bond_gap").value_or(1e-6 * g.min_radius);
+  if (g.min_radius > 0 && g.diameter > 0 && g.diameter < 8 * g.radius_ratio * g.min_radius)
+    r.report("diameter", fmt::format("a specimen of diameter {:.4g} m is less than four of its largest balls "
+                                     "({:.4g} m) across; expected a larger diameter or smaller balls",
+                                     g.diameter, 2 * g.radius_ratio * g.min_radius));
+  if (g.min_radius > 0 && g.diameter > 0 && g.length > 0) {
+    // The compacted box (the specimen plus a margin) holds about (1 - n) V / <V_ball> balls.
+    const double r_mean = 0.5 * g.min_radius * (1 + g.radius_ratio);
+    const double margin = 4 * g.radius_ratio * g.min_radius;
+    const double box = std::pow(g.diameter + margin, 2) * (g.length + margin);
+    const double balls = (1 - g.porosity) * box / (4.0 / 3.0 * std::numbers::pi * std::pow(r_mean, 3));
+    if (balls > 2e7)
+      r.report("min_radius", fmt::format("about {:.3g} balls; expected at most 2e7 (larger balls or a smaller "
+                                         "specimen)", balls));
+  }
+  c.scenario.generators.emplace_back(std::move(g));
+}
+
+}  // namespace fragdem::io

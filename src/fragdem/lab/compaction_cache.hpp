@@ -1,0 +1,23 @@
+// A file cache of compacted assemblies (lab/compacted_assembly.hpp): the compaction of a large
+// specimen takes minutes and its result depends only on the CompactionSpec, so a sweep over
+// bond properties (seed sec. 6.5: alpha, aggregate strength, three seeds) compacts each box
+// once.  The file name carries a hash of every spec field that changes the result; the file
+// repeats the full key, so a hash collision reads as a miss, never as a wrong assembly.
+// Plain text, 17 significant digits: the cached assembly is bit-identical to a fresh one.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "fragdem/lab/compacted_assembly.hpp"
+
+namespace fragdem::lab {
+
+// The key: every field of the spec that the result depends on, as text.
+std::string compaction_key(const CompactionSpec& spec);
+
+// The cached assembly for `spec` in `dir`, if present and complete.
+std::optional<CompactedAssembly> load_compaction(const std::string& dir, const CompactionSpec& spec);
+// Stores it (atomically: a killed run leaves no partial file).
+void store_compaction(const std::string& dir, const CompactionSpec& spec, const CompactedAssembly& a);
+
+}  // namespace fragdem::lab

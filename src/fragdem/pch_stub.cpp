@@ -1,0 +1,1 @@
+// The translation unit that builds the shared precompiled headers (src/fragdem/CMakeLists.txt).
