@@ -11,4 +11,9 @@ target_link_libraries(fragdem_genesis PUBLIC fragdem_core)
 # -O1 keeps that one file's compile time down (CI builds the project three times).
 find_package(CGAL REQUIRED)
 target_link_libraries(fragdem_genesis PRIVATE CGAL::CGAL)
-set_source_files_properties(convex_hull.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+# Uninstrumented under the sanitizers, like measure/particle_shape.cpp.
+if(FRAGDEM_SANITIZE)
+  set_source_files_properties(convex_hull.cpp PROPERTIES COMPILE_OPTIONS "-O1;-fno-sanitize=address,undefined")
+else()
+  set_source_files_properties(convex_hull.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+endif()
