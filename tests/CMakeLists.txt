@@ -29,8 +29,7 @@ endfunction()
 fragdem_test_folder(unit unit)
 fragdem_test_folder(verification verification)
 fragdem_test_folder(regression regression)
-# slow: longer checks kept out of scripts/test (ctest -L slow runs them).  The specimen
-# compaction's (4 minutes on 2 cores today; docs/validation/chapter6.md).
+# slow: longer checks kept out of scripts/test (ctest -L slow runs them); none at present.
 fragdem_test_folder(slow slow)
 
 # Every example scenario validates and runs a few steps, so examples never rot (STYLE.md).

@@ -34,6 +34,7 @@ class Driver {
     in_.us = {0, 0, 0};
     in_.un0 = 0;
     in_.damage = 0;
+    in_.shear_damage = 0;
     in_.kn = m.kn();
     in_.ks = m.kn() / m.ratio_k;
     in_.fn_max = m.fmax();
@@ -59,6 +60,7 @@ class Driver {
     in_.us = o.us;
     in_.un0 = o.un;
     in_.damage = o.damage;
+    in_.shear_damage = o.shear_damage;
     dissipated_ += o.broken ? o.released : o.dissipated;
     broken_ = broken_ || o.broken;
     return o;
@@ -66,6 +68,7 @@ class Driver {
   double dissipated() const { return dissipated_; }
   bool broken() const { return broken_; }
   double damage() const { return in_.damage; }
+  double shear_damage() const { return in_.shear_damage; }
 
  private:
   Mortar m_;
@@ -172,7 +175,7 @@ TEST(SofteningBond, ShearBranchHasTheSameShapeScaledByTheRatios) {
   EXPECT_NEAR(d.dissipated(), area, 0.005 * area);
 }
 
-TEST(SofteningBond, NormalDamageWeakensTheShearSpringAlike) {
+TEST(SofteningBond, EachModeKeepsItsOwnDamageUntilTheBondFails) {
   const Mortar m;
   Driver d(m);
   const bond::SofteningEnvelope env{m.kn(), m.fmax(), m.kn_soft()};
@@ -180,12 +183,20 @@ TEST(SofteningBond, NormalDamageWeakensTheShearSpringAlike) {
   for (int i = 1; i <= 1000; ++i) d.step(u1 * i / 1000, 0);
   const double damage = d.damage();
   ASSERT_GT(damage, 0.5);
-  // Unload in tension to zero opening, then shear a little: the shear stiffness is (1 - D) k_sl.
+  EXPECT_EQ(d.shear_damage(), 0.0);
+  // Unload in tension to zero opening, then shear a little: the shear spring is intact (seed
+  // sec. 6.3.1: shear does not take part in the breakage), the normal damage stays.
   for (int i = 1; i <= 1000; ++i) d.step(u1 * (1.0 - i / 1000.0), 0);
   const double s = 1e-8;
   const auto o = d.step(0, s);
-  EXPECT_NEAR(-o.force_b.y / s, (1.0 - damage) * m.kn() / m.ratio_k, 1e-6 * m.kn());
+  EXPECT_NEAR(-o.force_b.y / s, m.kn() / m.ratio_k, 1e-6 * m.kn());
   EXPECT_DOUBLE_EQ(d.damage(), damage);
+  // Pulled on past u_f while sheared: the bond fails in tension and carries nothing in shear.
+  bond::SofteningBondLaneOut last{};
+  for (int i = 1; i <= 1000 && !d.broken(); ++i) last = d.step(1.01 * env.u_final() * i / 1000, s);
+  ASSERT_TRUE(d.broken());
+  EXPECT_TRUE(last.tensile);
+  EXPECT_NEAR(std::hypot(last.force_b.x, last.force_b.y), 0.0, 0.0);
 }
 
 TEST(SofteningBond, RigidRotationOfThePairLeavesTheShearDisplacementUnchanged) {

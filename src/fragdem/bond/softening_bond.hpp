@@ -12,19 +12,27 @@
 // / k_nl (similar triangles: u_f / u_p is the same in both modes).
 //
 // Unloading and reloading (the seed does not say; this is the rule of continuum damage
-// mechanics, and of PFC's soft-bond): one damage variable D in [0, 1] scales both springs,
-//   F_n = (1 - D) k_nl max(u_n, 0)        F_s = -(1 - D) k_sl u_s
-// D never decreases; each step it rises to the larger of what the two envelopes demand at the
-// current displacements, D = max(D_old, D_n(u_n), D_s(|u_s|)), where D_i(u) is the damage at
-// which the secant (1 - D) k u meets the envelope.  So a bond unloads and reloads along the
-// secant to the origin, and damage from either mode weakens both (a bond softened in tension
-// is as much weaker in shear).  The bond is gone when D reaches 1, i.e. when either opening
-// reaches its u_f; its failure mode is the envelope that demanded the larger damage.
+// mechanics): each spring has its damage, D_n for the normal and D_s for the shear one,
+//   F_n = (1 - D_n) k_nl max(u_n, 0)        F_s = -(1 - D_s) k_sl u_s
+// A damage never decreases; each step it rises to what its envelope demands at the current
+// displacement, D_i = max(D_i,old, D_i(u)), where D_i(u) is the damage at which the secant
+// (1 - D) k u meets the envelope.  So a bond unloads and reloads along the secant to the
+// origin in either mode.
 //
-// Energy: stored U = (1 - D)(k_nl u_n+^2 + k_sl |u_s|^2) / 2; damage dissipates
-// dD (k_nl u_n+^2 + k_sl |u_s|^2) / 2.  Over a step the trapezoid rule of velocity Verlet gives
-// exactly dD (k_nl u0 u1 + k_sl u_s0 . u_s1) / 2 (u0, u1 the openings before and after).
-// Under a monotonic pull to failure the dissipation sums to G_f A0.
+// Interaction of the modes: none before failure, as in the seed (sec. 6.3.1: the shear
+// strength is much higher than the tensile one and "shear stress does not affect the bond
+// breakage"; fig. 6.6 gives the two curves apart).  The bond is gone when either damage
+// reaches 1, i.e. when either opening reaches its u_f, and then carries nothing in either
+// mode; its failure mode is the one that reached 1.  A single damage for both springs (the
+// first version) is what a continuum damage model would do, but with the seed's parameters
+// u_f / u_p is ~400 (G_f = 80 N/m, sigma_t = 3.85 MPa, 1 mm balls): D_n is already 1/2 at
+// twice the peak opening, so a bond that had barely entered its tensile softening lost half
+// its shear stiffness and strength; the mortar's UCS came out at 1.4 MPa instead of 61 MPa.
+//
+// Energy: stored U = ((1 - D_n) k_nl u_n+^2 + (1 - D_s) k_sl |u_s|^2) / 2; damage dissipates
+// dD_n k_nl u_n+^2 / 2 + dD_s k_sl |u_s|^2 / 2.  Over a step the trapezoid rule of velocity
+// Verlet gives exactly dD_n k_nl u0 u1 / 2 + dD_s k_sl u_s0 . u_s1 / 2 (u0, u1 the openings
+// before and after).  Under a monotonic pull to failure the dissipation sums to G_f A0.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -82,20 +90,21 @@ struct SofteningBondLaneIn {
   detail::V3 n0;      // unit normal of the previous step
   detail::V3 us;      // shear displacement before the step [m]
   double un0;         // normal opening before the step [m]
-  double damage;      // D before the step
+  double damage;      // D_n before the step
+  double shear_damage;  // D_s before the step
   double kn, ks, fn_max, fs_max, kn_soft, ks_soft;
 };
 
 struct SofteningBondLaneOut {
   detail::V3 n, us;                        // new normal and shear displacement
-  double un, damage;                       // new opening and damage
+  double un, damage, shear_damage;         // new opening and damages
   detail::V3 force_b, torque_a, torque_b;  // force on b (a gets the opposite), torques
   double aa;                               // centre of a to the contact point along n [m]
   double dissipated;                       // by damage this step [J]
-  double stored;                           // (1 - D) (kn un+^2 + ks |us|^2) / 2 after the step [J]
+  double stored;                           // ((1 - D_n) kn un+^2 + (1 - D_s) ks |us|^2) / 2 after the step [J]
   double released;                         // a failing bond: its stored energy, mean of before and after [J]
-  bool broken;                             // D reached 1: no force acts
-  bool tensile;                            // the normal envelope demanded at least the shear one's damage
+  bool broken;                             // a damage reached 1: no force acts
+  bool tensile;                            // D_n reached 1 (else D_s did)
 };
 
 [[gnu::always_inline]] inline SofteningBondLaneOut softening_bond_lane(const SofteningBondLaneIn& in, double dt) {
@@ -119,23 +128,26 @@ struct SofteningBondLaneOut {
 
   const SofteningEnvelope normal{in.kn, in.fn_max, in.kn_soft};
   const SofteningEnvelope shear{in.ks, in.fs_max, in.ks_soft};
-  const double dn = normal.damage(u1), ds = shear.damage(s1);
-  const double damage = std::max(in.damage, std::max(dn, ds));
-  out.broken = damage >= 1.0;
-  out.tensile = dn >= ds;
-  const double keep = 1.0 - damage;
-  const double w1 = in.kn * u1 * u1 + in.ks * dot(us, us);
-  out.stored = 0.5 * keep * w1;
-  out.dissipated = 0.5 * (damage - in.damage) * (in.kn * u0 * u1 + in.ks * dot(us0, us));
-  out.released = 0.25 * (1.0 - in.damage) * (in.kn * u0 * u0 + in.ks * dot(us0, us0) + w1);
+  const double dn = std::max(in.damage, normal.damage(u1));
+  const double ds = std::max(in.shear_damage, shear.damage(s1));
+  out.broken = dn >= 1.0 || ds >= 1.0;
+  out.tensile = dn >= 1.0;
+  // A failed bond carries nothing in either mode.
+  const double keep_n = out.broken ? 0.0 : 1.0 - dn, keep_s = out.broken ? 0.0 : 1.0 - ds;
+  const double wn1 = in.kn * u1 * u1, ws1 = in.ks * dot(us, us);
+  out.stored = 0.5 * (keep_n * wn1 + keep_s * ws1);
+  out.dissipated = 0.5 * ((dn - in.damage) * in.kn * u0 * u1 + (ds - in.shear_damage) * in.ks * dot(us0, us));
+  out.released = 0.25 * ((1.0 - in.damage) * (in.kn * u0 * u0 + wn1) +
+                         (1.0 - in.shear_damage) * (in.ks * dot(us0, us0) + ws1));
 
-  const double fn = keep * in.kn * u1;      // tension, pulls b towards a
-  const V3 fs = (-keep * in.ks) * us;       // on b
+  const double fn = keep_n * in.kn * u1;    // tension, pulls b towards a
+  const V3 fs = (-keep_s * in.ks) * us;     // on b
   const V3 nxfs = cross(n, fs);
   out.n = n;
   out.us = us;
   out.un = un;
-  out.damage = damage;
+  out.damage = dn;
+  out.shear_damage = ds;
   out.aa = aa;
   out.force_b = fs - fn * n;
   out.torque_b = (-ab) * nxfs;

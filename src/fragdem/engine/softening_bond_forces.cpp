@@ -1,7 +1,7 @@
 // The bond pass for displacement-softening contact bonds (bond/softening_bond.hpp, seed sec.
 // 6.3.1): every intact bond is advanced by one step, adds its force and the force's moments
 // about the two centres to its particles, books what its damage dissipated this step, and is
-// queued for removal when its damage reaches one (bond_forces.cpp applies the removals).
+// queued for removal when a damage reaches one (bond_forces.cpp applies the removals).
 //
 // One bond at a time: the update is about 120 floating-point operations with two square
 // roots, and the gather/scatter of the parallel-bond pass pays off only for its 250.
@@ -53,6 +53,7 @@ void Engine::softening_bond_pass() {
                                          v3(b.shear_displacement[k]),
                                          b.opening[k],
                                          b.damage[k],
+                                         b.shear_damage[k],
                                          b.kn[k],
                                          b.ks[k],
                                          area * b.tensile_strength[k],
@@ -82,6 +83,7 @@ void Engine::softening_bond_pass() {
         continue;  // no force: the bond is gone before its force acts
       }
       b.damage[k] = o.damage;
+      b.shear_damage[k] = o.shear_damage;
       dissipated += o.dissipated;
       const Vec3 fb = vec(o.force_b);
       f[i] -= fb;

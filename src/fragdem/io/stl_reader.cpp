@@ -12,7 +12,7 @@
 namespace fragdem::io {
 namespace {
 
-constexpr std::size_t kHeader = 84;  // 80 header bytes + uint32 count
+constexpr std::size_t kBinaryPrefixBytes = 84;  // 80 header bytes + uint32 count
 constexpr std::size_t kRecord = 50;  // 12 float32 + uint16 attribute
 
 std::uint32_t le_u32(const char* p) {
@@ -26,22 +26,22 @@ float le_f32(const char* p) { return std::bit_cast<float>(le_u32(p)); }
 
 std::vector<Vec3> read_binary(const std::string& path, const std::string& bytes) {
   const std::size_t n = le_u32(bytes.data() + 80);
-  if (bytes.size() != kHeader + kRecord * n) {
+  if (bytes.size() != kBinaryPrefixBytes + kRecord * n) {
     cloud::fail(path, 1,
                 "binary STL with " + std::to_string(n) + " triangles should have " +
-                    std::to_string(kHeader + kRecord * n) + " bytes, the file has " +
+                    std::to_string(kBinaryPrefixBytes + kRecord * n) + " bytes, the file has " +
                     std::to_string(bytes.size()));
   }
   std::vector<Vec3> points;
   points.reserve(3 * n);
   for (std::size_t t = 0; t < n; ++t) {
-    const char* r = bytes.data() + kHeader + kRecord * t + 12;  // skip the normal
+    const char* r = bytes.data() + kBinaryPrefixBytes + kRecord * t + 12;  // skip the normal
     for (int v = 0; v < 3; ++v) {
       const Vec3 p(le_f32(r + 12 * v), le_f32(r + 12 * v + 4), le_f32(r + 12 * v + 8));
       if (!p.allFinite()) {
         cloud::fail(path, 1,
                     "triangle " + std::to_string(t + 1) + " (byte " +
-                        std::to_string(kHeader + kRecord * t) + ") has a non-finite vertex");
+                        std::to_string(kBinaryPrefixBytes + kRecord * t) + ") has a non-finite vertex");
       }
       points.push_back(p);
     }
@@ -77,10 +77,10 @@ std::vector<Vec3> read_ascii(const std::string& path, const std::string& text) {
 std::vector<Vec3> read_stl(const std::string& path) {
   const std::string bytes = cloud::read_bytes(path);
   const bool sized_binary =
-      bytes.size() >= kHeader && bytes.size() == kHeader + kRecord * le_u32(bytes.data() + 80);
+      bytes.size() >= kBinaryPrefixBytes && bytes.size() == kBinaryPrefixBytes + kRecord * le_u32(bytes.data() + 80);
   const bool starts_solid = bytes.compare(0, 5, "solid") == 0;
   if (sized_binary || !starts_solid) {
-    if (bytes.size() < kHeader)
+    if (bytes.size() < kBinaryPrefixBytes)
       cloud::fail(path, 1,
                   "too short for a binary STL (" + std::to_string(bytes.size()) +
                       " bytes, expected at least 84) and does not start with \"solid\"");

@@ -17,11 +17,19 @@ constexpr double kGenesisDamping = 0.7;   // local damping of compaction and rel
 constexpr long long kMaxRelaxSteps = 200000;
 constexpr int kCheckEvery = 20;
 
-// Half extents of the box the specimen is cut from: the specimen plus two of the largest
-// diameters on every side, so that the cut lies away from the layer the walls ordered.
+// Half extents of the box the specimen is cut from.  Across the axis: the specimen plus two of
+// the largest diameters on every side, so that the curved surface is cut away from the layer
+// the walls ordered.  Along the axis: the specimen's length, so that its two end faces are
+// the faces the walls compacted, flat as a sawn and ground specimen's: a cylinder cut out of
+// the packing has ends rough by a ball radius, the platens first touch the few balls that
+// stand out, and the first runs (30 x 60 mm, R_min 1 mm) measured a modulus of 1.5-1.7 GPa,
+// the compliance of those few end contacts, for a mortar of E = 36.8 GPa.
 Vec3 box_half_extent(const io::BondedSpecimenGenerator& g) {
   const double margin = 2.0 * 2.0 * g.radius_ratio * g.min_radius;
-  const double r = 0.5 * g.diameter + margin, h = 0.5 * g.length + margin;
+  // A specimen less than four diameters long is cut from a longer box (the compaction needs a
+  // box several balls wide), and its ends are then rough.
+  const double r = 0.5 * g.diameter + margin;
+  const double h = 0.5 * g.length < margin ? 0.5 * g.length + margin : 0.5 * g.length;
   return g.shape == io::SpecimenShape::kDisc ? Vec3(r, h, r) : Vec3(r, r, h);
 }
 
@@ -130,7 +138,7 @@ BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const 
 SpecimenReport specimen_report(const BondedSpecimen& s, double density, std::size_t bonds, double wall_seconds) {
   const auto& c = s.compaction;
   SpecimenReport r;
-  auto add = [&](std::string name, double v) { r.values.emplace_back(std::move(name), v); };
+  auto add = [&](const std::string& name, double v) { r.values.emplace_back(name, v); };
   add("particles", static_cast<double>(s.centres.size()));
   add("bonds", static_cast<double>(bonds));
   add("porosity", s.porosity);

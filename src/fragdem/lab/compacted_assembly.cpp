@@ -69,6 +69,8 @@ constexpr double kFloaterReach = 1.0;
 // contacts (~1e-5 R) is below what the neighbours give way when it pushes them.
 constexpr double kFloaterOverlap = 5e-4;
 constexpr int kGrowRounds = 6;
+// Rounds of floater removal, each followed by one step (prune_floaters).
+constexpr int kPruneRounds = 3;
 // The rearrangement runs with the stiffness scaled down until sigma0 needs overlaps of about
 // this fraction of the radius: spheres as stiff as the mortar's (sigma0 R / k ~ 1e-5) would
 // need ~100 times more steps to rearrange into a jammed packing that is practically the same
@@ -146,6 +148,8 @@ class Compactor {
   // or kGrowRounds were run; false: out of steps.
   bool floater_rounds(double unbalanced_limit, double stress_tolerance);
   std::size_t count_floaters(std::vector<int>* counts = nullptr);
+  // Removes every sphere with fewer than 3 contacts, repeatedly, until none is left.
+  void prune_floaters();
   void report(CompactionStage stage) const;
   // Contacts per slot (overlap > 0), wall contacts included; and the sphere-sphere count.
   std::vector<int> contact_counts(std::size_t* pairs, std::size_t* wall_contacts,
@@ -543,6 +547,33 @@ std::size_t Compactor::count_floaters(std::vector<int>* counts) {
   return floaters_;
 }
 
+void Compactor::prune_floaters() {
+  // The 3-core of the present contact graph, then one step, so that the wall stresses and the
+  // unbalanced force are those of the pruned assembly.  A sphere that this step moves off a
+  // contact is caught by a second round; what a last step leaves is reported in `floaters`.
+  for (int round = 0; round < kPruneRounds; ++round) {
+    std::size_t n_round = 0;
+    engine_->change_particles([&](world::World& w) {  // w is world_, which contact_counts reads
+      for (;;) {
+        const auto counts = contact_counts(nullptr, nullptr, nullptr);
+        std::vector<std::uint8_t> remove(counts.size(), 0);
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < counts.size(); ++i)
+          if (counts[i] < 3) {
+            remove[i] = 1;
+            ++n;
+          }
+        if (n == 0) break;
+        w.particles.remove(remove);
+        n_round += n;
+      }
+    });
+    if (n_round == 0) break;
+    removed_ += n_round;
+    advance(1, true);
+  }
+}
+
 bool Compactor::floater_rounds(double unbalanced_limit, double stress_tolerance) {
   while (floater_rounds_ < kGrowRounds) {
     double mean_overlap = 0;
@@ -573,6 +604,12 @@ CompactedAssembly Compactor::run() {
   const double loose_limit = std::max(spec_.unbalanced_tolerance, kFloaterUnbalanced);
   bool settled = radius_control(overlap_estimate(spec_) / soft) &&
                  settle_under_servo(loose_limit, kCoarseTolerance);
+  // Stage 3 at the soft stiffness, where a settle costs few steps: floaters grown into their
+  // cages, the assembly settled under the servo after each round (a growth without settling
+  // after it, tried, leaves the walls 5-15 % above sigma0).  Done with the true stiffness, as
+  // first written, each round took ~20 servo cycles at ~2 % wall-stress noise and the rounds
+  // stalled at 1-4 % floaters while costing 90 % of the steps.
+  if (settled) settled = floater_rounds(loose_limit, kCoarseTolerance);
   // The true stiffness in steps of kStiffenStep, the servo holding sigma0: the walls back off
   // and every contact keeps its force with a smaller overlap (an isostatic network is
   // statically determinate), so no contact opens, unlike a shrink of the radii, which takes
@@ -582,11 +619,11 @@ CompactedAssembly Compactor::run() {
     set_stiffness(f);
     settled = settle_under_servo(loose_limit, kCoarseTolerance);
   }
-  // Stage 3 with the true stiffness: floaters grown into their cages, the assembly settled
-  // after each round; then the final settle at the requested tolerances.  A growth without
-  // settling after it (tried) leaves the walls 5-15 % above sigma0 and does not remove all.
-  if (settled) settled = floater_rounds(loose_limit, kCoarseTolerance);
   if (settled) settled = settle_under_servo(loose_limit, spec_.stress_tolerance);
+  // The floaters left (rattlers, a few per mille to a few %) are removed, and with them any
+  // sphere that is left with fewer than 3 contacts: what remains is the 3-core of the contact
+  // graph.  A rattler carries almost no force, so the wall stresses barely move.
+  prune_floaters();
   const std::size_t floaters = count_floaters();
   std::size_t pairs = 0, wall_contacts = 0;
   contact_counts(&pairs, &wall_contacts, nullptr);

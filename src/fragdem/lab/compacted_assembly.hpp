@@ -21,18 +21,20 @@
 //      sigma0 each (stress = normal force / current face area), and the stiffness is raised to
 //      the caller's in steps of x3 under the servo: the walls back off and the contacts keep
 //      their forces with smaller overlaps (a radius shrink would open the weaker contacts).
-//   3. Floaters, spheres with fewer than 3 contacts (wall contacts count).  Each is moved to
-//      the centre of the largest sphere that fits in its cage (max-min distance to the
-//      neighbouring surfaces and walls) and given that radius plus a small overlap, capped to
-//      the size band [s R_min, s ratio R_min]; the assembly is then settled under the servo.
-//      Growing, not removing, is what P&C and the seed do ("by adjusting the radius of these
-//      particles, we can increase their coordination number"); removing the cage-free ones
-//      would raise the porosity and, tried here, set off a cascade of new floaters.
-//      KNOWN LIMIT: with mortar-like stiffness (sigma0 R / k ~ 1e-5) the rounds take the
-//      floaters from ~9 % to 1-4 % and then stall (a grown sphere pushes its cage open); the
-//      count left is returned in `floaters` and `converged` is false when it exceeds
-//      max_floaters.
-//
+//   3. Floaters, spheres with fewer than 3 contacts (wall contacts count).  At the soft
+//      stiffness, before the stiffening, each is moved to the centre of the largest sphere that
+//      fits in its cage (max-min distance to the neighbouring surfaces and walls) and given
+//      that radius plus a small overlap, capped to the size band [s R_min, s ratio R_min]; the
+//      assembly is then settled under the servo.  Growing is what P&C and the seed do; done at
+//      the soft stiffness a round costs a few servo cycles (at the true stiffness, as first
+//      written, the rounds cost 90 % of the steps and stalled at 1-4 % floaters).  The
+//      stiffening opens the contacts that carried almost no force, and what remains after it
+//      (measured: 6 % of 1,000 spheres in a 10-diameter box, 5.6 % of 4,000, of which 80 % in
+//      the layers along the walls that the specimen cut removes; inside, ~2-3 %, the rattler
+//      fraction of a jammed frictionless packing) is removed together with any sphere that
+//      the removal leaves with fewer than 3 contacts: the result is the 3-core of the contact
+//      graph, so no floater is left, at the price of a porosity about 1 % higher inside.
+//      The count is returned in `removed_floaters`.
 // Lives in lab/ because it drives an Engine (genesis/ may depend on core only).
 // Reproducible: a seed gives the same assembly for a given thread count (the engine is
 // deterministic per thread count).
@@ -79,7 +81,7 @@ struct CompactionSpec {
   // two contacts are never balanced, so before the last floater growth it cannot go much
   // below ~0.05; a smaller value is used as 0.05.
   double unbalanced_tolerance = 0.05;
-  std::size_t max_floaters = 0;        // floaters tolerated at the end
+  std::size_t max_floaters = 0;        // floaters the growth rounds may leave for removal
   int threads = 1;
   long long max_steps = 2'000'000;     // budget of engine steps (all stages together)
   std::function<void(const CompactionProgress&)> progress;  // optional

@@ -39,6 +39,7 @@ void BondStore::add(std::uint32_t a, std::uint32_t b, const BondParams& p, const
     kn_soft.push_back(p.kn_soft);
     ks_soft.push_back(p.ks_soft);
     damage.push_back(0.0);
+    shear_damage.push_back(0.0);
     opening.push_back(0.0);
     shear_displacement.push_back(Vec3::Zero());
   }
@@ -100,15 +101,15 @@ void BondStore::refresh_slots(const ParticleStore& p) {
 
 Vec3 BondStore::force_on_b(std::size_t k) const {
   if (model == BondModel::kParallel) return fs[k] - fn[k] * normal[k];
-  const double keep = 1.0 - damage[k];
-  return -keep * (ks[k] * shear_displacement[k] + kn[k] * std::max(opening[k], 0.0) * normal[k]);
+  return -((1.0 - shear_damage[k]) * ks[k] * shear_displacement[k] +
+           (1.0 - damage[k]) * kn[k] * std::max(opening[k], 0.0) * normal[k]);
 }
 
 double BondStore::stored_energy(std::size_t k) const {
   if (model == BondModel::kParallel)
     return bond::parallel_bond_energy(kn[k], ks[k], bond::ParallelBondSection::of(radius[k]), fn[k], fs[k], mn[k], ms[k]);
   const double u = std::max(opening[k], 0.0);
-  return 0.5 * (1.0 - damage[k]) * (kn[k] * u * u + ks[k] * shear_displacement[k].squaredNorm());
+  return 0.5 * ((1.0 - damage[k]) * kn[k] * u * u + (1.0 - shear_damage[k]) * ks[k] * shear_displacement[k].squaredNorm());
 }
 
 BondParams BondStore::params(std::size_t k) const {
@@ -133,6 +134,7 @@ void BondStore::add_copy(const BondStore& src, std::size_t k, std::uint32_t a, s
   normal[n] = src.normal[k];
   if (model == BondModel::kSoftening) {
     damage[n] = src.damage[k];
+    shear_damage[n] = src.shear_damage[k];
     opening[n] = src.opening[k];
     shear_displacement[n] = src.shear_displacement[k];
   } else {

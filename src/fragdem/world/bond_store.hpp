@@ -87,9 +87,10 @@ class BondStore {
   // strengths.  Parallel only (empty for softening): fn, mn, fs, ms, rest_length.
   std::vector<double> fn, mn;
   std::vector<Vec3> fs, ms, normal;
-  // Softening only (empty for parallel): the softening stiffnesses [N/m], the damage D, the
-  // normal opening u_n [m] and the shear displacement u_s [m] of the last step.
-  std::vector<double> kn_soft, ks_soft, damage, opening;
+  // Softening only (empty for parallel): the softening stiffnesses [N/m], the damage of the
+  // normal spring D_n and of the shear spring D_s, the normal opening u_n [m] and the shear
+  // displacement u_s [m] of the last step.
+  std::vector<double> kn_soft, ks_soft, damage, shear_damage, opening;
   std::vector<Vec3> shear_displacement;
 
  private:
@@ -98,7 +99,7 @@ class BondStore {
   void for_each_array(F&& f) {
     f(id_a), f(id_b), f(slot_a), f(slot_b), f(radius), f(kn), f(ks), f(tensile_strength), f(shear_strength);
     f(rest_length), f(type), f(fn), f(mn), f(fs), f(ms), f(normal);
-    f(kn_soft), f(ks_soft), f(damage), f(opening), f(shear_displacement);
+    f(kn_soft), f(ks_soft), f(damage), f(shear_damage), f(opening), f(shear_displacement);
   }
 };
 

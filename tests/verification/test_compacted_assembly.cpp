@@ -4,8 +4,9 @@
 //    plane (linear law, series rule: a pair of one material of stiffness k_m has k = k_m / 2),
 //    and the average stress tensor of the assembly, (1/V) sum_c f_c (x) l_c over all contacts,
 //    are within 5 % of sigma0 on every axis;
-//  - few spheres have fewer than 3 contacts (every pair tested, wall contacts counted; none,
-//    the requirement, is a disabled test until it is met);
+//  - no sphere has fewer than 3 contacts (every pair tested, wall contacts counted), and the
+//    rattlers removed to get there are a few % (a jammed frictionless packing has 2-5 %,
+//    more along walls);
 //  - the radii lie in the requested band times the reported uniform scale, and the porosity is
 //    that of a dense random packing away from the walls;
 //  - a seed reproduces the assembly bit for bit; another seed gives another.
@@ -123,21 +124,19 @@ TEST(CompactedAssembly, AverageStressTensorIsIsotropicSigma0) {
       EXPECT_NEAR(s(r, c), r == c ? kSigma0 : 0.0, 0.05 * kSigma0) << "component " << r << c;
 }
 
-// The requirement of issue 6; NOT MET yet with mortar-like stiffness (2-4 % of the spheres
-// remain floaters, lab/compacted_assembly.hpp "KNOWN LIMIT").  Enable once it is.
-TEST(CompactedAssembly, DISABLED_LeavesNoFloaters) {
+TEST(CompactedAssembly, LeavesNoFloaters) {
   const auto& a = mortar();
   const auto c = contact_counts(a);
   EXPECT_EQ(std::count_if(c.begin(), c.end(), [](int v) { return v < 3; }), 0);
+  EXPECT_EQ(a.floaters, 0u);
   EXPECT_TRUE(a.converged);
+  // Rattlers removed: a few % of a box ~9 diameters wide, most of them along its walls.
+  EXPECT_LT(static_cast<double>(a.removed_floaters), 0.08 * static_cast<double>(a.placed));
 }
 
-TEST(CompactedAssembly, FewFloatersAndADenseContactNetwork) {
+TEST(CompactedAssembly, ADenseContactNetwork) {
   const auto& a = mortar();
   const auto c = contact_counts(a);
-  const auto floaters = static_cast<std::size_t>(std::count_if(c.begin(), c.end(), [](int v) { return v < 3; }));
-  EXPECT_EQ(a.floaters, floaters);
-  EXPECT_LT(static_cast<double>(floaters), 0.05 * static_cast<double>(c.size()));
   // A dense frictionless packing: about 6 contacts per sphere (isostatic), fewer by the box.
   std::size_t pairs2 = 0;
   for (int v : c) pairs2 += static_cast<std::size_t>(v);
@@ -190,16 +189,17 @@ TEST(CompactedAssembly, RadiiStayInTheBandAndThePackingIsDense) {
 }
 
 TEST(CompactedAssembly, ASeedReproducesTheAssembly) {
-  const auto spec = mortar_spec(0.017, 11);  // ~330 spheres
-  const auto a = compacted_assembly(spec);
-  const auto b = compacted_assembly(spec);
+  const auto& a = mortar();
+  const auto b = compacted_assembly(mortar_spec(0.024, 3));
   ASSERT_EQ(a.centres.size(), b.centres.size());
   for (std::size_t i = 0; i < a.centres.size(); ++i) {
     EXPECT_EQ(a.centres[i], b.centres[i]);
     EXPECT_EQ(a.radii[i], b.radii[i]);
   }
   EXPECT_EQ(a.steps, b.steps);
-  const auto c = compacted_assembly(mortar_spec(0.017, 12));
+  auto other = mortar_spec(0.024, 4);
+  other.max_steps = 1;  // the radii are drawn before any step
+  const auto c = compacted_assembly(other);
   EXPECT_NE(a.radii, c.radii);
 }
 
