@@ -36,6 +36,8 @@ add_executable(fuzz_scenario_reader
 target_include_directories(fuzz_scenario_reader PRIVATE ${fragdem_src})
 target_compile_definitions(fuzz_scenario_reader PRIVATE TOML_HEADER_ONLY=0)
 set_source_files_properties(toml_implementation.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=unreachable)
+# Its TOML_IMPLEMENTATION must not reach the other sources of a unity batch.
+set_source_files_properties(toml_implementation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 target_compile_options(fuzz_scenario_reader PRIVATE ${fuzz_flags} -gline-tables-only -O1)
 target_link_options(fuzz_scenario_reader PRIVATE ${fuzz_flags})

@@ -9,26 +9,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/cli.hpp"
+
 namespace fs = std::filesystem;
+using fragdem::test_support::run_cli;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string err;
-};
-
-Result run_cli(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(FRAGDEM_BINARY) + " " + args + " 2> " + err.string() + " > /dev/null";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-}
-
-fs::path fresh_dir(const std::string& name) {
+fs::path cli_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("fragdem_cli_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
@@ -67,7 +55,7 @@ std::string two_balls(const std::string& dt, const std::string& vel) {
 }  // namespace
 
 TEST(Cli, InvalidScenarioExitsNonZeroWithPositionAndWritesNothing) {
-  const fs::path d = fresh_dir("invalid");
+  const fs::path d = cli_dir("invalid");
   std::string text = two_balls("auto", "1");
   text.replace(text.find("poisson = 0.2"), 13, "poisson = 0.7\nfriciton = 0.3");
   std::ofstream(d / "bad.toml") << text;
@@ -82,7 +70,7 @@ TEST(Cli, InvalidScenarioExitsNonZeroWithPositionAndWritesNothing) {
 }
 
 TEST(Cli, ValidScenarioChecksAndCompletes) {
-  const fs::path d = fresh_dir("valid");
+  const fs::path d = cli_dir("valid");
   std::ofstream(d / "ok.toml") << two_balls("auto", "1");
   EXPECT_EQ(run_cli("check " + (d / "ok.toml").string(), d).code, 0);
   const auto r = run_cli("run " + (d / "ok.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
@@ -97,7 +85,7 @@ TEST(Cli, ValidScenarioChecksAndCompletes) {
 TEST(Cli, InstabilityFailsWithCauseAndParticle) {
   // A time step far above the critical one (~1e-6 s here) lets the spheres pass through each
   // other: the run must stop with status failed and name the time step as the likely cause.
-  const fs::path d = fresh_dir("unstable");
+  const fs::path d = cli_dir("unstable");
   std::ofstream(d / "boom.toml") << two_balls("2e-4 s", "100");
   const auto r = run_cli("run " + (d / "boom.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
   EXPECT_EQ(r.code, 1) << r.err;

@@ -14,29 +14,18 @@
 #include "fragdem/run/plot_fit.hpp"
 #include "fragdem/run/plot_gnuplot.hpp"
 
+#include "support/cli.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
+using fragdem::test_support::run_cli;
 using fragdem::test_support::slurp;
 using fragdem::run::fit_curve;
 using fragdem::run::FitModel;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result run_cli(const std::string& args, const fs::path& dir, const std::string& env = "") {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = env + " " + std::string(FRAGDEM_BINARY) + " " + args + " > " +
-                          out.string() + " 2> " + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-fs::path fresh_dir(const std::string& name) {
+fs::path plot_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("fragdem_plot_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
@@ -158,7 +147,7 @@ TEST(PlotFit, EquationText) {
 
 TEST(Plot, RunDirectoryGivesEnergyPng) {
   SKIP_WITHOUT_GNUPLOT();
-  const fs::path d = fresh_dir("run");
+  const fs::path d = plot_dir("run");
   std::ofstream(d / "two.toml") << R"([run]
 name = "two"
 [[material]]
@@ -202,7 +191,7 @@ history_every = 5
 
 TEST(Plot, LabRunGivesForceDisplacementAndBrokenBonds) {
   SKIP_WITHOUT_GNUPLOT();
-  const fs::path d = fresh_dir("lab");
+  const fs::path d = plot_dir("lab");
   {
     std::ofstream h(d / "history.csv");
     h << "time,step,kinetic_energy,lab.platen_displacement,lab.platen_force,lab.broken_bonds\n";
@@ -223,7 +212,7 @@ TEST(Plot, LabRunGivesForceDisplacementAndBrokenBonds) {
 
 TEST(Plot, SweepSummaryFitsAndFitsJson) {
   SKIP_WITHOUT_GNUPLOT();
-  const fs::path d = fresh_dir("sweep");
+  const fs::path d = plot_dir("sweep");
   {
     // y = 2 x^1.5 exactly, x written with a unit as a range sweep writes it.
     std::ofstream s(d / "summary.csv");
@@ -260,14 +249,14 @@ TEST(Plot, SweepSummaryFitsAndFitsJson) {
 }
 
 TEST(Plot, MissingGnuplotOrDataIsReported) {
-  const fs::path d = fresh_dir("missing");
+  const fs::path d = plot_dir("missing");
   std::ofstream(d / "history.csv") << "time,kinetic_energy\n0,0\n1,1\n";
   const auto p = run_cli("plot " + d.string(), d, "PATH=/nonexistent");
   EXPECT_EQ(p.code, 1);
   EXPECT_NE(p.err.find("gnuplot not found: install gnuplot-nox (scripts/setup does)"),
             std::string::npos)
       << p.err;
-  const fs::path empty = fresh_dir("empty");
+  const fs::path empty = plot_dir("empty");
   const auto e = run_cli("plot " + empty.string(), empty);
   EXPECT_EQ(e.code, 2);
   EXPECT_NE(e.err.find("neither history.csv"), std::string::npos) << e.err;

@@ -14,28 +14,17 @@
 #include "fragdem/run/sweep_csv.hpp"
 #include "fragdem/run/sweep_plan.hpp"
 
+#include "support/cli.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
+using fragdem::test_support::run_cli;
 using fragdem::test_support::slurp;
 using namespace fragdem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result run_cli(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd =
-      std::string(FRAGDEM_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-fs::path fresh_dir(const std::string& name) {
+fs::path sweep_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("fragdem_sweep_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
@@ -98,7 +87,7 @@ std::string cell(const run::CsvTable& t, std::size_t row, const std::string& col
 }  // namespace
 
 TEST(SweepPlan, RangesGridOrderSeedsAndZip) {
-  const fs::path d = fresh_dir("plan");
+  const fs::path d = sweep_dir("plan");
   const fs::path f = write_scenario(d, R"([sweep]
 parameters = { "generate[0].radius" = { from = "0.1 mm", to = "0.4 mm", count = 4 }, "material[0].friction" = [0.2, 0.5], "output.history_every" = { from = 1, to = 1000, count = 4, scale = "log" } }
 replicas = 2
@@ -140,7 +129,7 @@ combine = "zip"
 }
 
 TEST(SweepPlan, BadInputIsReportedWithPositions) {
-  const fs::path d = fresh_dir("plan_bad");
+  const fs::path d = sweep_dir("plan_bad");
   const fs::path f = write_scenario(d, R"([sweep]
 parameters = { "material[0].friction" = [], "generate[0].radius" = { from = "1 mm", to = "2 MPa", count = 0 } }
 replicas = 0
@@ -172,7 +161,7 @@ jbos = 2
 }
 
 TEST(Sweep, TwoValuesTimesTwoReplicasGiveFourCompletedRows) {
-  const fs::path d = fresh_dir("grid");
+  const fs::path d = sweep_dir("grid");
   const fs::path f = write_scenario(d, R"([sweep]
 parameters = { "material[0].friction" = [0.2, 0.5] }
 replicas = 2
@@ -228,7 +217,7 @@ replicas = 2
 }
 
 TEST(Sweep, InvalidCombinationBecomesARowAndExitOne) {
-  const fs::path d = fresh_dir("invalid");
+  const fs::path d = sweep_dir("invalid");
   const fs::path f = write_scenario(d, R"([sweep]
 parameters = { "generate[0].radius" = ["1 mm", "-1 mm"] }
 )");
@@ -250,7 +239,7 @@ parameters = { "generate[0].radius" = ["1 mm", "-1 mm"] }
 }
 
 TEST(Sweep, UnknownSweptKeyIsAnInputError) {
-  const fs::path d = fresh_dir("badkey");
+  const fs::path d = sweep_dir("badkey");
   const fs::path f = write_scenario(d, R"([sweep]
 parameters = { "material[0].fricton" = [0.2, 0.5] }
 )");

@@ -9,9 +9,7 @@
 #include "fragdem/genesis/concrete_specimen.hpp"
 #include "fragdem/genesis/synthetic_aggregates.hpp"
 
-using fragdem::Mat3;
-using fragdem::Vec3;
-using namespace fragdem::genesis;
+namespace fragdem::genesis {
 
 namespace {
 
@@ -180,3 +178,5 @@ TEST(AggregateGrading, RandomRotationsAreUniform) {
   EXPECT_LT(mean.norm(), 0.02);
   EXPECT_LT((second - Mat3::Identity() / 3).cwiseAbs().maxCoeff(), 0.015);
 }
+
+}  // namespace fragdem::genesis

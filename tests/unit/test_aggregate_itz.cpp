@@ -9,7 +9,7 @@
 #include "fragdem/genesis/itz_bonds.hpp"
 #include "fragdem/genesis/void_spheres.hpp"
 
-using namespace fragdem::genesis;
+namespace fragdem::genesis {
 
 namespace {
 
@@ -110,3 +110,5 @@ TEST(AggregateItz, VoidsDeleteTheTargetVolumeOfMortar) {
   EXPECT_TRUE(void_spheres(s.r, s.label, 0, 23).deleted.empty());
   EXPECT_THROW(void_spheres(s.r, s.label, total, 23), std::runtime_error);
 }
+
+}  // namespace fragdem::genesis

@@ -22,7 +22,7 @@ using fragdem::genesis::AggregateTemplate;
 
 namespace {
 
-fs::path temp_dir() {
+fs::path scratch_dir() {
   const auto* info = testing::UnitTest::GetInstance()->current_test_info();
   const fs::path d = fs::temp_directory_path() /
                      ("fragdem_" + std::string(info->test_suite_name()) + "_" + info->name());
@@ -107,7 +107,7 @@ std::string error_of(const fs::path& p) {
 
 TEST(AggregateReaders, AllFormatsGiveTheSameTemplate) {
   const Mesh m = shape();
-  const fs::path d = temp_dir();
+  const fs::path d = scratch_dir();
   std::string xyz = "# x y z [mm]\n\n", ascii = ply_header(m, "ascii", "float"),
               stl = "solid test\n";
   for (const Vec3& p : m.v) {
@@ -144,7 +144,7 @@ TEST(AggregateReaders, AllFormatsGiveTheSameTemplate) {
 }
 
 TEST(AggregateReaders, BadFilesNameFileAndLine) {
-  const fs::path d = temp_dir();
+  const fs::path d = scratch_dir();
   const auto expect = [&](const std::string& name, const std::string& content,
                           const std::string& where, const std::string& what) {
     write(d / name, content);

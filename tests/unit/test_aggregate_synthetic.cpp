@@ -11,7 +11,8 @@
 #include "fragdem/run/aggregate_command.hpp"
 
 namespace fs = std::filesystem;
-using namespace fragdem::genesis;
+
+namespace fragdem::genesis {
 
 namespace {
 const std::vector<SyntheticAggregate>& twenty() {
@@ -83,3 +84,5 @@ TEST(AggregateSynthetic, ExampleFilesMatchTheGenerator) {
     EXPECT_NEAR(files[k].flatness(), twenty()[k].shape.flatness(), 1e-6) << files[k].name;
   }
 }
+
+}  // namespace fragdem::genesis

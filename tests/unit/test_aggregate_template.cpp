@@ -9,9 +9,7 @@
 #include "fragdem/genesis/aggregate_template.hpp"
 #include "fragdem/genesis/synthetic_aggregates.hpp"
 
-using fragdem::Mat3;
-using fragdem::Vec3;
-using namespace fragdem::genesis;
+namespace fragdem::genesis {
 
 namespace {
 
@@ -152,3 +150,5 @@ TEST(AggregateTemplate, BadCloudsAreRejected) {
   for (int i = 0; i < 10; ++i) line.emplace_back(i, 2 * i, 3 * i);
   EXPECT_THROW(make_aggregate_template(line, "line"), std::invalid_argument);
 }
+
+}  // namespace fragdem::genesis

@@ -17,24 +17,24 @@ namespace {
 using measure::GrainContact;
 using measure::GrainStress;
 
-constexpr double kR = 0.5e-3;  // [m]
-constexpr double kD = 2.0 * kR;
+constexpr double kRadius = 0.5e-3;  // [m]
+constexpr double kD = 2.0 * kRadius;
 constexpr double kF = 10.0;  // [N]
-const double kVolume = 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
-const double kPair = 3.0 * kF / (2.0 * std::numbers::pi * kR * kR);  // 2 F R / V [Pa]
-constexpr double kTol = 1e-12;                                       // relative
+const double kGrainVolume = 4.0 / 3.0 * std::numbers::pi * kRadius * kRadius * kRadius;
+const double kPair = 3.0 * kF / (2.0 * std::numbers::pi * kRadius * kRadius);  // 2 F R / V [Pa]
+constexpr double kRelTol = 1e-12;                                              // relative
 
 constexpr CriterionKind kAll[] = {CriterionKind::kMaxContactForce, CriterionKind::kMeanStress,
                                   CriterionKind::kOctahedralShear, CriterionKind::kTsoungui,
                                   CriterionKind::kMeanNormalForce};
 
 void add_pair(std::vector<GrainContact>& c, const Vec3& axis, double f) {
-  c.push_back({kR * axis, -f * axis});  // centroid at the origin, force pointing inward
-  c.push_back({-kR * axis, f * axis});
+  c.push_back({kRadius * axis, -f * axis});  // centroid at the origin, force pointing inward
+  c.push_back({-kRadius * axis, f * axis});
 }
 
 GrainStress stress_of(const std::vector<GrainContact>& contacts) {
-  return measure::grain_stress(Vec3::Zero(), kVolume, contacts);
+  return measure::grain_stress(Vec3::Zero(), kGrainVolume, contacts);
 }
 
 double value(CriterionKind kind, const GrainStress& s) { return criterion_stress(kind, s, kD); }
@@ -44,15 +44,15 @@ TEST(BreakageCriteria, DiametralPair) {
   add_pair(c, Vec3::UnitZ(), kF);
   const GrainStress s = stress_of(c);
   // Principal stresses (s, 0, 0) with s = 2 F R / V.
-  const double fd2 = kF / (4.0 * kR * kR);  // F / d^2
-  EXPECT_NEAR(value(CriterionKind::kMaxContactForce, s), fd2, kTol * fd2);
-  EXPECT_NEAR(value(CriterionKind::kMeanNormalForce, s), fd2, kTol * fd2);
-  EXPECT_NEAR(value(CriterionKind::kMeanStress, s), kPair / 3.0, kTol * kPair);
+  const double fd2 = kF / (4.0 * kRadius * kRadius);  // F / d^2
+  EXPECT_NEAR(value(CriterionKind::kMaxContactForce, s), fd2, kRelTol * fd2);
+  EXPECT_NEAR(value(CriterionKind::kMeanNormalForce, s), fd2, kRelTol * fd2);
+  EXPECT_NEAR(value(CriterionKind::kMeanStress, s), kPair / 3.0, kRelTol * kPair);
   // (s - 3 * 0) / 2.
-  EXPECT_NEAR(value(CriterionKind::kTsoungui, s), kPair / 2.0, kTol * kPair);
+  EXPECT_NEAR(value(CriterionKind::kTsoungui, s), kPair / 2.0, kRelTol * kPair);
   // (1/3) sqrt(s^2 + 0 + s^2) = sqrt(2) s / 3.
   EXPECT_NEAR(value(CriterionKind::kOctahedralShear, s), std::sqrt(2.0) * kPair / 3.0,
-              kTol * kPair);
+              kRelTol * kPair);
 }
 
 TEST(BreakageCriteria, IsotropicCompression) {
@@ -62,12 +62,12 @@ TEST(BreakageCriteria, IsotropicCompression) {
   add_pair(c, Vec3::UnitZ(), kF);
   const GrainStress s = stress_of(c);
   const double fd2 = kF / (kD * kD);
-  EXPECT_NEAR(value(CriterionKind::kMeanStress, s), kPair, kTol * kPair);  // p = s
+  EXPECT_NEAR(value(CriterionKind::kMeanStress, s), kPair, kRelTol * kPair);  // p = s
   EXPECT_NEAR(value(CriterionKind::kOctahedralShear, s), 0.0, 1e-10 * kPair);
   // (s - 3 s) / 2 = -s: isotropic compression puts the centre in compression, no tension.
   EXPECT_NEAR(value(CriterionKind::kTsoungui, s), -kPair, 1e-10 * kPair);
-  EXPECT_NEAR(value(CriterionKind::kMaxContactForce, s), fd2, kTol * fd2);
-  EXPECT_NEAR(value(CriterionKind::kMeanNormalForce, s), fd2, kTol * fd2);
+  EXPECT_NEAR(value(CriterionKind::kMaxContactForce, s), fd2, kRelTol * fd2);
+  EXPECT_NEAR(value(CriterionKind::kMeanNormalForce, s), fd2, kRelTol * fd2);
   // A negative criterion stress never reaches a positive strength.
   EXPECT_FALSE(should_break(CriterionKind::kTsoungui, s, kD, 1.0, 0.0));
 }
@@ -79,13 +79,13 @@ TEST(BreakageCriteria, TwoUnequalPairsSeparateMaxFromMean) {
   add_pair(c, Vec3::UnitX(), 0.25 * kF);
   const GrainStress s = stress_of(c);
   const double d2 = kD * kD;
-  EXPECT_NEAR(value(CriterionKind::kMaxContactForce, s), kF / d2, kTol * kF / d2);
-  EXPECT_NEAR(value(CriterionKind::kMeanNormalForce, s), 0.625 * kF / d2, kTol * kF / d2);
-  EXPECT_NEAR(value(CriterionKind::kMeanStress, s), 1.25 * kPair / 3.0, kTol * kPair);
-  EXPECT_NEAR(value(CriterionKind::kTsoungui, s), 0.5 * kPair, kTol * kPair);
+  EXPECT_NEAR(value(CriterionKind::kMaxContactForce, s), kF / d2, kRelTol * kF / d2);
+  EXPECT_NEAR(value(CriterionKind::kMeanNormalForce, s), 0.625 * kF / d2, kRelTol * kF / d2);
+  EXPECT_NEAR(value(CriterionKind::kMeanStress, s), 1.25 * kPair / 3.0, kRelTol * kPair);
+  EXPECT_NEAR(value(CriterionKind::kTsoungui, s), 0.5 * kPair, kRelTol * kPair);
   // (1/3) sqrt((3/4)^2 + (1/4)^2 + 1) s = sqrt(26) s / 12.
   EXPECT_NEAR(value(CriterionKind::kOctahedralShear, s), std::sqrt(26.0) * kPair / 12.0,
-              kTol * kPair);
+              kRelTol * kPair);
 }
 
 TEST(BreakageCriteria, TsounguiGrowsWithLateralTension) {
@@ -95,12 +95,12 @@ TEST(BreakageCriteria, TsounguiGrowsWithLateralTension) {
   add_pair(c, Vec3::UnitX(), -0.5 * kF);
   const GrainStress s = stress_of(c);
   // (s - 3 (-s/2)) / 2 = 5 s / 4, larger than the s / 2 of the lone diametral pair.
-  EXPECT_NEAR(value(CriterionKind::kTsoungui, s), 1.25 * kPair, kTol * kPair);
+  EXPECT_NEAR(value(CriterionKind::kTsoungui, s), 1.25 * kPair, kRelTol * kPair);
   // Normal forces F, F, -F/2, -F/2: max F, mean F/4.
   const double d2 = kD * kD;
-  EXPECT_NEAR(value(CriterionKind::kMaxContactForce, s), kF / d2, kTol * kF / d2);
-  EXPECT_NEAR(value(CriterionKind::kMeanNormalForce, s), 0.25 * kF / d2, kTol * kF / d2);
-  EXPECT_NEAR(value(CriterionKind::kMeanStress, s), kPair / 6.0, kTol * kPair);
+  EXPECT_NEAR(value(CriterionKind::kMaxContactForce, s), kF / d2, kRelTol * kF / d2);
+  EXPECT_NEAR(value(CriterionKind::kMeanNormalForce, s), 0.25 * kF / d2, kRelTol * kF / d2);
+  EXPECT_NEAR(value(CriterionKind::kMeanStress, s), kPair / 6.0, kRelTol * kPair);
 }
 
 TEST(BreakageCriteria, ReadsTheGivenPrincipalStresses) {

@@ -7,10 +7,12 @@
 
 #include "fragdem/measure/breakage_indices.hpp"
 
+#include "support/units.hpp"
+
 namespace fragdem::measure {
 namespace {
 
-constexpr double kMm = 1e-3;
+using test_support::kMm;
 
 // One decade, straight on the log axis: 0 % at 0.1 mm to 100 % at 1 mm, so F(x) = x + 1 with
 // x = log10(d / 1 mm), slope one per decade.

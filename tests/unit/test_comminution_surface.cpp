@@ -10,7 +10,7 @@
 #include "fragdem/theory/comminution_surface.hpp"
 #include "fragdem/theory/psd_law.hpp"
 
-using namespace fragdem::theory;
+namespace fragdem::theory {
 
 namespace {
 constexpr double kRb = 0.5e-3, kRm = 2e-3, kMass = 0.01, kRho = 2650;
@@ -43,3 +43,5 @@ TEST(ComminutionSurface, OneSizeIsExactAndBadInputThrows) {
   EXPECT_THROW(sample_surface(step, 1e-3, 2e-3, 0, kMass, kRho), std::invalid_argument);
   EXPECT_THROW(sample_surface(step, 1e-3, 2e-3, 4, 0.0, kRho), std::invalid_argument);
 }
+
+}  // namespace fragdem::theory

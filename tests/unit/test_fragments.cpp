@@ -11,10 +11,12 @@
 
 #include "fragdem/measure/fragments.hpp"
 
+#include "support/units.hpp"
+
 namespace fragdem::measure {
 namespace {
 
-constexpr double kMm = 1e-3;
+using test_support::kMm;
 
 double ball_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 

@@ -9,10 +9,12 @@
 
 #include "fragdem/measure/particle_shape.hpp"
 
+#include "support/units.hpp"
+
 namespace fragdem::measure {
 namespace {
 
-constexpr double kMm = 1e-3;
+using test_support::kMm;
 
 // An arbitrary proper rotation (no symmetry axis of the test bodies).
 Mat3 arbitrary_rotation() {

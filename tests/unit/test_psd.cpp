@@ -6,10 +6,12 @@
 
 #include "fragdem/measure/psd.hpp"
 
+#include "support/units.hpp"
+
 namespace fragdem::measure {
 namespace {
 
-constexpr double kMm = 1e-3;
+using test_support::kMm;
 
 // Four particles: sizes 2, 1, 4, 1 mm with masses 3, 1, 4, 2 kg (total 10).  Sorted and merged:
 // 1 mm holds 1 + 2 = 3 kg (30 %), 2 mm 3 kg (60 %), 4 mm 4 kg (100 %).

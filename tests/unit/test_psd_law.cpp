@@ -6,7 +6,7 @@
 
 #include "fragdem/theory/psd_law.hpp"
 
-using namespace fragdem::theory;
+namespace fragdem::theory {
 
 TEST(PsdLaw, LimitsAndMixtureByHand) {
   PsdLaw law{0.25, 1e-3, 2e-3, 2.5};
@@ -54,3 +54,5 @@ TEST(PsdLaw, FitRejectsBadInput) {
   std::vector<PsdPointRadius> ok{{1e-3, 0.5}, {2e-3, 1.0}};
   EXPECT_THROW(fit_psd_law(ok, 2e-3, 3.0), std::invalid_argument);
 }
+
+}  // namespace fragdem::theory

@@ -9,8 +9,7 @@
 
 #include "fragdem/breakage/replacement.hpp"
 
-using namespace fragdem;
-using namespace fragdem::breakage;
+namespace fragdem::breakage {
 
 namespace {
 
@@ -171,3 +170,5 @@ TEST(Replacement, ReportsOverlapsWithNeighboursAndRejectsBadRequests) {
   EXPECT_THROW(replace_grains(world, std::span(&rq1, 1), bonded, next_cluster), std::invalid_argument)
       << "a bonded template without make_bond";
 }
+
+}  // namespace fragdem::breakage

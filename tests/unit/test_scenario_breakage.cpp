@@ -10,10 +10,14 @@
 #include "fragdem/io/scenario_keys.hpp"
 #include "fragdem/io/scenario_reader.hpp"
 
+#include "support/scenario_issues.hpp"
+
 namespace fragdem::io {
 namespace {
 
-const std::string kBase = R"toml(
+using test_support::issue_lines;
+
+const std::string kBreakageBase = R"toml(
 [[material]]
 name = "zeolite"
 density = "2180 kg/m^3"
@@ -30,17 +34,6 @@ name = "run"
 until = { steps = 10 }
 )toml";
 
-std::string issues_of(const std::string& text) {
-  try {
-    read_scenario_string(text, "t.toml");
-  } catch (const ScenarioError& e) {
-    std::string out;
-    for (const auto& i : e.issues()) out += i.key_path + ": " + i.message + "\n";
-    return out;
-  }
-  return "(valid)";
-}
-
 const KeySpec& key(const std::string& path) {
   for (const auto& k : scenario_keys())
     if (k.path == path) return k;
@@ -50,7 +43,7 @@ const KeySpec& key(const std::string& path) {
 }  // namespace
 
 TEST(ScenarioBreakage, SeedTableReadsToSiValues) {
-  const auto s = read_scenario_string(kBase + R"toml(
+  const auto s = read_scenario_string(kBreakageBase + R"toml(
 [breakage]
 sigma0 = "12 MPa"
 weibull_modulus = 3
@@ -72,11 +65,11 @@ materials = ["zeolite"]
   EXPECT_EQ(b.mass, "lose");
   EXPECT_FALSE(b.reference_diameter.has_value());
   ASSERT_EQ(b.materials.size(), 1u);
-  EXPECT_FALSE(read_scenario_string(kBase, "t.toml").breakage.enabled);
+  EXPECT_FALSE(read_scenario_string(kBreakageBase, "t.toml").breakage.enabled);
 }
 
 TEST(ScenarioBreakage, MistakesAreReportedWithTheirKeys) {
-  const std::string bad = issues_of(kBase + R"toml(
+  const std::string bad = issue_lines(kBreakageBase + R"toml(
 [breakage]
 criterion = "max_force"
 check_every = 0
@@ -88,9 +81,9 @@ materials = ["sand"]
   EXPECT_NE(bad.find("breakage.check_every"), std::string::npos) << bad;   // >= 1
   EXPECT_NE(bad.find("breakage.fragment_bond"), std::string::npos) << bad; // bonded template
   EXPECT_NE(bad.find("breakage.materials"), std::string::npos) << bad;     // unknown material
-  const std::string bond = issues_of(kBase + "[breakage]\nsigma0 = \"12 MPa\"\nfragment_bond = \"glue\"\n");
+  const std::string bond = issue_lines(kBreakageBase + "[breakage]\nsigma0 = \"12 MPa\"\nfragment_bond = \"glue\"\n");
   EXPECT_NE(bond.find("breakage.fragment_bond"), std::string::npos) << bond;
-  EXPECT_EQ(issues_of(kBase + "[breakage]\nsigma0 = \"12 MPa\"\nfragments = \"ciantia14\"\n"), "(valid)")
+  EXPECT_EQ(issue_lines(kBreakageBase + "[breakage]\nsigma0 = \"12 MPa\"\nfragments = \"ciantia14\"\n"), "(valid)")
       << "an unbonded template needs no fragment bond";
 }
 

@@ -18,12 +18,18 @@
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/lab/world_builder.hpp"
 
+#include "support/scenario_issues.hpp"
+
 namespace fragdem::io {
 namespace {
 
-constexpr const char* kFile = "test.toml";
+using test_support::at;
+using test_support::dump;
+using test_support::expect_issue;
+using test_support::issues_of;
+using test_support::kScenarioFile;
 
-const std::string kBase = R"toml(
+const std::string kFillBase = R"toml(
 [[material]]
 name = "zeolite"
 density = "2180 kg/m^3"
@@ -50,52 +56,6 @@ d50 = "1.36 mm"
 solid_fraction = 0.2266
 )toml";
 
-std::vector<ScenarioIssue> issues_of(const std::string& text, const std::string& file = kFile) {
-  try {
-    read_scenario_string(text, file);
-  } catch (const ScenarioError& e) {
-    return e.issues();
-  }
-  ADD_FAILURE() << "expected a ScenarioError for:\n" << text;
-  return {};
-}
-
-// "FILE:L:C" of the nth occurrence of `needle` in `text`.
-std::string at(const std::string& text, const std::string& needle, int nth = 0,
-               const std::string& file = kFile) {
-  std::size_t p = text.find(needle);
-  for (int i = 0; i < nth && p != std::string::npos; ++i) p = text.find(needle, p + 1);
-  EXPECT_NE(p, std::string::npos) << needle;
-  int line = 1, col = 1;
-  for (std::size_t i = 0; i < p && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return fmt::format("{}:{}:{}", file, line, col);
-}
-
-std::string dump(const std::vector<ScenarioIssue>& issues) {
-  std::string s;
-  for (const auto& i : issues) s += "  " + i.format() + "\n";
-  return s;
-}
-
-void expect_issue(const std::vector<ScenarioIssue>& issues, const std::string& position,
-                  const std::string& key_path, const std::string& text) {
-  for (const auto& i : issues) {
-    const std::string pos = fmt::format("{}:{}:{}", i.where.file, i.where.line, i.where.column);
-    if (pos == position && i.key_path == key_path && i.message.find(text) != std::string::npos)
-      return;
-  }
-  ADD_FAILURE() << "no issue at " << position << " for `" << key_path << "` containing \"" << text
-                << "\"; issues were:\n"
-                << dump(issues);
-}
-
 // A scratch folder for scenario and CSV files, removed afterwards.
 struct TempDir {
   std::filesystem::path path;
@@ -107,12 +67,12 @@ struct TempDir {
 };
 
 TEST(ScenarioRandomFill, CylinderWithSeedGradingParsesToSi) {
-  const std::string text = kBase + kSeedFill + R"toml(
+  const std::string text = kFillBase + kSeedFill + R"toml(
 min_gap = "0.01 mm"
 max_attempts = 500
 velocity = "0 0 -0.1 m/s"
 )toml";
-  const Scenario s = read_scenario_string(text, kFile);
+  const Scenario s = read_scenario_string(text, kScenarioFile);
   ASSERT_EQ(s.generators.size(), 1u);
   const auto& g = std::get<RandomFillGenerator>(s.generators[0]);
   EXPECT_EQ(g.material, "zeolite");
@@ -147,7 +107,7 @@ velocity = "0 0 -0.1 m/s"
 }
 
 TEST(ScenarioRandomFill, BoxUniformCountAndDefaults) {
-  const std::string text = kBase + R"toml(
+  const std::string text = kFillBase + R"toml(
 [[generate]]
 kind = "random_fill"
 material = "zeolite"
@@ -171,7 +131,7 @@ sd_diameter = "0.1 mm"
 min_diameter = "0.9 mm"
 count = 10
 )toml";
-  const Scenario s = read_scenario_string(text, kFile);
+  const Scenario s = read_scenario_string(text, kScenarioFile);
   ASSERT_EQ(s.generators.size(), 2u);
   const auto& box = std::get<RandomFillGenerator>(s.generators[0]);
   const auto& b = std::get<genesis::FillBox>(box.region);
@@ -201,7 +161,7 @@ TEST(ScenarioRandomFill, TableSizesReadTheCsvNextToTheScenario) {
                                               "0.0008, 0\n"
                                               "0.0012, 40\n\n"
                                               "0.0016, 100\n";
-  const std::string text = kBase + R"toml(
+  const std::string text = kFillBase + R"toml(
 [[generate]]
 kind = "random_fill"
 material = "zeolite"
@@ -239,11 +199,11 @@ height = "30 mm"
 sizes = "table"
 count = 20
 )toml";
-  const std::string text = kBase + entry + "psd_file = \"bad.csv\"\n" + entry +
+  const std::string text = kFillBase + entry + "psd_file = \"bad.csv\"\n" + entry +
                            "psd_file = \"text.csv\"\n" + entry + "psd_file = \"none.csv\"\n" +
                            entry;
   const std::string file = (dir.path / "s.toml").string();
-  const auto issues = issues_of(text, file);
+  const auto issues = issues_of(text, {}, file);
   expect_issue(issues, at(text, "\"bad.csv\"", 0, file), "generate[0].psd_file",
                "\"bad.csv\" line 4: percent passing must not decrease");
   expect_issue(issues, at(text, "\"text.csv\"", 0, file), "generate[1].psd_file",
@@ -284,7 +244,7 @@ TEST(ScenarioRandomFill, EachErrorHasItsPositionAndKey) {
       /*16*/ fill + cyl + normal + "min_diameter = \"1.4 mm\"\nmax_diameter = \"1.3 mm\"\n" + n100,
       /*17*/ fill + cyl + normal + n100 + "max_attempts = 0\n",
   };
-  std::string text = kBase;
+  std::string text = kFillBase;
   std::vector<std::size_t> starts;  // offset of each entry's [[generate]] header
   for (const auto& e : entries) {
     text += "\n";
@@ -366,8 +326,8 @@ double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r
 // The seed's assembly (sec. 4.5.1) built as a world: every grain inside the 15 x 30 mm cylinder
 // and clear of every other grain (all pairs), the solid volume on target.
 TEST(ScenarioRandomFill, SeedOedometerWorldHasEveryGrainInsideAndNoOverlap) {
-  const std::string text = kBase + kSeedFill;
-  const Scenario s = read_scenario_string(text, kFile);
+  const std::string text = kFillBase + kSeedFill;
+  const Scenario s = read_scenario_string(text, kScenarioFile);
   const auto built = lab::build_world(s);
   const auto& p = built.world.particles;
   const double R = 7.5e-3, H = 30e-3;
@@ -408,7 +368,7 @@ TEST(ScenarioRandomFill, SeedOedometerWorldHasEveryGrainInsideAndNoOverlap) {
   const auto again = lab::build_world(s);
   ASSERT_EQ(again.world.particles.size(), p.size());
   EXPECT_EQ(again.world.particles.x, p.x);
-  const auto other = lab::build_world(read_scenario_string(text + "[run]\nseed = 2\n", kFile));
+  const auto other = lab::build_world(read_scenario_string(text + "[run]\nseed = 2\n", kScenarioFile));
   EXPECT_NE(other.world.particles.x.front(), p.x.front());
 }
 
@@ -423,9 +383,9 @@ min_diameter = "1 mm"
 max_diameter = "1 mm"
 count = 5
 )toml";
-  const std::string text = kBase + entry + "min = \"0 0 0 mm\"\nmax = \"10 10 10 mm\"\n" + entry +
+  const std::string text = kFillBase + entry + "min = \"0 0 0 mm\"\nmax = \"10 10 10 mm\"\n" + entry +
                            "min = \"20 0 0 mm\"\nmax = \"30 10 10 mm\"\n";
-  const auto& p = lab::build_world(read_scenario_string(text, kFile)).world.particles;
+  const auto& p = lab::build_world(read_scenario_string(text, kScenarioFile)).world.particles;
   ASSERT_EQ(p.size(), 10u);
   // Equal boxes 20 mm apart: identical streams would repeat the first fill shifted by 20 mm.
   for (std::size_t i = 0; i < 5; ++i) {
@@ -437,7 +397,7 @@ count = 5
 
 TEST(ScenarioRandomFill, GrainsWithoutRoomAreAScenarioErrorWhenTheWorldIsBuilt) {
   // 200 grains of 1 mm in a 4 mm cube: 200 x 0.524 mm^3 = 105 mm^3 of solid for 64 mm^3.
-  const std::string text = kBase + R"toml(
+  const std::string text = kFillBase + R"toml(
 [[generate]]
 kind = "random_fill"
 material = "zeolite"
@@ -450,7 +410,7 @@ max_diameter = "1 mm"
 count = 200
 max_attempts = 50
 )toml";
-  const Scenario s = read_scenario_string(text, kFile);  // the reader cannot know
+  const Scenario s = read_scenario_string(text, kScenarioFile);  // the reader cannot know
   try {
     lab::build_world(s);
     ADD_FAILURE() << "no error";

@@ -10,10 +10,16 @@
 
 #include "fragdem/io/scenario_json.hpp"
 
+#include "support/scenario_issues.hpp"
+
 namespace fragdem::io {
 namespace {
 
-constexpr const char* kFile = "test.toml";
+using test_support::at;
+using test_support::dump;
+using test_support::expect_issue;
+using test_support::issues_of;
+using test_support::kScenarioFile;
 
 // A valid scenario that tests extend with the section under test.
 const std::string kBase = R"toml(
@@ -27,53 +33,6 @@ poisson = 0.2
 name = "settle"
 until = { steps = 10 }
 )toml";
-
-std::vector<ScenarioIssue> issues_of(const std::string& text,
-                                     const std::vector<std::string>& overrides = {}) {
-  try {
-    read_scenario_string(text, kFile, overrides);
-  } catch (const ScenarioError& e) {
-    return e.issues();
-  }
-  ADD_FAILURE() << "expected a ScenarioError for:\n" << text;
-  return {};
-}
-
-// "test.toml:L:C" of the first occurrence of `needle` in `text` (nth occurrence if given).
-std::string at(const std::string& text, const std::string& needle, int nth = 0) {
-  std::size_t p = text.find(needle);
-  for (int i = 0; i < nth && p != std::string::npos; ++i) p = text.find(needle, p + 1);
-  EXPECT_NE(p, std::string::npos) << needle;
-  int line = 1, col = 1;
-  for (std::size_t i = 0; i < p; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return fmt::format("{}:{}:{}", kFile, line, col);
-}
-
-std::string dump(const std::vector<ScenarioIssue>& issues) {
-  std::string s;
-  for (const auto& i : issues) s += "  " + i.format() + "\n";
-  return s;
-}
-
-// Passes when one issue has exactly this position and key path and mentions `text`.
-void expect_issue(const std::vector<ScenarioIssue>& issues, const std::string& position,
-                  const std::string& key_path, const std::string& text) {
-  for (const auto& i : issues) {
-    const std::string pos = fmt::format("{}:{}:{}", i.where.file, i.where.line, i.where.column);
-    if (pos == position && i.key_path == key_path && i.message.find(text) != std::string::npos)
-      return;
-  }
-  ADD_FAILURE() << "no issue at " << position << " for `" << key_path << "` containing \"" << text
-                << "\"; issues were:\n"
-                << dump(issues);
-}
 
 TEST(ScenarioReader, ValidScenarioParsesToSiValues) {
   const std::string text = R"toml(
@@ -188,8 +147,8 @@ probes = [0, 3]
 snapshot_every = "1e-5 s"
 checkpoint_every = 1000
 )toml";
-  const Scenario s = read_scenario_string(text, kFile);
-  EXPECT_EQ(s.file, kFile);
+  const Scenario s = read_scenario_string(text, kScenarioFile);
+  EXPECT_EQ(s.file, kScenarioFile);
   EXPECT_EQ(s.source_text, text);
   EXPECT_EQ(s.run.name, "impact");
   EXPECT_EQ(s.run.seed, 7u);
@@ -300,7 +259,7 @@ checkpoint_every = 1000
 }
 
 TEST(ScenarioReader, DefaultsWhenOptionalKeysAreAbsent) {
-  const Scenario s = read_scenario_string(kBase, kFile);
+  const Scenario s = read_scenario_string(kBase, kScenarioFile);
   EXPECT_EQ(s.run.seed, 1u);
   EXPECT_FALSE(s.run.dt.has_value());
   EXPECT_DOUBLE_EQ(s.run.dt_safety, 0.2);
@@ -309,7 +268,7 @@ TEST(ScenarioReader, DefaultsWhenOptionalKeysAreAbsent) {
   EXPECT_EQ(s.output.history_every, 10);
   EXPECT_EQ(s.stages[0].name, "settle");
   EXPECT_EQ(s.stages[0].until.kind, StopKind::kSteps);
-  const Scenario a = read_scenario_string(kBase + "[run]\ndt = \"auto\"\n", kFile);
+  const Scenario a = read_scenario_string(kBase + "[run]\ndt = \"auto\"\n", kScenarioFile);
   EXPECT_FALSE(a.run.dt.has_value());
 }
 
@@ -317,7 +276,7 @@ TEST(ScenarioReader, SyntaxErrorHasTomlPosition) {
   const std::string text = "[run]\nseed = 1\nname = \"unterminated\n";
   const auto issues = issues_of(text);
   ASSERT_EQ(issues.size(), 1u);
-  EXPECT_EQ(issues[0].where.file, kFile);
+  EXPECT_EQ(issues[0].where.file, kScenarioFile);
   EXPECT_EQ(issues[0].where.line, 3);
   EXPECT_GT(issues[0].where.column, 0);
   EXPECT_NE(issues[0].message.find("TOML syntax error"), std::string::npos);
@@ -507,7 +466,7 @@ shear_modulus = "20 GPa"
 [[stage]]
 until = { steps = 1 }
 )toml";
-  EXPECT_DOUBLE_EQ(*read_scenario_string(text, kFile).materials[0].shear_modulus, 20e9);
+  EXPECT_DOUBLE_EQ(*read_scenario_string(text, kScenarioFile).materials[0].shear_modulus, 20e9);
 }
 
 TEST(ScenarioReader, UnknownMaterialReferences) {
@@ -875,7 +834,7 @@ kind = "grid"
     issues = e.issues();
   }
   const auto pos = [&](const std::string& needle, int nth = 0) {
-    return file + at(text, needle, nth).substr(std::string(kFile).size());
+    return file + at(text, needle, nth).substr(std::string(kScenarioFile).size());
   };
   expect_issue(issues, pos("spacing"), "generate[0].spacing",
                "does not apply to \"file\"; it is used with \"lattice\"");
@@ -914,7 +873,7 @@ TEST(ScenarioReader, OutputKeys) {
       "[[generate]]\nkind = \"lattice\"\nmaterial = \"glass\"\nradius = 1\nspacing = 2\ncount = "
       "[2, 2, 2]\n";
   const Scenario s = read_scenario_string(
-      kBase + particle + lattice + "[output]\nprobes = [0, 8]\nsnapshot_every = 100\n", kFile);
+      kBase + particle + lattice + "[output]\nprobes = [0, 8]\nsnapshot_every = 100\n", kScenarioFile);
   EXPECT_EQ(s.output.probes, (std::vector<int>{0, 8}));
   EXPECT_EQ(*s.output.snapshot_every_steps, 100);
   EXPECT_FALSE(s.output.snapshot_every_time.has_value());
@@ -936,7 +895,7 @@ history_every = "often"
   const auto issues = issues_of(text);
   EXPECT_EQ(issues.size(), 3u) << dump(issues);
   try {
-    read_scenario_string(text, kFile);
+    read_scenario_string(text, kScenarioFile);
   } catch (const ScenarioError& e) {
     const std::string what = e.what();
     EXPECT_NE(
@@ -967,7 +926,7 @@ normal = [0, 0, -1]
 material = "steel"
 )toml";
   const Scenario s = read_scenario_string(
-      text, kFile,
+      text, kScenarioFile,
       {"run.seed=3", "material.glass.young=\"70 GPa\"", "material[1].friction=0.3",
        "wall.top.velocity=0 0 -1 m/s", "output.history_every=5",
        "stage[0].set.wall.top.velocity=0 0 -2 mm/s", "stage.settle.until={ time = \"1 s\" }"});
@@ -1028,7 +987,7 @@ radius = "2 cm"
 material = "glass"
 servo = { target_force = "1 kN", gain = 1, max_velocity = 1 }
 )toml";
-  const auto j = scenario_to_json(read_scenario_string(text, kFile));
+  const auto j = scenario_to_json(read_scenario_string(text, kScenarioFile));
   EXPECT_DOUBLE_EQ(j["materials"][0]["young"].get<double>(), 48e9);
   EXPECT_EQ(j["materials"][0]["law"], "hertz-mindlin");
   EXPECT_TRUE(j["materials"][0]["kn"].is_null());
@@ -1056,7 +1015,7 @@ TEST(ScenarioReader, NonAsciiOutsideStringsIsASyntaxError) {
   // ... but inside strings, comments and line-continued multi-line strings they are fine.
   const std::string ok =
       kBase + "# \xCE\xBC comment\n[run]\nname = \"\"\"a\\\n  \xCE\xBC \\\"\"\"\"\"\n";
-  EXPECT_EQ(read_scenario_string(ok, kFile).run.name, "a\xCE\xBC \"\"");
+  EXPECT_EQ(read_scenario_string(ok, kScenarioFile).run.name, "a\xCE\xBC \"\"");
   const auto escaped = issues_of(kBase + "[run]\nname = \"\\\xCE\xBC\"\n");
   ASSERT_EQ(escaped.size(), 1u);
   EXPECT_NE(escaped[0].message.find("after a backslash"), std::string::npos);

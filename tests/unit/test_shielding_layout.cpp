@@ -10,10 +10,12 @@
 
 #include "fragdem/measure/shielding_layout.hpp"
 
+#include "support/units.hpp"
+
 namespace fragdem::measure {
 namespace {
 
-constexpr double kMm = 1e-3;
+using test_support::kMm;
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kWallRadius = 0.05 * kMm;     // seed sec. 3.3.1
 constexpr double kGrainRadius = 0.3645 * kMm;  // seed sec. 3.2.2: 0.729 mm diameter

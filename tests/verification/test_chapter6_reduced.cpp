@@ -64,9 +64,8 @@ const LabRun& base() {
 
 double value(const LabRun& r, const char* key) { return r.results.at(key).get<double>(); }
 
-}  // namespace
 
-TEST(Chapter6Reduced, ScalingStressesAndStiffnessesScalesTheStrength) {
+void ScalingStressesAndStiffnessesScalesTheStrength() {
   const LabRun& a = base();
   const LabRun b = uniaxial("scaled", 4.0, 2.0);
   ASSERT_EQ(value(a, "failed"), 1.0);
@@ -77,7 +76,7 @@ TEST(Chapter6Reduced, ScalingStressesAndStiffnessesScalesTheStrength) {
   EXPECT_EQ(value(b, "bonds_broken"), value(a, "bonds_broken"));
 }
 
-TEST(Chapter6Reduced, TheLedgerClosesThroughSofteningAndBreakage) {
+void TheLedgerClosesThroughSofteningAndBreakage() {
   const auto h = test_support::read_csv(base().dir / "history.csv");
   const double work = h.at("boundary_work").back();
   ASSERT_GT(work, 0.0);
@@ -88,7 +87,7 @@ TEST(Chapter6Reduced, TheLedgerClosesThroughSofteningAndBreakage) {
   EXPECT_LT(worst, 1e-3 * work);
 }
 
-TEST(Chapter6Reduced, StrengthIsThePeakForceOverTheSection) {
+void StrengthIsThePeakForceOverTheSection() {
   const LabRun& a = base();
   const auto h = test_support::read_csv(a.dir / "history.csv");
   const auto& f = h.at("lab.platen_force");
@@ -107,4 +106,23 @@ TEST(Chapter6Reduced, StrengthIsThePeakForceOverTheSection) {
   for (std::string line; std::getline(log, line);)
     if (!line.empty() && line[0] != '#') ++lines;
   EXPECT_EQ(static_cast<double>(lines - 1), broken);  // less the header
+}
+
+}  // namespace
+
+// One ctest case for all the checks: ctest runs every case in its own process, and each
+// would otherwise repeat the runs the checks share.
+TEST(Chapter6Reduced, MortarCylinderToFailure) {
+  {
+    SCOPED_TRACE("ScalingStressesAndStiffnessesScalesTheStrength");
+    ScalingStressesAndStiffnessesScalesTheStrength();
+  }
+  {
+    SCOPED_TRACE("TheLedgerClosesThroughSofteningAndBreakage");
+    TheLedgerClosesThroughSofteningAndBreakage();
+  }
+  {
+    SCOPED_TRACE("StrengthIsThePeakForceOverTheSection");
+    StrengthIsThePeakForceOverTheSection();
+  }
 }

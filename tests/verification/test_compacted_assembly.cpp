@@ -8,7 +8,7 @@
 //    rattlers removed to get there are a few % (a jammed frictionless packing has 2-5 %,
 //    more along walls);
 //  - the radii lie in the requested band times the reported uniform scale, and the porosity is
-//    that of a dense random packing away from the walls;
+//    that of a dense random packing away from the walls, less the rattlers removed;
 //  - a seed reproduces the assembly bit for bit; another seed gives another.
 // The mortar of seed sec. 6.3.2: R_min = 1 mm, R_max / R_min = 1.66, n0 = 35 %, sigma0 = 1 % of
 // UCS 61.42 MPa, a contact stiffness of the order of 4 R E (E = 36.8 GPa).
@@ -65,7 +65,7 @@ std::vector<int> contact_counts(const CompactedAssembly& a) {
   return c;
 }
 
-TEST(CompactedAssembly, SettlesWithinItsBudget) {
+void SettlesWithinItsBudget() {
   const auto& a = mortar();
   // `converged` also requires no floater (see LeavesNoFloaters): the stress stages must end
   // well within the step budget.
@@ -75,7 +75,7 @@ TEST(CompactedAssembly, SettlesWithinItsBudget) {
   EXPECT_GT(a.placed, 800u);
 }
 
-TEST(CompactedAssembly, EveryWallCarriesTheTargetStress) {
+void EveryWallCarriesTheTargetStress() {
   const auto& a = mortar();
   const double k = 0.5 * kMaterialKn;  // two springs k_m in series
   const Vec3 e = a.box_hi - a.box_lo;
@@ -94,7 +94,7 @@ TEST(CompactedAssembly, EveryWallCarriesTheTargetStress) {
   }
 }
 
-TEST(CompactedAssembly, AverageStressTensorIsIsotropicSigma0) {
+void AverageStressTensorIsIsotropicSigma0() {
   // sigma = (1/V) sum_c f_c (x) l_c (Christoffersen et al. 1981), compression positive: for a
   // pair, f = k delta along the unit normal and l the centre-to-centre vector; for a wall
   // contact, l from the centre to the contact point.
@@ -124,7 +124,7 @@ TEST(CompactedAssembly, AverageStressTensorIsIsotropicSigma0) {
       EXPECT_NEAR(s(r, c), r == c ? kSigma0 : 0.0, 0.05 * kSigma0) << "component " << r << c;
 }
 
-TEST(CompactedAssembly, LeavesNoFloaters) {
+void LeavesNoFloaters() {
   const auto& a = mortar();
   const auto c = contact_counts(a);
   EXPECT_EQ(std::count_if(c.begin(), c.end(), [](int v) { return v < 3; }), 0);
@@ -134,7 +134,7 @@ TEST(CompactedAssembly, LeavesNoFloaters) {
   EXPECT_LT(static_cast<double>(a.removed_floaters), 0.08 * static_cast<double>(a.placed));
 }
 
-TEST(CompactedAssembly, ADenseContactNetwork) {
+void ADenseContactNetwork() {
   const auto& a = mortar();
   const auto c = contact_counts(a);
   // A dense frictionless packing: about 6 contacts per sphere (isostatic), fewer by the box.
@@ -146,7 +146,7 @@ TEST(CompactedAssembly, ADenseContactNetwork) {
   EXPECT_LT(z, 7.0);
 }
 
-TEST(CompactedAssembly, RadiiStayInTheBandAndThePackingIsDense) {
+void RadiiStayInTheBandAndThePackingIsDense() {
   const auto& a = mortar();
   const auto [lo, hi] = std::minmax_element(a.radii.begin(), a.radii.end());
   EXPECT_NEAR(a.r_min, 1e-3 * a.radius_scale, 1e-15);
@@ -183,12 +183,15 @@ TEST(CompactedAssembly, RadiiStayInTheBandAndThePackingIsDense) {
       }
   const double n_core = 1.0 - static_cast<double>(inside) / (m * m * m);
   EXPECT_GT(n, n_core);
+  // A dense random packing of frictionless spheres is 0.36-0.38 porous; the rattlers removed
+  // (LeavesNoFloaters) leave their volume empty, the share removed times the solid fraction.
+  const double removed = static_cast<double>(a.removed_floaters) / static_cast<double>(a.placed);
   EXPECT_GT(n_core, 0.33);
-  EXPECT_LT(n_core, 0.40);
-  EXPECT_LT(n, 0.45);
+  EXPECT_LT(n_core, 0.39 + 0.63 * removed);
+  EXPECT_LT(n, 0.44 + 0.63 * removed);
 }
 
-TEST(CompactedAssembly, ASeedReproducesTheAssembly) {
+void ASeedReproducesTheAssembly() {
   const auto& a = mortar();
   const auto b = compacted_assembly(mortar_spec(0.024, 3));
   ASSERT_EQ(a.centres.size(), b.centres.size());
@@ -204,4 +207,38 @@ TEST(CompactedAssembly, ASeedReproducesTheAssembly) {
 }
 
 }  // namespace
+
+// One ctest case for all the checks: ctest runs every case in its own process, and each
+// would otherwise repeat the runs the checks share.
+TEST(CompactedAssembly, MortarBoxMeetsTheGenesisRequirements) {
+  {
+    SCOPED_TRACE("SettlesWithinItsBudget");
+    SettlesWithinItsBudget();
+  }
+  {
+    SCOPED_TRACE("EveryWallCarriesTheTargetStress");
+    EveryWallCarriesTheTargetStress();
+  }
+  {
+    SCOPED_TRACE("AverageStressTensorIsIsotropicSigma0");
+    AverageStressTensorIsIsotropicSigma0();
+  }
+  {
+    SCOPED_TRACE("LeavesNoFloaters");
+    LeavesNoFloaters();
+  }
+  {
+    SCOPED_TRACE("ADenseContactNetwork");
+    ADenseContactNetwork();
+  }
+  {
+    SCOPED_TRACE("RadiiStayInTheBandAndThePackingIsDense");
+    RadiiStayInTheBandAndThePackingIsDense();
+  }
+  {
+    SCOPED_TRACE("ASeedReproducesTheAssembly");
+    ASeedReproducesTheAssembly();
+  }
+}
+
 }  // namespace fragdem::lab

@@ -20,7 +20,7 @@ namespace {
 constexpr double kR = 0.68e-3;            // grain radius [m] (D50 = 1.36 mm, seed sec. 4.2.1)
 constexpr double kG = 2.2e9, kNu = 0.25;  // seed table 4.2
 constexpr double kE = 2 * kG * (1 + kNu);
-constexpr double kDensity = 2180;
+constexpr double kZeoliteDensity = 2180;
 constexpr double kStrength = 12e6;        // sigma_t0 [Pa]
 constexpr double kSideOverlap = 8e-6;     // side walls pressed in by this much [m]
 
@@ -31,7 +31,7 @@ world::Material zeolite() {
   m.young = kE;
   m.shear_modulus = kG;
   m.poisson = kNu;
-  m.density = kDensity;
+  m.density = kZeoliteDensity;
   m.friction = 0.5;
   m.restitution = 1.0;
   m.local_damping = 0.7;
@@ -64,7 +64,7 @@ struct Rig {
     world.materials = {zeolite(), rigid()};
     world::ParticleInit g;
     g.radius = kR;
-    g.density = kDensity;
+    g.density = kZeoliteDensity;
     world.particles.add(g);
     world.walls.push_back(plane("bottom", {0, 0, -kR}, {0, 0, 1}));
     auto top = plane("top", {0, 0, kR}, {0, 0, -1});

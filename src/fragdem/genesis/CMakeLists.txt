@@ -17,3 +17,5 @@ if(FRAGDEM_SANITIZE)
 else()
   set_source_files_properties(convex_hull.cpp PROPERTIES COMPILE_OPTIONS "-O1")
 endif()
+# Its own options, so never part of a unity batch (CMake leaves such files out anyway).
+set_source_files_properties(convex_hull.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -1,5 +1,8 @@
 #include "fragdem/io/json_file.hpp"
 
+#include <exception>
+#include <fstream>
+
 #include "fragdem/io/atomic_file.hpp"
 
 namespace fragdem::io {
@@ -10,6 +13,16 @@ void write_json_atomic(const std::string& path, const nlohmann::json& value) {
   std::string text = value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   text += '\n';
   write_file_atomic(path, text);
+}
+
+std::optional<nlohmann::json> read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace fragdem::io

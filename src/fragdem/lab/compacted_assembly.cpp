@@ -20,7 +20,6 @@ namespace fragdem::lab {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr int kWalls = 6;  // x_lo, x_hi, y_lo, y_hi, z_lo, z_hi
 // Random sequential addition places 30 % solid in a few draws per sphere (it jams near 38 %).
 constexpr double kPlacementSolid = 0.30;
@@ -61,6 +60,10 @@ constexpr double kServoFraction = 0.5;
 // Unbalanced-force ratio required while floaters remain: a sphere with one or two contacts is
 // never balanced, so with a few % of them the ratio cannot fall much below a few %.
 constexpr double kFloaterUnbalanced = 0.05;
+// Settling under the servo: the wall stresses are averaged over this many cycles, and a settle
+// gives up after kMaxSettleCycles.
+constexpr int kSettleWindow = 3;
+constexpr int kMaxSettleCycles = 80;
 // Factor of each stiffening step from the soft to the true stiffness.
 constexpr double kStiffenStep = 3.0;
 // Floater cage search: obstacles whose surface is within this many (scaled) R_min.
@@ -93,7 +96,7 @@ double mean_cube(double a, double b) {
 std::size_t particle_count(const CompactionSpec& s) {
   const Vec3 e = s.box_hi - s.box_lo;
   const double v = e.x() * e.y() * e.z();
-  const double vp = 4.0 / 3.0 * kPi * mean_cube(s.r_min, s.radius_ratio * s.r_min);
+  const double vp = 4.0 / 3.0 * std::numbers::pi * mean_cube(s.r_min, s.radius_ratio * s.r_min);
   return static_cast<std::size_t>(std::llround((1.0 - s.porosity) * v / vp));
 }
 
@@ -101,7 +104,8 @@ std::size_t particle_count(const CompactionSpec& s) {
 // sigma = N_c F l / (3 V), l = 2R), turned into an overlap by the law of the material.
 double overlap_estimate(const CompactionSpec& s) {
   const double r = 0.5 * (1.0 + s.radius_ratio) * s.r_min;
-  const double f = 4.0 * kPi * r * r * s.target_stress / (kEstimateCoordination * kEstimateSolid);
+  const double f =
+      4.0 * std::numbers::pi * r * r * s.target_stress / (kEstimateCoordination * kEstimateSolid);
   const contact::PairParams pp = contact::mix(s.material, s.material);
   // Linear: k = k0 + k_per_radius R* (contact/linear.hpp), R* = R / 2 for two equal spheres.
   if (s.material.law == world::LawKind::kLinear) return f / (pp.kn + pp.kn_per_radius * 0.5 * r) / r;
@@ -141,11 +145,12 @@ class Compactor {
   bool radius_control(double overlap_ratio);
   [[nodiscard]] long long cycle_steps() const;
   void set_servos(const Stiffness& k);
-  // Servo control until every wall is within stress_tolerance of sigma0 and the unbalanced-
-  // force ratio below unbalanced_limit; false: out of steps.
+  // Servo control until every wall is within stress_tolerance of sigma0 (mean of the last
+  // kSettleWindow cycles) and the unbalanced-force ratio below unbalanced_limit; false: not met
+  // within kMaxSettleCycles or the step budget.
   bool settle_under_servo(double unbalanced_limit, double stress_tolerance);
   // Floater rounds (grow, settle) at the present stiffness until at most max_floaters remain
-  // or kGrowRounds were run; false: out of steps.
+  // or kGrowRounds were run; false: a settle missed its stop rule.
   bool floater_rounds(double unbalanced_limit, double stress_tolerance);
   std::size_t count_floaters(std::vector<int>* counts = nullptr);
   // Removes every sphere with fewer than 3 contacts, repeatedly, until none is left.
@@ -195,7 +200,7 @@ void Compactor::place() {
   // fails to place every sphere (possible for a box only a few diameters wide).
   const Vec3 e = spec_.box_hi - spec_.box_lo;
   double solid = 0;
-  for (double r : radius) solid += 4.0 / 3.0 * kPi * r * r * r;
+  for (double r : radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   double shrink = std::cbrt(kPlacementSolid * e.x() * e.y() * e.z() / solid);
   genesis::FillBox region{spec_.box_lo, spec_.box_hi};
   genesis::FillOptions opt;
@@ -402,13 +407,23 @@ void Compactor::set_servos(const Stiffness& k) {
 bool Compactor::settle_under_servo(double unbalanced_limit, double stress_tolerance) {
   servo_on_ = true;
   advance(1, true);
-  while (steps_ < spec_.max_steps) {
+  // The wall stresses of a marginal frictionless packing wander by 1-3 % from one cycle to the
+  // next under the servo, so the test is on their mean over the last kSettleWindow cycles; and
+  // a settle that has not met it after kMaxSettleCycles gives up (the caller reports it as not
+  // converged) instead of running to the step budget.
+  std::array<std::array<double, kWalls>, kSettleWindow> recent{};
+  for (int cycle = 0; steps_ < spec_.max_steps && cycle < kMaxSettleCycles; ++cycle) {
     set_servos(stiffness());  // areas and gains follow the walls and the contacts
     advance(cycle_steps(), true);
     report(floater_rounds_ > 0 ? CompactionStage::kFloaters : CompactionStage::kServo);
-    const auto s = wall_stress();
+    recent[static_cast<std::size_t>(cycle % kSettleWindow)] = wall_stress();
+    if (cycle + 1 < kSettleWindow) continue;
     bool ok = unbalanced() < unbalanced_limit;
-    for (double v : s) ok = ok && std::abs(v - spec_.target_stress) < stress_tolerance * spec_.target_stress;
+    for (int k = 0; k < kWalls; ++k) {
+      double mean = 0;
+      for (const auto& r : recent) mean += r[static_cast<std::size_t>(k)] / kSettleWindow;
+      ok = ok && std::abs(mean - spec_.target_stress) < stress_tolerance * spec_.target_stress;
+    }
     if (ok) return true;
   }
   return false;
@@ -575,15 +590,17 @@ void Compactor::prune_floaters() {
 }
 
 bool Compactor::floater_rounds(double unbalanced_limit, double stress_tolerance) {
+  bool ok = true;
   while (floater_rounds_ < kGrowRounds) {
     double mean_overlap = 0;
     const auto counts = contact_counts(nullptr, nullptr, &mean_overlap);
     floaters_ = static_cast<std::size_t>(std::count_if(counts.begin(), counts.end(), [](int v) { return v < 3; }));
-    if (floaters_ <= spec_.max_floaters) return true;
+    if (floaters_ <= spec_.max_floaters) break;
     grow_floaters(counts, std::max(mean_overlap, kFloaterOverlap * spec_.r_min * scale_));
-    if (!settle_under_servo(unbalanced_limit, stress_tolerance)) return false;
+    ok = settle_under_servo(unbalanced_limit, stress_tolerance) && ok;
+    if (steps_ >= spec_.max_steps) break;
   }
-  return true;
+  return ok;
 }
 
 CompactedAssembly Compactor::run() {
@@ -602,24 +619,26 @@ CompactedAssembly Compactor::run() {
   const double soft = std::min(1.0, overlap_estimate(spec_) / kSoftOverlap);
   if (soft < 1.0) set_stiffness(soft);
   const double loose_limit = std::max(spec_.unbalanced_tolerance, kFloaterUnbalanced);
-  bool settled = radius_control(overlap_estimate(spec_) / soft) &&
-                 settle_under_servo(loose_limit, kCoarseTolerance);
+  // A stage that misses its stop rule is recorded (converged = false) and the next one runs:
+  // the stiffening must reach the material's stiffness whatever happened before.
+  bool settled = radius_control(overlap_estimate(spec_) / soft);
+  settled = settle_under_servo(loose_limit, kCoarseTolerance) && settled;
   // Stage 3 at the soft stiffness, where a settle costs few steps: floaters grown into their
   // cages, the assembly settled under the servo after each round (a growth without settling
   // after it, tried, leaves the walls 5-15 % above sigma0).  Done with the true stiffness, as
   // first written, each round took ~20 servo cycles at ~2 % wall-stress noise and the rounds
   // stalled at 1-4 % floaters while costing 90 % of the steps.
-  if (settled) settled = floater_rounds(loose_limit, kCoarseTolerance);
+  settled = floater_rounds(loose_limit, kCoarseTolerance) && settled;
   // The true stiffness in steps of kStiffenStep, the servo holding sigma0: the walls back off
   // and every contact keeps its force with a smaller overlap (an isostatic network is
   // statically determinate), so no contact opens, unlike a shrink of the radii, which takes
   // the same length off every overlap and would open the weaker half of the contacts.
-  for (double f = soft; settled && f < 1.0;) {
+  for (double f = soft; f < 1.0;) {
     f = std::min(1.0, f * kStiffenStep);
     set_stiffness(f);
-    settled = settle_under_servo(loose_limit, kCoarseTolerance);
+    settled = settle_under_servo(loose_limit, kCoarseTolerance) && settled;
   }
-  if (settled) settled = settle_under_servo(loose_limit, spec_.stress_tolerance);
+  settled = settle_under_servo(loose_limit, spec_.stress_tolerance) && settled;
   // The floaters left (rattlers, a few per mille to a few %) are removed, and with them any
   // sphere that is left with fewer than 3 contacts: what remains is the 3-core of the contact
   // graph.  A rattler carries almost no force, so the wall stresses barely move.
@@ -638,7 +657,7 @@ CompactedAssembly Compactor::run() {
   out.mean_stress = mean_wall_stress();
   const Vec3 e = out.box_hi - out.box_lo;
   double solid = 0;
-  for (double r : p.radius) solid += 4.0 / 3.0 * kPi * r * r * r;
+  for (double r : p.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   out.porosity = 1.0 - solid / (e.x() * e.y() * e.z());
   out.coordination = p.size() ? 2.0 * static_cast<double>(pairs) / static_cast<double>(p.size()) : 0.0;
   out.wall_contacts = wall_contacts;

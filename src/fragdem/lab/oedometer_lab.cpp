@@ -14,8 +14,6 @@ namespace fragdem::lab {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 double cell_radius(const io::Scenario& s) { return 0.5 * s.lab.cell_diameter; }
 
 // Highest grain top [m].
@@ -189,18 +187,19 @@ double oedometer_axial_strain(const world::World& w) {
 void oedometer_history_values(const io::Scenario& s, const world::World& w, const engine::Engine& e,
                               std::vector<double>& out) {
   const double R = cell_radius(s);
-  const double area = kPi * R * R;
+  const double area = std::numbers::pi * R * R;
   const double h = platen_gap(w);
   const auto& top = w.walls[static_cast<std::size_t>(w.wall_index("top"))];
   const auto& bottom = w.walls[static_cast<std::size_t>(w.wall_index("bottom"))];
   const auto& cell = w.walls[static_cast<std::size_t>(w.wall_index("cell"))];
   out.push_back(-top.force.dot(top.normal) / area);  // particles push the platen against its normal
   out.push_back(-bottom.force.dot(bottom.normal) / area);
-  out.push_back(h > 0 ? cell.normal_force_sum / (2 * kPi * R * h) : 0.0);
+  out.push_back(h > 0 ? cell.normal_force_sum / (2 * std::numbers::pi * R * h) : 0.0);
   out.push_back(oedometer_axial_strain(w));
   double solid = 0;
   const auto& p = w.particles;
-  for (std::size_t i = 0; i < p.size(); ++i) solid += 4.0 / 3.0 * kPi * std::pow(p.radius[i], 3);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    solid += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
   out.push_back(solid > 0 ? (area * h - solid) / solid : 0.0);
   // Touching sphere pairs of the neighbour list.
   const auto& pl = e.neighbors().pairs;

@@ -13,12 +13,12 @@
 #include "fragdem/io/csv_writer.hpp"
 #include "fragdem/io/json_file.hpp"
 #include "fragdem/run/breakage_model_config.hpp"
+#include "fragdem/run/run_driver.hpp"
 
 namespace fragdem::run {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kDone = 0, kFailed = 1, kInvalid = 2;
 
 void write_csv(const std::string& path, const std::vector<theory::BreakageRecord>& rows) {
   io::CsvWriter csv(
@@ -95,7 +95,7 @@ int run_breakage_model(const BreakageModelRequest& request) {
     config = read_breakage_model_file(request.file, request.overrides);
   } catch (const ScenarioError& e) {
     std::cerr << e.what();
-    return kInvalid;
+    return kExitInvalid;
   }
   try {
     const auto rows = theory::run_loading_path(config.parameters, config.coupling, config.loading);
@@ -111,13 +111,13 @@ int run_breakage_model(const BreakageModelRequest& request) {
           config.path_name, config.coupling_name, config.loading.increments, f.p, f.q,
           f.volumetric_strain, f.breakage, request.out_dir);
     }
-    return kDone;
+    return kExitCompleted;
   } catch (const std::invalid_argument& e) {
     std::cerr << request.file << ": error: " << e.what() << "\n";
-    return kInvalid;
+    return kExitInvalid;
   } catch (const std::exception& e) {
     std::cerr << "fragdem breakage-model: " << e.what() << "\n";
-    return kFailed;
+    return kExitFailed;
   }
 }
 

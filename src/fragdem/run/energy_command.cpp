@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fragdem/core/constants.hpp"
 #include "fragdem/core/units.hpp"
 #include "fragdem/io/atomic_file.hpp"
 #include "fragdem/measure/psd.hpp"
@@ -26,7 +27,6 @@ namespace fs = std::filesystem;
 namespace fragdem::run {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr Dimension kEnergyPerMass{2, 0, -2, 0};  // J/kg = N mm/g
 
 // Bad input (exit 2) and a failed or short DEM run (exit 1).
@@ -440,7 +440,7 @@ ElasticStep elastic_step(const EnergyRequest& r, const SamplePsd& final_psd, dou
 
 // ---- results -----------------------------------------------------------------------------------
 
-struct Row {
+struct EnergyRow {
   std::string test;
   double initial_void_ratio = kNaN;
   double max_stress = kNaN;          // [Pa]
@@ -456,8 +456,8 @@ std::string num(double v, int digits = 2) {
 std::string sci(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "-"; }
 std::string json_num(double v) { return std::isfinite(v) ? fmt::format("{:.17g}", v) : "null"; }
 
-void write_outputs(const std::string& out, const std::vector<Row>& rows, const std::string& details,
-                   nlohmann::json extra, double gamma) {
+void write_outputs(const std::string& out, const std::vector<EnergyRow>& rows,
+                   const std::string& details, nlohmann::json extra, double gamma) {
   fs::create_directories(out);
   std::size_t sims = 0;
   for (const auto& r : rows) sims = std::max(sims, r.elastic_runs.size());
@@ -531,7 +531,7 @@ void write_outputs(const std::string& out, const std::vector<Row>& rows, const s
   io::write_file_atomic((fs::path(out) / "energy_estimate.json").string(), extra.dump(2) + "\n");
 }
 
-void print_rows(const std::vector<Row>& rows) {
+void print_rows(const std::vector<EnergyRow>& rows) {
   std::cout << fmt::format("{:<10} {:>12} {:>12} {:>12} {:>14}   (N mm/g)\n", "test", "input",
                            "breakage", "elastic", "redistribution");
   for (const auto& r : rows)
@@ -558,11 +558,11 @@ int run_tables(const EnergyRequest& r, double gamma) {
             a5 = t5.require("surface_increase_mm2_per_g", "the surface increase [mm^2/g]");
   const int i6 = t6.require("input", "the input energy [N mm/g]");
   const int avg4 = t4.find("average");  // the printed average, which table 5.6 uses
-  std::vector<Row> rows;
+  std::vector<EnergyRow> rows;
   std::string mismatch;
   nlohmann::json check = nlohmann::json::array();
   for (std::size_t k = 0; k < t5.rows.size(); ++k) {
-    Row row;
+    EnergyRow row;
     row.test = t5.rows[k][static_cast<std::size_t>(n5)];
     auto find_row = [&](const Csv& t, int col) -> std::size_t {
       for (std::size_t j = 0; j < t.rows.size(); ++j)
@@ -664,7 +664,7 @@ int run_sample(const EnergyRequest& r, double gamma) {
                                     q.bins, density);
   };
   const double s0 = surface(p0), s1 = surface(p1);
-  Row row;
+  EnergyRow row;
   row.test = q.label;
   row.surface_increase = s1 - s0;
   row.max_stress = load.max_stress;

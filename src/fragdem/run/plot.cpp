@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "fragdem/core/constants.hpp"
 #include "fragdem/core/units.hpp"
 #include "fragdem/io/json_file.hpp"
 #include "fragdem/io/near_miss.hpp"
@@ -26,8 +27,6 @@ namespace fs = std::filesystem;
 
 constexpr int kOk = 0, kFailed = 1, kBadArguments = 2;
 constexpr std::size_t kMaxRows = 200000;  // longer histories are thinned to about this many rows
-
-const double kNaN = std::nan("");
 
 struct Figure {
   std::string path;
@@ -72,16 +71,6 @@ std::string file_part(const std::string& name) {
   }
   while (!s.empty() && s.back() == '_') s.pop_back();
   return s.empty() ? "column" : s;
-}
-
-std::optional<nlohmann::json> read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 std::string column_list(const std::vector<std::string>& columns) {
@@ -166,7 +155,7 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
   const CsvTable t = read_csv((dir / "history.csv").string());
   const auto units = history_units(t.header);
   const auto unit = [&](const std::string& c) { return units.value(c, std::string()); };
-  const auto run_json = read_json(dir / "run.json");
+  const auto run_json = io::read_json(dir / "run.json");
   std::string name = dir.filename().string();
   if (name.empty() || name == ".") name = fs::absolute(dir).parent_path().filename().string();
   if (run_json && run_json->is_object() && run_json->contains("name") &&

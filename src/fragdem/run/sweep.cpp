@@ -61,16 +61,6 @@ struct Row {
 
 std::string run_dir_name(int index) { return fmt::format("run_{:04d}", index); }
 
-std::optional<nlohmann::json> read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
 std::string one_line(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
   std::string out;
@@ -244,8 +234,8 @@ class Sweep {
         io::write_json_atomic((dir / "sweep.json").string(), sweep_record(k));
         continue;
       }
-      const auto record = read_json(dir / "sweep.json");
-      const auto result = read_json(dir / "run.json");
+      const auto record = io::read_json(dir / "sweep.json");
+      const auto result = io::read_json(dir / "run.json");
       if (!record || !result || !record->is_object() || !result->is_object() ||
           !same_run(k, *record))
         continue;
@@ -364,7 +354,7 @@ class Sweep {
     Row& row = rows_[c.run];
     const fs::path dir = out_ / run_dir_name(run.index);
     row.wall_seconds = std::chrono::duration<double>(Clock::now() - c.started).count();
-    const auto result = read_json(dir / "run.json");
+    const auto result = io::read_json(dir / "run.json");
     if (result && result->is_object() && result->contains("results") &&
         (*result)["results"].is_object())
       row.results = (*result)["results"];
