@@ -60,10 +60,10 @@ constexpr double kServoFraction = 0.5;
 // Unbalanced-force ratio required while floaters remain: a sphere with one or two contacts is
 // never balanced, so with a few % of them the ratio cannot fall much below a few %.
 constexpr double kFloaterUnbalanced = 0.05;
-// Settling under the servo: the wall stresses are averaged over this many cycles, and a settle
-// gives up after kMaxSettleCycles.
+// Settling under the servo: the final settle averages the wall stresses over this many cycles,
+// and any settle gives up after kMaxSettleCycles.
 constexpr int kSettleWindow = 3;
-constexpr int kMaxSettleCycles = 80;
+constexpr int kMaxSettleCycles = 40;
 // Factor of each stiffening step from the soft to the true stiffness.
 constexpr double kStiffenStep = 3.0;
 // Floater cage search: obstacles whose surface is within this many (scaled) R_min.
@@ -146,9 +146,9 @@ class Compactor {
   [[nodiscard]] long long cycle_steps() const;
   void set_servos(const Stiffness& k);
   // Servo control until every wall is within stress_tolerance of sigma0 (mean of the last
-  // kSettleWindow cycles) and the unbalanced-force ratio below unbalanced_limit; false: not met
+  // `window` cycles) and the unbalanced-force ratio below unbalanced_limit; false: not met
   // within kMaxSettleCycles or the step budget.
-  bool settle_under_servo(double unbalanced_limit, double stress_tolerance);
+  bool settle_under_servo(double unbalanced_limit, double stress_tolerance, int window = 1);
   // Floater rounds (grow, settle) at the present stiffness until at most max_floaters remain
   // or kGrowRounds were run; false: a settle missed its stop rule.
   bool floater_rounds(double unbalanced_limit, double stress_tolerance);
@@ -404,24 +404,26 @@ void Compactor::set_servos(const Stiffness& k) {
   }
 }
 
-bool Compactor::settle_under_servo(double unbalanced_limit, double stress_tolerance) {
+bool Compactor::settle_under_servo(double unbalanced_limit, double stress_tolerance, int window) {
   servo_on_ = true;
   advance(1, true);
   // The wall stresses of a marginal frictionless packing wander by 1-3 % from one cycle to the
-  // next under the servo, so the test is on their mean over the last kSettleWindow cycles; and
-  // a settle that has not met it after kMaxSettleCycles gives up (the caller reports it as not
-  // converged) instead of running to the step budget.
+  // next under the servo, so the final settle tests their mean over the last `window` cycles
+  // (the coarse ones, at 5 %, test the last cycle: a window costs each of them cycles); and a
+  // settle that has not met its rule after kMaxSettleCycles gives up (the caller reports it as
+  // not converged) instead of running to the step budget.
+  window = std::clamp(window, 1, kSettleWindow);
   std::array<std::array<double, kWalls>, kSettleWindow> recent{};
   for (int cycle = 0; steps_ < spec_.max_steps && cycle < kMaxSettleCycles; ++cycle) {
     set_servos(stiffness());  // areas and gains follow the walls and the contacts
     advance(cycle_steps(), true);
     report(floater_rounds_ > 0 ? CompactionStage::kFloaters : CompactionStage::kServo);
-    recent[static_cast<std::size_t>(cycle % kSettleWindow)] = wall_stress();
-    if (cycle + 1 < kSettleWindow) continue;
+    recent[static_cast<std::size_t>(cycle % window)] = wall_stress();
+    if (cycle + 1 < window) continue;
     bool ok = unbalanced() < unbalanced_limit;
     for (int k = 0; k < kWalls; ++k) {
       double mean = 0;
-      for (const auto& r : recent) mean += r[static_cast<std::size_t>(k)] / kSettleWindow;
+      for (int c = 0; c < window; ++c) mean += recent[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] / window;
       ok = ok && std::abs(mean - spec_.target_stress) < stress_tolerance * spec_.target_stress;
     }
     if (ok) return true;
@@ -622,7 +624,9 @@ CompactedAssembly Compactor::run() {
   // A stage that misses its stop rule is recorded (converged = false) and the next one runs:
   // the stiffening must reach the material's stiffness whatever happened before.
   bool settled = radius_control(overlap_estimate(spec_) / soft);
-  settled = settle_under_servo(loose_limit, kCoarseTolerance) && settled;
+  // Before the floater rounds a few % of the spheres float, and the unbalanced-force ratio
+  // cannot get far below 0.05: the first settle allows twice that.
+  settled = settle_under_servo(2.0 * loose_limit, kCoarseTolerance) && settled;
   // Stage 3 at the soft stiffness, where a settle costs few steps: floaters grown into their
   // cages, the assembly settled under the servo after each round (a growth without settling
   // after it, tried, leaves the walls 5-15 % above sigma0).  Done with the true stiffness, as
@@ -638,7 +642,7 @@ CompactedAssembly Compactor::run() {
     set_stiffness(f);
     settled = settle_under_servo(loose_limit, kCoarseTolerance) && settled;
   }
-  settled = settle_under_servo(loose_limit, spec_.stress_tolerance) && settled;
+  settled = settle_under_servo(loose_limit, spec_.stress_tolerance, kSettleWindow) && settled;
   // The floaters left (rattlers, a few per mille to a few %) are removed, and with them any
   // sphere that is left with fewer than 3 contacts: what remains is the 3-core of the contact
   // graph.  A rattler carries almost no force, so the wall stresses barely move.

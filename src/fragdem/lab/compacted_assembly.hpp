@@ -29,7 +29,7 @@
 //      the soft stiffness a round costs a few servo cycles (at the true stiffness, as first
 //      written, the rounds cost 90 % of the steps and stalled at 1-4 % floaters).  The
 //      stiffening opens the contacts that carried almost no force, and what remains after it
-//      (measured: 6 % of 1,000 spheres in a 10-diameter box, 5.6 % of 4,000, of which 80 % in
+//      (measured: 9 % of 1,000 spheres in a 10-diameter box, 7 % of 4,000, most of them in
 //      the layers along the walls that the specimen cut removes; inside, ~2-3 %, the rattler
 //      fraction of a jammed frictionless packing) is removed together with any sphere that
 //      the removal leaves with fewer than 3 contacts: the result is the 3-core of the contact
@@ -74,9 +74,11 @@ struct CompactionSpec {
   std::uint64_t seed = 1;
 
   double local_damping = 0.7;          // alpha [-] in [0, 1) (PFC's default)
-  // |sigma_wall - sigma0| / sigma0 on every wall at the final settle, (0, 0.5); below ~0.02 the
-  // servo needs very long (the walls of a marginal frictionless packing wander by 1-3 %).
-  double stress_tolerance = 0.02;
+  // |sigma_wall - sigma0| / sigma0 on every wall at the final settle (the mean of 3 servo
+  // cycles), (0, 0.5).  The walls of a marginal frictionless packing wander by 1-3 % and one of
+  // them often stays ~3 % off: 0.02 made the final settle run out its cycles in a box of 4,000
+  // balls; issue 6 asks for 5 %.
+  double stress_tolerance = 0.04;
   // Mean |F_unbalanced| / mean |F_contact| at the final settle, (0, 1).  Spheres with one or
   // two contacts are never balanced, so before the last floater growth it cannot go much
   // below ~0.05; a smaller value is used as 0.05.

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The mortar runs of docs/validation/chapter6.md (seed table 6.2, reduced specimens): the UCT
+# and BT examples as given, the UCT with the consistent shear modulus E/(2(1 + nu)), and the
+# resolution series.  Each run writes OUT/<name>/ (run.json results, history.csv, cracks/).
+# About an hour on 2 cores in all (most of it the R_min = 0.75 mm cylinder and the 0.5 mm disc).
+# Usage: validation/chapter6/run_mortar.sh [OUT]   (OUT default out/chapter6)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+out=${1:-out/chapter6}
+bin=build/fragdem
+[ -x "$bin" ] || { echo "run_mortar.sh: $bin not found; run scripts/setup first" >&2; exit 1; }
+run() { name=$1; file=$2; shift 2; "$bin" run "examples/chapter6/$file" --out "$out/$name" --threads 2 -q "$@"; }
+run uct_table uniaxial_mortar.toml
+run bt_table brazilian_mortar.toml
+run uct_g153 uniaxial_mortar.toml --set material.mortar.shear_modulus=15.3e9
+run uct_r150 uniaxial_mortar.toml --set "generate[0].min_radius=1.5e-3"
+run uct_r075 uniaxial_mortar.toml --set "generate[0].min_radius=0.75e-3"
+run bt_r050 brazilian_mortar.toml --set "generate[0].min_radius=0.5e-3"
+for d in "$out"/*/; do
+  python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'run.json'))['results']; \
+print(sys.argv[1], 'strength', r.get('strength'), 'modulus', r.get('young_modulus', r.get('apparent_modulus')), \
+'bonds_broken', r.get('bonds_broken'))" "$d"
+done
