@@ -38,6 +38,19 @@ function(fragdem_precompile target)
   endif()
 endfunction()
 
+# A file that instantiates CGAL's templates (convex hulls, bounding boxes): it runs a few times
+# per run, never per step, and CGAL compiles slowly, so it is built at -O1, uninstrumented under
+# the sanitizers (third-party code that would cost minutes of a 2-core CI run), and outside the
+# unity batches (its own options; CMake leaves such files out anyway).
+function(fragdem_cgal_source file)
+  if(FRAGDEM_SANITIZE)
+    set_source_files_properties(${file} PROPERTIES COMPILE_OPTIONS "-O1;-fno-sanitize=address,undefined")
+  else()
+    set_source_files_properties(${file} PROPERTIES COMPILE_OPTIONS "-O1")
+  endif()
+  set_source_files_properties(${file} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -11,11 +11,4 @@ target_link_libraries(fragdem_genesis PUBLIC fragdem_core)
 # -O1 keeps that one file's compile time down (CI builds the project three times).
 find_package(CGAL REQUIRED)
 target_link_libraries(fragdem_genesis PRIVATE CGAL::CGAL)
-# Uninstrumented under the sanitizers, like measure/particle_shape.cpp.
-if(FRAGDEM_SANITIZE)
-  set_source_files_properties(convex_hull.cpp PROPERTIES COMPILE_OPTIONS "-O1;-fno-sanitize=address,undefined")
-else()
-  set_source_files_properties(convex_hull.cpp PROPERTIES COMPILE_OPTIONS "-O1")
-endif()
-# Its own options, so never part of a unity batch (CMake leaves such files out anyway).
-set_source_files_properties(convex_hull.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+fragdem_cgal_source(convex_hull.cpp)

@@ -12,12 +12,4 @@ target_link_libraries(fragdem_measure PRIVATE CGAL::CGAL)
 target_compile_definitions(fragdem_measure PRIVATE CGAL_EIGEN3_ENABLED)
 # The bounding-box search runs a few times per run, never per step, while CGAL's templates make
 # this one file take minutes to compile at -O3: -O1 halves that (CI builds it three times).
-# Under the sanitizers (scripts/test) the instrumentation of CGAL's templates costs minutes of a
-# two-core CI run for third-party code: the one CGAL file is built uninstrumented.
-if(FRAGDEM_SANITIZE)
-  set_source_files_properties(particle_shape.cpp PROPERTIES COMPILE_OPTIONS "-O1;-fno-sanitize=address,undefined")
-else()
-  set_source_files_properties(particle_shape.cpp PROPERTIES COMPILE_OPTIONS "-O1")
-endif()
-# Its own options, so never part of a unity batch (CMake leaves such files out anyway).
-set_source_files_properties(particle_shape.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+fragdem_cgal_source(particle_shape.cpp)
