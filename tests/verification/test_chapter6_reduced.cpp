@@ -47,7 +47,7 @@ LabRun uniaxial(const std::string& name, double stress_scale, double velocity_sc
   r.threads = 1;
   auto pa = [&](const char* key, double v) { return std::string(key) + "=" + std::to_string(v * stress_scale); };
   r.overrides = {"generate[0].diameter=8e-3", "generate[0].length=16e-3", "generate[0].min_radius=0.5e-3",
-                 "output.history_every=20",
+                 "output.history_every=20", "generate[0].genesis_cache=\"\"",  // none: nothing written next to the example
                  pa("material[0].young", 36.8e9), pa("material[0].shear_modulus", 30.7e9),
                  pa("material[1].young", 36.8e9), pa("material[1].shear_modulus", 30.7e9),
                  pa("bond_type[0].young", 36.8e9), pa("bond_type[0].tensile_strength", 3.85e6),

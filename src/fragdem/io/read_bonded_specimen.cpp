@@ -2,6 +2,7 @@
 // genesis parameters and the bond installed on every contact.  The genesis itself runs when the
 // world is built (lab/bonded_specimen.hpp).
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -9,6 +10,62 @@
 #include "fragdem/io/scenario_sections.hpp"
 
 namespace fragdem::io {
+
+namespace {
+
+// [generate.aggregates] (seed sec. 6.3.3).
+AggregatesConfig read_aggregates(const TableReader& a, ReadContext& c) {
+  AggregatesConfig out;
+  out.where = a.where();
+  if (auto v = a.string("templates")) {
+    out.templates = *v;
+    if (!std::filesystem::is_directory(c.base_dir / *v))
+      a.report("templates", fmt::format("no folder \"{}\" next to the scenario; expected a folder of .xyz, .ply "
+                                        "or .stl aggregate shapes", (c.base_dir / *v).string()));
+  }
+  const auto sieve = a.quantity_array("sieve");
+  const auto passing = a.quantity_array("percent_passing");
+  if (sieve && passing) {
+    out.grading = {*sieve, *passing};
+    if (sieve->size() != passing->size())
+      a.report("percent_passing", fmt::format("{} values for {} sieves; expected one per sieve", passing->size(),
+                                              sieve->size()));
+    else
+      try {
+        genesis::validate_grading(out.grading);
+      } catch (const std::invalid_argument& e) {
+        a.report("sieve", fmt::format("{}; expected sieves increasing and percent passing from 0 to 100",
+                                      e.what()));
+      }
+  }
+  if (auto v = a.choice("size_measure"))
+    out.placement.size_measure =
+        *v == "sieve" ? genesis::SizeMeasure::kSieve : genesis::SizeMeasure::kEquivalentDiameter;
+  if (auto v = a.choice("boundary"))
+    out.placement.boundary = *v == "cut" ? genesis::AggregateBoundary::kCut : genesis::AggregateBoundary::kInside;
+  if (auto v = a.quantity("gap")) out.placement.gap = *v;
+  if (auto v = a.integer("max_attempts")) out.placement.max_attempts = static_cast<std::size_t>(*v);
+  if (auto v = a.quantity("fraction")) out.fraction = *v;
+  if (auto v = a.quantity("tolerance")) out.tolerance = *v;
+  if (auto v = a.quantity("itz_contact_ratio")) out.itz_contact_ratio = *v;
+  if (auto v = a.quantity("void_ratio")) out.void_ratio = *v;
+  if (auto v = a.string("material")) {
+    c.materials.check(a, "material", *v);
+    out.material = *v;
+  }
+  if (auto v = a.string("bond")) {
+    c.bond_types.check(a, "bond", *v);  // of the specimen's model: every bond type has one
+    out.bond = *v;
+  }
+  if (auto v = a.string("interface_bond")) {
+    c.bond_types.check(a, "interface_bond", *v);
+    out.interface_bond = *v;
+  }
+  if (auto v = a.integer("seed")) out.seed = static_cast<std::uint64_t>(*v);
+  return out;
+}
+
+}  // namespace
 
 void read_bonded_specimen(const TableReader& r, ReadContext& c, const std::string& material) {
   BondedSpecimenGenerator g;
@@ -30,6 +87,8 @@ void read_bonded_specimen(const TableReader& r, ReadContext& c, const std::strin
     g.bond = *v;
   }
   g.bond_gap = r.quantity("bond_gap").value_or(1e-6 * g.min_radius);
+  if (r.has("aggregates"))
+    if (auto a = r.subtable("aggregates")) g.aggregates = read_aggregates(*a, c);
   if (g.min_radius > 0 && g.diameter > 0 && g.diameter < 8 * g.radius_ratio * g.min_radius)
     r.report("diameter", fmt::format("a specimen of diameter {:.4g} m is less than four of its largest balls "
                                      "({:.4g} m) across; expected a larger diameter or smaller balls",

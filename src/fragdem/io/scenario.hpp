@@ -10,6 +10,7 @@
 
 #include "fragdem/core/error.hpp"
 #include "fragdem/core/vec3.hpp"
+#include "fragdem/genesis/aggregate_placement.hpp"
 #include "fragdem/genesis/random_fill.hpp"
 #include "fragdem/genesis/size_distribution.hpp"
 #include "fragdem/world/bond_store.hpp"
@@ -124,6 +125,27 @@ struct RandomFillGenerator {
 // grown, every contact bonded, walls removed and relaxed, then cut to a disc (axis y, for the
 // Brazilian test) or a cylinder (axis z, for uniaxial compression) centred on `center`.
 enum class SpecimenShape { kDisc, kCylinder };
+
+// [generate.aggregates] of a bonded_specimen: a concrete specimen (seed sec. 6.3.3): coarse
+// aggregates of template shapes placed by a grading curve (seed eq. 6.11) until their volume
+// fraction is within `tolerance` of `fraction`; the balls inside take `material` and the bonds
+// inside `bond`; interface bonds are `interface_bond`, kept with probability
+// itz_contact_ratio; mortar balls deleted to the void ratio (lab/concrete_aggregates.hpp).
+struct AggregatesConfig {
+  std::string templates;                // folder of .xyz/.ply/.stl shapes, relative to the scenario
+  genesis::GradingCurve grading;        // coarse aggregates, by mass
+  double fraction = 0.45;               // target volume fraction phi* (seed: about 45 %)
+  double tolerance = 0.01;              // relative (seed: 1 %)
+  double itz_contact_ratio = 0.8;       // alpha (seed: 0.8)
+  double void_ratio = 0.04;             // share of the specimen volume (seed: 4 %)
+  std::string material;                 // the aggregates' balls; empty: the specimen's
+  std::string bond;                     // [[bond_type]] inside an aggregate
+  std::string interface_bond;           // [[bond_type]] across an interface; empty: the specimen's
+  genesis::PlacementOptions placement;  // boundary, size measure, gap, attempts
+  std::optional<std::uint64_t> seed;    // own seed: other aggregates in the same packing
+  SourcePosition where;
+};
+
 struct BondedSpecimenGenerator {
   std::string material;
   SpecimenShape shape = SpecimenShape::kCylinder;
@@ -139,6 +161,7 @@ struct BondedSpecimenGenerator {
   double bond_gap = 0;                  // surfaces closer than this are bonded [m]
   double relax_ratio = 1e-3;            // relaxation ends below this unbalanced-force ratio
   std::string genesis_cache;            // folder of cached compactions, relative to the scenario; empty: none
+  std::optional<AggregatesConfig> aggregates;  // concrete; none: mortar
   SourcePosition where;
 };
 

@@ -107,6 +107,26 @@ json random_fill_json(const RandomFillGenerator& f) {
   return j;
 }
 
+json aggregates_json(const AggregatesConfig& a) {
+  const auto& p = a.placement;
+  json j = {{"templates", a.templates},
+            {"sieve", a.grading.sieve},
+            {"percent_passing", a.grading.percent_passing},
+            {"size_measure", p.size_measure == genesis::SizeMeasure::kSieve ? "sieve" : "equivalent_diameter"},
+            {"fraction", a.fraction},
+            {"tolerance", a.tolerance},
+            {"itz_contact_ratio", a.itz_contact_ratio},
+            {"void_ratio", a.void_ratio},
+            {"material", a.material},
+            {"bond", a.bond},
+            {"interface_bond", a.interface_bond},
+            {"boundary", p.boundary == genesis::AggregateBoundary::kCut ? "cut" : "inside"},
+            {"gap", p.gap},
+            {"max_attempts", p.max_attempts}};
+  j["seed"] = a.seed ? json(*a.seed) : json(nullptr);
+  return j;
+}
+
 json generator_json(const GeneratorConfig& g) {
   if (const auto* f = std::get_if<RandomFillGenerator>(&g)) return random_fill_json(*f);
   if (const auto* l = std::get_if<LatticeGenerator>(&g))
@@ -119,8 +139,8 @@ json generator_json(const GeneratorConfig& g) {
             {"flatten", h->flatten},  {"porosity", h->porosity},      {"flaw_count", h->flaw_count},
             {"flaw_size", h->flaw_size}, {"bond", h->bond},           {"bond_gap", h->bond_gap},
             {"velocity", vec(h->velocity)}};
-  if (const auto* b = std::get_if<BondedSpecimenGenerator>(&g))
-    return {{"kind", "bonded_specimen"},
+  if (const auto* b = std::get_if<BondedSpecimenGenerator>(&g)) {
+    json j = {{"kind", "bonded_specimen"},
             {"material", b->material},
             {"shape", b->shape == SpecimenShape::kDisc ? "disc" : "cylinder"},
             {"diameter", b->diameter},
@@ -135,6 +155,9 @@ json generator_json(const GeneratorConfig& g) {
             {"bond_gap", b->bond_gap},
             {"relax_ratio", b->relax_ratio},
             {"genesis_cache", b->genesis_cache}};
+    if (b->aggregates) j["aggregates"] = aggregates_json(*b->aggregates);
+    return j;
+  }
   const auto& f = std::get<XyzrFileGenerator>(g);
   return {
       {"kind", "file"}, {"material", f.material}, {"path", f.path}, {"velocity", vec(f.velocity)}};

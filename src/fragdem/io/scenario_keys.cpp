@@ -236,6 +236,49 @@ std::vector<KeySpec> build_keys() {
   k.push_back(only_for(quantity("generate[].relax_ratio", kDimensionless, kPositive, false, "1e-3",
                                 "The bonded box relaxes without walls until the unbalanced-force ratio is below this."),
                        specimen));
+  // [generate.aggregates]: concrete (seed sec. 6.3.3; lab/concrete_aggregates.hpp).
+  k.push_back(only_for(table("generate[].aggregates",
+                             "Coarse aggregates, ITZ and voids: the specimen becomes concrete (seed sec. 6.3.3)."),
+                       specimen));
+  const Interval unit_closed{0, 1, false, false};
+  k.push_back(text("generate[].aggregates.templates", true, "",
+                   "Folder of aggregate shapes (.xyz, .ply, .stl point clouds), relative to the scenario file; "
+                   "each becomes its convex hull (examples/chapter6/aggregates holds 20)."));
+  k.push_back(of_type(quantity("generate[].aggregates.sieve", kLength, kPositive, true, "",
+                               "Sieve sizes of the coarse aggregates' grading curve, increasing (seed eq. 6.11)."),
+                      VT::kQuantityArray));
+  k.push_back(of_type(quantity("generate[].aggregates.percent_passing", kDimensionless, Interval{0, 100, false, false},
+                               true, "",
+                               "Percent passing by mass at each sieve: 0 at the first, 100 at the last, "
+                               "nondecreasing."),
+                      VT::kQuantityArray));
+  k.push_back(choice("generate[].aggregates.size_measure", false, "\"sieve\"", {"sieve", "equivalent_diameter"},
+                     "What the sieve sizes measure: the intermediate edge of the minimum bounding box, or the "
+                     "equal-volume sphere's diameter."));
+  k.push_back(quantity("generate[].aggregates.fraction", kDimensionless, kUnitOpen, false, "0.45",
+                       "Target aggregate volume fraction of the balls (seed: about 45 %)."));
+  k.push_back(quantity("generate[].aggregates.tolerance", kDimensionless, kPositive, false, "0.01",
+                       "Relative tolerance of the eta iteration on the fraction (seed: 1 %)."));
+  k.push_back(quantity("generate[].aggregates.itz_contact_ratio", kDimensionless, unit_closed, false, "0.8",
+                       "alpha: share of the interface bonds kept (seed: 0.8, sensitivity 0.5-1.0)."));
+  k.push_back(quantity("generate[].aggregates.void_ratio", kDimensionless, kUnitClosedOpen, false, "0.04",
+                       "Mortar balls deleted until their volume is this share of the specimen's (seed: 4 %)."));
+  k.push_back(text("generate[].aggregates.material", false, "the specimen's",
+                   "Material of the balls inside an aggregate."));
+  k.push_back(text("generate[].aggregates.bond", true, "",
+                   "Bond type of the bonds inside an aggregate (seed table 6.2, aggregate column)."));
+  k.push_back(text("generate[].aggregates.interface_bond", false, "the specimen's bond",
+                   "Bond type of the kept bonds across an interface (mortar-aggregate, or two aggregates)."));
+  k.push_back(choice("generate[].aggregates.boundary", false, "\"cut\"", {"cut", "inside"},
+                     "\"cut\": an aggregate centre anywhere in the specimen, its shape cut by the surface (seed); "
+                     "\"inside\": whole aggregates only."));
+  k.push_back(quantity("generate[].aggregates.gap", kLength, kNonNegative, false, "0",
+                       "Clearance between the aggregates' equivalent spheres at placement."));
+  k.push_back(integer("generate[].aggregates.max_attempts", kAtLeastOne, "5000",
+                      "Position draws per aggregate before it is given up."));
+  k.push_back(integer("generate[].aggregates.seed", Interval{0, kInf, false, true}, "from run.seed",
+                      "Own seed of the placement, ITZ and voids: other aggregates in the same compacted packing "
+                      "(which a genesis_cache then reuses)."));
   k.push_back(
       only_for(text("generate[].path", true, "",
                     "Text file of \"id x y z r\" rows (SI), relative to the scenario file."),
@@ -616,7 +659,7 @@ std::string escape_cell(std::string_view s) {
 
 std::string unit_text(const KeySpec& s) {
   if (s.type != VT::kQuantity && s.type != VT::kVector && s.type != VT::kTimeOrAuto &&
-      s.type != VT::kStepsOrTime && s.type != VT::kQuantityOrTable)
+      s.type != VT::kStepsOrTime && s.type != VT::kQuantityOrTable && s.type != VT::kQuantityArray)
     return "";
   if (s.dimension == kDimensionless) return s.type == VT::kVector ? "direction" : "dimensionless";
   const std::string ex =
@@ -703,7 +746,7 @@ std::string type_text(const KeySpec& s) {
     case VT::kStringArray:
       return "array of strings";
     case VT::kQuantityArray:
-      return "array of numbers";
+      return "array of quantities";
     case VT::kTimeOrAuto:
       return "\"auto\" or quantity";
     case VT::kStepsOrTime:

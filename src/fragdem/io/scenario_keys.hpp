@@ -24,7 +24,7 @@ enum class ValueType {
   kIntegerTriple,  // [nx, ny, nz]
   kIntegerArray,
   kStringArray,    // ["a", "b", ...]
-  kQuantityArray,  // [0.1, 0.2, ...] (dimensionless numbers)
+  kQuantityArray,  // [0.1, 0.2, ...] or ["4.75 mm", ...]: numbers in SI or "VALUE UNIT"
   kTimeOrAuto,       // "auto" or a time
   kStepsOrTime,      // integer steps or a time string
   kQuantityOrTable,  // a number, or a table with `value` and more (axial_strain)

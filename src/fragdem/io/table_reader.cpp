@@ -314,6 +314,27 @@ std::optional<std::vector<std::int64_t>> TableReader::integer_array(std::string_
   return ok ? std::optional(out) : std::nullopt;
 }
 
+std::optional<std::vector<double>> TableReader::quantity_array(std::string_view key) const {
+  const auto* n = value(key);
+  if (!n) return std::nullopt;
+  const auto* a = n->as_array();
+  if (!a) {
+    report(key, fmt::format("expected an array of {}, like [1, 2], got {}",
+                            quantity_expectation(spec(key).dimension), describe_node(*n)));
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  bool ok = true;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const auto v = read_quantity((*a)[i], spec(key), *issues_, fmt::format("{}[{}]", key_path(key), i));
+    if (v)
+      out.push_back(*v);
+    else
+      ok = false;
+  }
+  return ok ? std::optional(out) : std::nullopt;
+}
+
 std::optional<std::vector<std::string>> TableReader::string_array(std::string_view key) const {
   const auto* n = value(key);
   if (!n) return std::nullopt;

@@ -80,6 +80,9 @@ class TableReader {
   std::optional<std::array<int, 3>> integer_triple(std::string_view key) const;
   std::optional<std::vector<std::int64_t>> integer_array(std::string_view key) const;
   std::optional<std::vector<std::string>> string_array(std::string_view key) const;
+  // An array of quantities, each a number in SI or a "VALUE UNIT" string of the spec's
+  // dimension and in its range: ["4.75 mm", "9.5 mm"].  Every bad element is reported.
+  std::optional<std::vector<double>> quantity_array(std::string_view key) const;
 
   // The spec of a key of this table.  A key missing from scenario_keys() is a programming
   // error (the reader reads a key the documentation does not list): std::logic_error.

@@ -176,6 +176,13 @@ ConcreteResults concrete_results(const io::Scenario& s, const world::World& w, c
   add("bonds_broken", static_cast<double>(w.bond_breaks.size()));
   add("bonds_broken_tensile", static_cast<double>(tensile));
   add("bonds_broken_shear", static_cast<double>(w.bond_breaks.size() - tensile));
+  // By bond type: in concrete, where the cracks run (mortar, aggregate, interface).
+  if (s.bond_types.size() > 1)
+    for (std::size_t t = 0; t < s.bond_types.size(); ++t) {
+      std::size_t n = 0;
+      for (const auto& b : w.bond_breaks) n += b.type == static_cast<int>(t);
+      add("bonds_broken_" + s.bond_types[t].name, static_cast<double>(n));
+    }
 
   // Crack maps at the first pre-peak moments the load reached 50, 90 and 100 % of the peak.
   auto first_time_at = [&](double fraction) {

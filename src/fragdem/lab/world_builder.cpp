@@ -14,7 +14,9 @@
 #include "fragdem/genesis/hcp_cluster.hpp"
 #include "fragdem/genesis/touching_pairs.hpp"
 #include "fragdem/lab/bond_factory.hpp"
+#include "fragdem/io/aggregate_library.hpp"
 #include "fragdem/lab/bonded_specimen.hpp"
+#include "fragdem/lab/concrete_aggregates.hpp"
 #include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/random_fill_generator.hpp"
 
@@ -192,14 +194,32 @@ static void check_generated_inside_cylinders(const io::Scenario& s, const world:
   }
 }
 
+// The aggregates of a concrete specimen (seed sec. 6.3.3), or nothing for mortar.  Their own
+// seed, when given, varies the aggregates in the same packing (which a genesis cache reuses).
+static std::optional<ConcreteLayout> concrete_layout(const io::Scenario& s, const io::BondedSpecimenGenerator& g,
+                                                     const BondedSpecimen& specimen, std::uint64_t seed) {
+  if (!g.aggregates) return std::nullopt;
+  const auto& a = *g.aggregates;
+  const auto templates =
+      io::load_aggregate_templates((std::filesystem::path(s.file).parent_path() / a.templates).string());
+  const std::uint64_t own = a.seed ? mix_seed(*a.seed ^ hash_name("aggregates")) : mix_seed(seed ^ hash_name("aggregates"));
+  try {
+    return lay_out_concrete(specimen, g, templates, own);
+  } catch (const std::exception& e) {
+    throw ScenarioError({{a.where, "generate.aggregates", std::string("concrete genesis failed: ") + e.what()}});
+  }
+}
+
 // A bonded-particle specimen (seed sec. 6.3.2): genesis in a world of its own, then its balls
 // and relaxed bonds join this one.  With material_density the balls get (1 + n) rho_mat, n the
-// specimen's porosity (seed eq. 6.8).
+// specimen's porosity (seed eq. 6.8); an aggregate material of its own is corrected likewise,
+// its density taken as its rho_mat.  Concrete: aggregate balls take the aggregate material,
+// deleted (void) balls and removed (ITZ) bonds are left out, and the bonds of the aggregate and
+// interface zones take their bond types' properties while keeping their relaxed state.
 static void add_bonded_specimen(world::World& w, const io::Scenario& s, const io::BondedSpecimenGenerator& g,
                                 int index, int threads, std::vector<SpecimenReport>& reports) {
   const auto started = std::chrono::steady_clock::now();
   const int mat = w.material_index(g.material);
-  auto& material = w.materials[static_cast<std::size_t>(mat)];
   const int type = bond_type_index(s, g.bond);
   BondFactory factory(s.bond_types[static_cast<std::size_t>(type)], type, s.run.seed);
   const std::uint64_t seed = mix_seed(s.run.seed ^ hash_name("bonded_specimen." + std::to_string(index)));
@@ -207,36 +227,80 @@ static void add_bonded_specimen(world::World& w, const io::Scenario& s, const io
   try {
     const std::string cache =
         g.genesis_cache.empty() ? "" : (std::filesystem::path(s.file).parent_path() / g.genesis_cache).string();
-    specimen = make_bonded_specimen(g, material, [&](double ra, double rb) { return factory.make(ra, rb); }, seed,
-                                    threads, cache);
+    specimen = make_bonded_specimen(g, w.materials[static_cast<std::size_t>(mat)],
+                                    [&](double ra, double rb) { return factory.make(ra, rb); }, seed, threads, cache);
   } catch (const ScenarioError&) {
     throw;
   } catch (const std::exception& e) {
     throw ScenarioError({{g.where, "generate", std::string("specimen genesis failed: ") + e.what()}});
   }
-  if (g.material_density) material.density = (1.0 + specimen.porosity) * *g.material_density;
-  std::vector<std::uint32_t> ids(specimen.centres.size());
-  for (std::size_t i = 0; i < ids.size(); ++i)
-    ids[i] = w.particles.add({specimen.radii[i], specimen.centres[i], Vec3::Zero(), Vec3::Zero(), mat, false,
-                              material.density});
+  const auto concrete = concrete_layout(s, g, specimen, seed);
+  const int agg_mat = concrete && !g.aggregates->material.empty() ? w.material_index(g.aggregates->material) : mat;
+  if (g.material_density) {
+    w.materials[static_cast<std::size_t>(mat)].density = (1.0 + specimen.porosity) * *g.material_density;
+    if (agg_mat != mat) w.materials[static_cast<std::size_t>(agg_mat)].density *= 1.0 + specimen.porosity;
+  }
+  std::vector<std::uint32_t> ids(specimen.centres.size(), UINT32_MAX);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (concrete && concrete->concrete.voids.is_deleted[i]) continue;
+    const int m = concrete && concrete->concrete.fit.labels.label[i] >= 0 ? agg_mat : mat;
+    ids[i] = w.particles.add({specimen.radii[i], specimen.centres[i], Vec3::Zero(), Vec3::Zero(), m, false,
+                              w.materials[static_cast<std::size_t>(m)].density});
+  }
   const auto& b = specimen.bonds;
   if (!w.bonds.empty() && w.bonds.model != b.model)
     throw ScenarioError({{g.where, "generate.bond", "the specimen's bonds and the scenario's other bonds have "
                                                     "different models; expected one bond model per scenario"}});
+  std::optional<BondFactory> aggregate_bonds, interface_bonds;
+  if (concrete) {
+    const auto& a = *g.aggregates;
+    const int at = bond_type_index(s, a.bond);
+    aggregate_bonds.emplace(s.bond_types[static_cast<std::size_t>(at)], at, s.run.seed);
+    if (!a.interface_bond.empty()) {
+      const int it = bond_type_index(s, a.interface_bond);
+      interface_bonds.emplace(s.bond_types[static_cast<std::size_t>(it)], it, s.run.seed);
+    }
+  }
   w.bonds.reserve(w.bonds.size() + b.size());
-  for (std::size_t k = 0; k < b.size(); ++k)
-    w.bonds.add_copy(b, k, ids[b.id_a[k]], ids[b.id_b[k]], specimen.centres[b.id_b[k]] - specimen.centres[b.id_a[k]]);
-  reports.push_back(specimen_report(specimen, material.density, w.bonds.size(),
-                                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()));
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::uint32_t ia = b.id_a[k], ib = b.id_b[k];
+    const Vec3 d = specimen.centres[ib] - specimen.centres[ia];
+    if (!concrete) {
+      w.bonds.add_copy(b, k, ids[ia], ids[ib], d);
+      continue;
+    }
+    const auto& c = concrete->concrete;
+    if (!c.bond_keep[k]) continue;
+    BondFactory* retype = c.itz.zone[k] == genesis::BondZone::kAggregate   ? &*aggregate_bonds
+                          : c.itz.zone[k] == genesis::BondZone::kInterface && interface_bonds ? &*interface_bonds
+                                                                                              : nullptr;
+    if (!retype) {
+      w.bonds.add_copy(b, k, ids[ia], ids[ib], d);
+      continue;
+    }
+    const world::BondParams p = retype->make(specimen.radii[ia], specimen.radii[ib]);
+    w.bonds.add_copy(b, k, ids[ia], ids[ib], d, &p);
+  }
+  auto report = specimen_report(specimen, w.materials[static_cast<std::size_t>(mat)].density, w.bonds.size(),
+                                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  if (concrete) report.values.insert(report.values.end(), concrete->report.begin(), concrete->report.end());
+  reports.push_back(std::move(report));
 }
 
 // What `check` can test of a specimen without making it: its bond type makes a valid bond
 // between the smallest and between the largest balls (eq. 6.9 holds for both).
 static void check_bonded_specimen(const io::Scenario& s, const io::BondedSpecimenGenerator& g) {
-  const int type = bond_type_index(s, g.bond);
-  BondFactory factory(s.bond_types[static_cast<std::size_t>(type)], type, s.run.seed);
-  (void)factory.make(g.min_radius, g.min_radius);
-  (void)factory.make(g.radius_ratio * g.min_radius, g.radius_ratio * g.min_radius);
+  std::vector<std::string> types{g.bond};
+  if (g.aggregates) {
+    types.push_back(g.aggregates->bond);
+    if (!g.aggregates->interface_bond.empty()) types.push_back(g.aggregates->interface_bond);
+  }
+  for (const auto& name : types) {
+    const int type = bond_type_index(s, name);
+    BondFactory factory(s.bond_types[static_cast<std::size_t>(type)], type, s.run.seed);
+    (void)factory.make(g.min_radius, g.min_radius);
+    (void)factory.make(g.radius_ratio * g.min_radius, g.radius_ratio * g.min_radius);
+  }
 }
 
 BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_genesis) {

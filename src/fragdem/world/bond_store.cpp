@@ -128,8 +128,11 @@ BondParams BondStore::params(std::size_t k) const {
   return p;
 }
 
-void BondStore::add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b, const Vec3& d) {
-  add(a, b, src.params(k), d);
+void BondStore::add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b, const Vec3& d,
+                         const BondParams* params) {
+  if (params && params->model != src.model)
+    throw std::invalid_argument("a bond copied with new properties keeps its model");
+  add(a, b, params ? *params : src.params(k), d);
   const std::size_t n = size() - 1;
   normal[n] = src.normal[k];
   if (model == BondModel::kSoftening) {

@@ -59,7 +59,10 @@ class BondStore {
   void add(std::uint32_t a, std::uint32_t b, const BondParams& p, const Vec3& d);
   // Bond k of `src`, its properties and its state, as a bond between stable ids a and b of
   // this store (d: from a's centre to b's, for the parallel model's rest length when new).
-  void add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b, const Vec3& d);
+  // With `params`, the copy keeps k's state but takes these properties (a bond re-typed after
+  // genesis, as the aggregates of a concrete specimen are; the model must be the same).
+  void add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b, const Vec3& d,
+                const BondParams* params = nullptr);
   // The properties of bond k.
   [[nodiscard]] BondParams params(std::size_t k) const;
   // Removes the bonds whose flag is non-zero, keeping the order of the others.

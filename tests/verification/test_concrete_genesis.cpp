@@ -1,0 +1,209 @@
+// Concrete genesis wired into a bonded_specimen (seed sec. 6.3.3; lab/concrete_aggregates.hpp),
+// on a 10 x 20 mm cylinder of R_min = 0.5 mm balls with the shipped aggregate templates.  The
+// same packing is built three times (the compaction is cached): as mortar, as concrete, and as
+// a "concrete" whose aggregates and interfaces are mortar in all but name.  The checks use the
+// mortar world as the independent reference:
+//  - aggregate volume fraction: the volume of the balls given the aggregate material over the
+//    mortar world's ball volume is within the 1 % tolerance of the target;
+//  - voids: the volume missing from the concrete world is the target share of the specimen's
+//    volume, to half a ball;
+//  - bond types follow the zones the materials show: mortar-mortar bonds are mortar bonds,
+//    mortar-aggregate bonds are interface bonds, aggregate-aggregate bonds aggregate (or
+//    interface, between two aggregates), with the aggregate type's strength;
+//  - ITZ: the interface bonds over the mortar-aggregate contacts (the mortar world's bonds
+//    between the balls that remain, one of them aggregate) is alpha = 0.8 within 2 % (exact
+//    before the voids, test_aggregate_itz.cpp; the voids then take bonds of either kind);
+//  - identity: with alpha = 1, no voids and an aggregate bond type equal to the mortar's, the
+//    world is the mortar world bond for bond (same pairs, properties and relaxed state), so the
+//    re-typing keeps each bond's state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <array>
+#include <map>
+
+#include "fragdem/io/scenario_reader.hpp"
+#include "fragdem/lab/world_builder.hpp"
+
+namespace fs = std::filesystem;
+using namespace fragdem;
+
+namespace {
+
+constexpr double kDiameter = 10e-3, kLength = 20e-3, kMinRadius = 0.5e-3, kRatio = 1.66;
+constexpr double kTarget = 0.30, kVoid = 0.04, kAlpha = 0.8;
+
+std::string scenario_text(const fs::path& cache, const std::string& aggregates) {
+  return R"(
+[run]
+seed = 3
+[[stage]]
+name = "none"
+until = { steps = 1 }
+[[material]]
+name = "mortar"
+law = "linear"
+young = "36.8 GPa"
+shear_modulus = "30.7 GPa"
+density = "2400 kg/m^3"
+friction = 0.5
+[[material]]
+name = "granite"
+law = "linear"
+young = "36.8 GPa"
+shear_modulus = "30.7 GPa"
+density = "2400 kg/m^3"
+friction = 0.5
+[[bond_type]]
+name = "mortar"
+model = "softening"
+young = "36.8 GPa"
+tensile_strength = "3.85 MPa"
+fracture_energy = "80 N/m"
+stiffness_ratio = 6.0
+strength_ratio = 20.0
+[[bond_type]]
+name = "itz"
+model = "softening"
+young = "36.8 GPa"
+tensile_strength = "3.85 MPa"
+fracture_energy = "80 N/m"
+stiffness_ratio = 6.0
+strength_ratio = 20.0
+[[bond_type]]
+name = "aggregate"
+model = "softening"
+young = "36.8 GPa"
+tensile_strength = "3.5 MPa"
+ultimate_opening = "41.56 um"
+stiffness_ratio = 6.0
+strength_ratio = 20.0
+[[generate]]
+kind = "bonded_specimen"
+material = "mortar"
+bond = "mortar"
+shape = "cylinder"
+diameter = "10 mm"
+length = "20 mm"
+min_radius = "0.5 mm"
+genesis_stress = "0.614 MPa"
+genesis_cache = ")" + cache.string() + "\"\n" + aggregates;
+}
+
+std::string aggregates_table(const std::string& bond, const std::string& interface, double alpha, double voids,
+                             const std::string& material) {
+  return "[generate.aggregates]\ntemplates = \"" + std::string(FRAGDEM_SOURCE_DIR) +
+         "/examples/chapter6/aggregates\"\n"
+         "sieve = [\"2.5 mm\", \"3.2 mm\", \"4 mm\"]\npercent_passing = [0, 40, 100]\n"
+         "fraction = " + std::to_string(kTarget) + "\nitz_contact_ratio = " + std::to_string(alpha) +
+         "\nvoid_ratio = " + std::to_string(voids) + "\nmaterial = \"" + material + "\"\nbond = \"" + bond +
+         "\"\ninterface_bond = \"" + interface + "\"\n";
+}
+
+lab::BuiltWorld build(const std::string& aggregates) {
+  const fs::path dir = fs::temp_directory_path() / "fragdem_concrete_genesis";
+  fs::create_directories(dir);
+  const auto s = io::read_scenario_string(scenario_text(dir / "cache", aggregates), (dir / "concrete.toml").string());
+  return lab::build_world(s, 1);
+}
+
+double ball_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+double value(const lab::BuiltWorld& b, const std::string& key) {
+  for (const auto& [k, v] : b.specimens.at(0).values)
+    if (k == key) return v;
+  ADD_FAILURE() << "no " << key << " in the specimen report";
+  return 0;
+}
+
+}  // namespace
+
+TEST(ConcreteGenesis, AggregatesItzAndVoidsOnABondedCylinder) {
+  const lab::BuiltWorld mortar = build("");
+  const lab::BuiltWorld concrete = build(aggregates_table("aggregate", "itz", kAlpha, kVoid, "granite"));
+  const auto& m = mortar.world;
+  const auto& c = concrete.world;
+  const int granite = c.material_index("granite");
+  const int t_mortar = 0, t_itz = 1, t_aggregate = 2;
+
+  // Aggregate fraction, against the mortar world's ball volume.
+  double all = 0, aggregate = 0, kept = 0;
+  for (std::size_t i = 0; i < m.particles.size(); ++i) all += ball_volume(m.particles.radius[i]);
+  for (std::size_t i = 0; i < c.particles.size(); ++i) {
+    const double v = ball_volume(c.particles.radius[i]);
+    kept += v;
+    if (c.particles.material[i] == granite) aggregate += v;
+  }
+  ASSERT_GT(value(concrete, "aggregates"), 10.0);
+  EXPECT_NEAR(aggregate / all, kTarget, 0.01 * kTarget);
+
+  // Voids: the volume that went, as a share of the specimen's.
+  const double specimen = std::numbers::pi / 4 * kDiameter * kDiameter * kLength;
+  const double largest = ball_volume(kRatio * kMinRadius);
+  EXPECT_NEAR((all - kept) / specimen, kVoid, 0.5 * largest / specimen);
+  EXPECT_GT(m.particles.size(), c.particles.size());
+
+  // Bond types by the zone the materials show; ITZ ratio over the brute-force contacts.
+  std::size_t mixed_bonds = 0;
+  for (std::size_t k = 0; k < c.bonds.size(); ++k) {
+    const bool ga = c.particles.material[c.bonds.slot_a[k]] == granite;
+    const bool gb = c.particles.material[c.bonds.slot_b[k]] == granite;
+    const int t = c.bonds.type[k];
+    if (!ga && !gb) {
+      EXPECT_EQ(t, t_mortar) << "bond " << k;
+    }
+    if (ga != gb) {
+      EXPECT_EQ(t, t_itz) << "bond " << k;
+      ++mixed_bonds;
+    }
+    if (ga && gb) {
+      EXPECT_TRUE(t == t_aggregate || t == t_itz) << "bond " << k;
+    }
+    if (t == t_aggregate) {
+      EXPECT_DOUBLE_EQ(c.bonds.tensile_strength[k], 3.5e6);
+      EXPECT_DOUBLE_EQ(c.bonds.shear_strength[k], 20 * 3.5e6);
+    }
+  }
+  // The interface contacts: the mortar world's bonds whose balls both remain, one of them
+  // granite (the balls of the concrete world are those of the mortar world at the same places).
+  std::map<std::array<double, 3>, std::size_t> slot_at;
+  for (std::size_t i = 0; i < c.particles.size(); ++i)
+    slot_at[{c.particles.x[i].x(), c.particles.x[i].y(), c.particles.x[i].z()}] = i;
+  auto in_concrete = [&](std::uint32_t slot) {
+    const Vec3& p = m.particles.x[slot];
+    const auto it = slot_at.find({p.x(), p.y(), p.z()});
+    return it == slot_at.end() ? -1 : static_cast<long>(it->second);
+  };
+  std::size_t mixed_contacts = 0;
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    const long a = in_concrete(m.bonds.slot_a[k]), b = in_concrete(m.bonds.slot_b[k]);
+    if (a >= 0 && b >= 0)
+      mixed_contacts += (c.particles.material[static_cast<std::size_t>(a)] == granite) !=
+                        (c.particles.material[static_cast<std::size_t>(b)] == granite);
+  }
+  ASSERT_GT(mixed_contacts, 200u);
+  EXPECT_NEAR(static_cast<double>(mixed_bonds) / static_cast<double>(mixed_contacts), kAlpha, 0.02);
+  EXPECT_NEAR(value(concrete, "itz_contact_ratio"), kAlpha, 0.5 / value(concrete, "bonds_interface_zone"));
+
+  // Identity: mortar in all but name.
+  const lab::BuiltWorld same = build(aggregates_table("itz", "itz", 1.0, 0.0, "mortar"));
+  const auto& s = same.world;
+  ASSERT_EQ(s.particles.size(), m.particles.size());
+  ASSERT_EQ(s.bonds.size(), m.bonds.size());
+  std::size_t renamed = 0;
+  for (std::size_t k = 0; k < s.bonds.size(); ++k) {
+    EXPECT_EQ(s.bonds.id_a[k], m.bonds.id_a[k]);
+    EXPECT_EQ(s.bonds.id_b[k], m.bonds.id_b[k]);
+    EXPECT_EQ(s.bonds.kn[k], m.bonds.kn[k]);
+    EXPECT_EQ(s.bonds.kn_soft[k], m.bonds.kn_soft[k]);
+    EXPECT_EQ(s.bonds.tensile_strength[k], m.bonds.tensile_strength[k]);
+    EXPECT_EQ(s.bonds.opening[k], m.bonds.opening[k]);
+    EXPECT_EQ(s.bonds.shear_displacement[k], m.bonds.shear_displacement[k]);
+    EXPECT_EQ(s.bonds.damage[k], m.bonds.damage[k]);
+    renamed += s.bonds.type[k] != t_mortar;
+  }
+  EXPECT_GT(renamed, 100u);  // the re-typed bonds were there to compare
+}
