@@ -13,6 +13,10 @@
 //  - ITZ: the interface bonds over the mortar-aggregate contacts (the mortar world's bonds
 //    between the balls that remain, one of them aggregate) is alpha = 0.8 within 2 % (exact
 //    before the voids, test_aggregate_itz.cpp; the voids then take bonds of either kind);
+//  - platens: they touch the highest and lowest ball of either material and no ball starts
+//    inside one (placed by the mortar's balls alone, they started inside the aggregates that
+//    stood out: a Brazilian run began with a 150 kN contact), and the fixed ends' friction
+//    holds for the aggregates' balls too;
 //  - identity: with alpha = 1, no voids and an aggregate bond type equal to the mortar's, the
 //    world is the mortar world bond for bond (same pairs, properties and relaxed state), so the
 //    re-typing keeps each bond's state.
@@ -36,51 +40,29 @@ namespace {
 constexpr double kDiameter = 10e-3, kLength = 20e-3, kMinRadius = 0.5e-3, kRatio = 1.66;
 constexpr double kTarget = 0.30, kVoid = 0.04, kAlpha = 0.8;
 
+// A softening bond type of table 6.2's stiffnesses and ratios.
+std::string bond_type(const std::string& name, const std::string& strength, const std::string& energy) {
+  return "[[bond_type]]\nname = \"" + name + "\"\nmodel = \"softening\"\nyoung = \"36.8 GPa\"\n"
+         "tensile_strength = \"" + strength + "\"\n" + energy + "\nstiffness_ratio = 6.0\nstrength_ratio = 20.0\n";
+}
+
+std::string material(const std::string& name) {
+  return "[[material]]\nname = \"" + name + "\"\nlaw = \"linear\"\nyoung = \"36.8 GPa\"\n"
+         "shear_modulus = \"30.7 GPa\"\ndensity = \"2400 kg/m^3\"\nfriction = 0.5\n";
+}
+
+// The concrete is built for a uniaxial test, whose platens and their friction are set up with
+// the world; the others run one step of a plain stage.
+constexpr const char* kLab = "[lab]\ntest = \"uniaxial\"\nplaten_material = \"platen\"\nplaten_velocity = 0.05\nwall_friction = 5.0\n";
+constexpr const char* kStage = "[[stage]]\nname = \"none\"\nuntil = { steps = 1 }\n";
+
 std::string scenario_text(const fs::path& cache, const std::string& aggregates) {
-  return R"(
-[run]
-seed = 3
-[[stage]]
-name = "none"
-until = { steps = 1 }
-[[material]]
-name = "mortar"
-law = "linear"
-young = "36.8 GPa"
-shear_modulus = "30.7 GPa"
-density = "2400 kg/m^3"
-friction = 0.5
-[[material]]
-name = "granite"
-law = "linear"
-young = "36.8 GPa"
-shear_modulus = "30.7 GPa"
-density = "2400 kg/m^3"
-friction = 0.5
-[[bond_type]]
-name = "mortar"
-model = "softening"
-young = "36.8 GPa"
-tensile_strength = "3.85 MPa"
-fracture_energy = "80 N/m"
-stiffness_ratio = 6.0
-strength_ratio = 20.0
-[[bond_type]]
-name = "itz"
-model = "softening"
-young = "36.8 GPa"
-tensile_strength = "3.85 MPa"
-fracture_energy = "80 N/m"
-stiffness_ratio = 6.0
-strength_ratio = 20.0
-[[bond_type]]
-name = "aggregate"
-model = "softening"
-young = "36.8 GPa"
-tensile_strength = "3.5 MPa"
-ultimate_opening = "41.56 um"
-stiffness_ratio = 6.0
-strength_ratio = 20.0
+  // "itz" is the mortar bond under another name, so that interface bonds can be told apart.
+  const bool lab = aggregates.find("granite") != std::string::npos;
+  return "[run]\nseed = 3\n" + std::string(lab ? kLab : kStage) + material("mortar") + material("granite") +
+         material("platen") + bond_type("mortar", "3.85 MPa", "fracture_energy = \"80 N/m\"") +
+         bond_type("itz", "3.85 MPa", "fracture_energy = \"80 N/m\"") +
+         bond_type("aggregate", "3.5 MPa", "ultimate_opening = \"41.56 um\"") + R"(
 [[generate]]
 kind = "bonded_specimen"
 material = "mortar"
@@ -187,6 +169,25 @@ TEST(ConcreteGenesis, AggregatesItzAndVoidsOnABondedCylinder) {
   ASSERT_GT(mixed_contacts, 200u);
   EXPECT_NEAR(static_cast<double>(mixed_bonds) / static_cast<double>(mixed_contacts), kAlpha, 0.02);
   EXPECT_NEAR(value(concrete, "itz_contact_ratio"), kAlpha, 0.5 / value(concrete, "bonds_interface_zone"));
+
+  // Platens and their friction, for the balls of both materials.
+  const auto& bottom = c.walls.at(static_cast<std::size_t>(c.wall_index("bottom")));
+  const auto& top = c.walls.at(static_cast<std::size_t>(c.wall_index("top")));
+  double lo = 1, hi = -1;
+  for (std::size_t i = 0; i < c.particles.size(); ++i) {
+    lo = std::min(lo, c.particles.x[i].z() - c.particles.radius[i]);
+    hi = std::max(hi, c.particles.x[i].z() + c.particles.radius[i]);
+  }
+  EXPECT_DOUBLE_EQ(bottom.point.z(), lo);
+  EXPECT_DOUBLE_EQ(top.point.z(), hi);
+  const int platen = c.material_index("platen");
+  for (const int mat : {c.material_index("mortar"), granite}) {
+    bool found = false;
+    for (const auto& o : c.overrides)
+      found |= ((o.material_a == mat && o.material_b == platen) || (o.material_a == platen && o.material_b == mat)) &&
+               o.friction == 5.0;
+    EXPECT_TRUE(found) << "no platen friction for material " << mat;
+  }
 
   // Identity: mortar in all but name.
   const lab::BuiltWorld same = build(aggregates_table("itz", "itz", 1.0, 0.0, "mortar"));

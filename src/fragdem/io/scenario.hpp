@@ -11,6 +11,7 @@
 #include "fragdem/core/error.hpp"
 #include "fragdem/core/vec3.hpp"
 #include "fragdem/genesis/aggregate_placement.hpp"
+#include "fragdem/genesis/void_spheres.hpp"
 #include "fragdem/genesis/random_fill.hpp"
 #include "fragdem/genesis/size_distribution.hpp"
 #include "fragdem/world/bond_store.hpp"
@@ -137,7 +138,8 @@ struct AggregatesConfig {
   double fraction = 0.45;               // target volume fraction phi* (seed: about 45 %)
   double tolerance = 0.01;              // relative (seed: 1 %)
   double itz_contact_ratio = 0.8;       // alpha (seed: 0.8)
-  double void_ratio = 0.04;             // share of the specimen volume (seed: 4 %)
+  double void_ratio = 0.04;             // share of void_basis (seed: 4 %)
+  genesis::VoidBasis void_basis = genesis::VoidBasis::kSpecimenVolume;  // or the balls' volume
   std::string material;                 // the aggregates' balls; empty: the specimen's
   std::string bond;                     // [[bond_type]] inside an aggregate
   std::string interface_bond;           // [[bond_type]] across an interface; empty: the specimen's

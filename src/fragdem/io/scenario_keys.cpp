@@ -262,7 +262,10 @@ std::vector<KeySpec> build_keys() {
   k.push_back(quantity("generate[].aggregates.itz_contact_ratio", kDimensionless, unit_closed, false, "0.8",
                        "alpha: share of the interface bonds kept (seed: 0.8, sensitivity 0.5-1.0)."));
   k.push_back(quantity("generate[].aggregates.void_ratio", kDimensionless, kUnitClosedOpen, false, "0.04",
-                       "Mortar balls deleted until their volume is this share of the specimen's (seed: 4 %)."));
+                       "Mortar balls deleted until their volume is this share of void_basis (seed: 4 %)."));
+  k.push_back(choice("generate[].aggregates.void_basis", false, "\"specimen\"", {"specimen", "balls"},
+                     "What void_ratio is a share of: the specimen's volume (air content of the concrete), or the "
+                     "balls' volume (of the modelled solid, 61 % of it)."));
   k.push_back(text("generate[].aggregates.material", false, "the specimen's",
                    "Material of the balls inside an aggregate."));
   k.push_back(text("generate[].aggregates.bond", true, "",

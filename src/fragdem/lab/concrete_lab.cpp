@@ -52,26 +52,35 @@ void add_concrete_walls(const io::Scenario& s, world::World& w, std::vector<Scen
   const auto* g = concrete_specimen(s);
   if (!g) return;  // reported by the reader
   const auto& lab = s.lab;
-  const int spec_mat = w.material_index(g->material);
-  const int mat = lab.platen_material.empty() ? spec_mat : w.material_index(lab.platen_material);
+  // The specimen's balls: mortar, and in concrete the aggregates' own material.
+  std::vector<int> spec_mats{w.material_index(g->material)};
+  if (g->aggregates && !g->aggregates->material.empty()) {
+    const int a = w.material_index(g->aggregates->material);
+    if (a != spec_mats[0]) spec_mats.push_back(a);
+  }
+  auto of_specimen = [&](int m) { return std::find(spec_mats.begin(), spec_mats.end(), m) != spec_mats.end(); };
+  const int mat = lab.platen_material.empty() ? spec_mats[0] : w.material_index(lab.platen_material);
   if (lab.wall_friction) {
-    if (mat == spec_mat) {
+    if (of_specimen(mat)) {
       issues.push_back({lab.where, "lab.wall_friction",
                         "wall_friction needs a platen_material of its own (the specimen's material would change "
                         "the friction between its balls too)"});
     } else {
-      world::InteractionOverride o;
-      o.material_a = spec_mat;
-      o.material_b = mat;
-      o.friction = *lab.wall_friction;
-      w.overrides.push_back(o);
+      for (const int m : spec_mats) {
+        world::InteractionOverride o;
+        o.material_a = m;
+        o.material_b = mat;
+        o.friction = *lab.wall_friction;
+        w.overrides.push_back(o);
+      }
     }
   }
-  // The platens touch the extreme balls of the specimen along z.
+  // The platens touch the extreme balls of the specimen along z (an aggregate's ball too: a
+  // platen placed by the mortar's alone would start inside the aggregates that stand out).
   double lo = std::numeric_limits<double>::max(), hi = -lo;
   const auto& p = w.particles;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.material[i] == spec_mat) {
+    if (of_specimen(p.material[i])) {
       lo = std::min(lo, p.x[i].z() - p.radius[i]);
       hi = std::max(hi, p.x[i].z() + p.radius[i]);
     }
