@@ -76,6 +76,11 @@ void read_bonded_specimen(const TableReader& r, ReadContext& c, const std::strin
   if (auto v = r.choice("shape")) g.shape = *v == "disc" ? SpecimenShape::kDisc : SpecimenShape::kCylinder;
   if (auto v = r.quantity("diameter")) g.diameter = *v;
   if (auto v = r.quantity("length")) g.length = *v;
+  if (auto v = r.quantity("flat_angle")) {
+    g.flat_angle = *v;
+    if (g.shape != SpecimenShape::kDisc && *v > 0)
+      r.report("flat_angle", "a cylinder has no flats; expected flat_angle only with shape = \"disc\"");
+  }
   if (auto v = r.vector("center")) g.center = *v;
   if (auto v = r.quantity("min_radius")) g.min_radius = *v;
   if (auto v = r.quantity("radius_ratio")) g.radius_ratio = *v;

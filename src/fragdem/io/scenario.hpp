@@ -153,6 +153,7 @@ struct BondedSpecimenGenerator {
   SpecimenShape shape = SpecimenShape::kCylinder;
   double diameter = 0;                  // D [m]
   double length = 0;                    // disc thickness t or cylinder height L [m]
+  double flat_angle = 0;                // disc: arc 2 alpha cut flat where each platen bears [rad]
   Vec3 center = Vec3::Zero();           // [m]
   double min_radius = 0;                // R_min [m] (seed: 1 mm)
   double radius_ratio = 1.66;           // R_max / R_min (seed)

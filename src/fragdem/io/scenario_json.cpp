@@ -146,6 +146,7 @@ json generator_json(const GeneratorConfig& g) {
             {"shape", b->shape == SpecimenShape::kDisc ? "disc" : "cylinder"},
             {"diameter", b->diameter},
             {"length", b->length},
+            {"flat_angle", b->flat_angle},
             {"center", vec(b->center)},
             {"min_radius", b->min_radius},
             {"radius_ratio", b->radius_ratio},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <numbers>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -212,6 +213,12 @@ std::vector<KeySpec> build_keys() {
   k.push_back(only_for(quantity("generate[].length", kLength, kPositive, true, "",
                                 "Disc thickness t or cylinder height L (seed: 100 mm, 200 mm)."), specimen));
   k.push_back(only_for(vector("generate[].center", kLength, false, "[0, 0, 0]", "Specimen centre."), specimen));
+  k.push_back(only_for(quantity("generate[].flat_angle", kAngle, Interval{0, 60 * std::numbers::pi / 180, false, false},
+                                false, "0",
+                                "Disc: the arc 2 alpha cut flat at each loaded end (a flattened Brazilian disc), so that "
+                                "the platen bears on a flat of width D sin(alpha), as the ISRM jaws' ~10 deg contact "
+                                "does, instead of on one ball."),
+                       specimen));
   k.push_back(only_for(quantity("generate[].min_radius", kLength, kPositive, true, "",
                                 "Smallest ball radius R_min (seed: 1 mm)."), specimen));
   k.push_back(only_for(quantity("generate[].radius_ratio", kDimensionless, Interval{1, kInf, true, true}, false,

@@ -33,8 +33,12 @@ Vec3 box_half_extent(const io::BondedSpecimenGenerator& g) {
   return g.shape == io::SpecimenShape::kDisc ? Vec3(r, h, r) : Vec3(r, r, h);
 }
 
+// A disc's flats remove two circular segments of half-angle alpha, each r^2 (alpha - sin alpha
+// cos alpha) in area.
 double specimen_volume(const io::BondedSpecimenGenerator& g) {
-  return std::numbers::pi * 0.25 * g.diameter * g.diameter * g.length;
+  const double r = 0.5 * g.diameter, a = 0.5 * g.flat_angle;
+  const double flats = g.shape == io::SpecimenShape::kDisc ? 2.0 * r * r * (a - std::sin(a) * std::cos(a)) : 0.0;
+  return (std::numbers::pi * r * r - flats) * g.length;
 }
 
 // Mean stress tensor of the assembly from the contact forces of the step just taken
@@ -53,7 +57,10 @@ Mat3 assembly_stress(const engine::Engine& e, double volume) {
 
 bool inside_specimen(const io::BondedSpecimenGenerator& g, const Vec3& d) {
   const double r = 0.5 * g.diameter, h = 0.5 * g.length;
-  if (g.shape == io::SpecimenShape::kDisc) return d.x() * d.x() + d.z() * d.z() <= r * r && std::abs(d.y()) <= h;
+  // A flattened disc ends at |z| = r cos(alpha) along the load.
+  if (g.shape == io::SpecimenShape::kDisc)
+    return d.x() * d.x() + d.z() * d.z() <= r * r && std::abs(d.y()) <= h &&
+           std::abs(d.z()) <= r * std::cos(0.5 * g.flat_angle);
   return d.x() * d.x() + d.y() * d.y() <= r * r && std::abs(d.z()) <= h;
 }
 

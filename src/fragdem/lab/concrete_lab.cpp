@@ -14,12 +14,14 @@ namespace {
 
 bool brazilian(const io::Scenario& s) { return s.lab.test == io::LabTest::kBrazilian; }
 
-// The loaded length: the disc's diameter (loaded across it), the cylinder's height.
+// The loaded length: the disc's diameter (loaded across it; between its flats, D cos alpha),
+// the cylinder's height.
 double loaded_length(const io::Scenario& s, const io::BondedSpecimenGenerator& g) {
-  return brazilian(s) ? g.diameter : g.length;
+  return brazilian(s) ? g.diameter * std::cos(0.5 * g.flat_angle) : g.length;
 }
 
-// Seed eqs. 6.1 and 6.2: the stress a platen force stands for.
+// Seed eqs. 6.1 and 6.2: the stress a platen force stands for.  A flattened disc keeps eq. 6.1,
+// as the ISRM jaws' contact of about 10 deg does (ISRM 1978); the flats only spread the load.
 double stress_of(const io::Scenario& s, const io::BondedSpecimenGenerator& g, double force) {
   if (brazilian(s)) return 2.0 * force / (std::numbers::pi * g.diameter * g.length);
   return force / (0.25 * std::numbers::pi * g.diameter * g.diameter);

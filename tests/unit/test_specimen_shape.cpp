@@ -1,0 +1,83 @@
+// The shape a bonded specimen is cut to (lab::inside_specimen): a disc along y, a cylinder along
+// z, and a flattened disc, whose loaded ends are cut flat over an arc 2 alpha (the platen then
+// bears on a flat of width D sin alpha instead of one ball).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fragdem/lab/bonded_specimen.hpp"
+#include "support/scenario_issues.hpp"
+
+using namespace fragdem;
+
+namespace {
+
+io::BondedSpecimenGenerator disc(double flat_angle) {
+  io::BondedSpecimenGenerator g;
+  g.shape = io::SpecimenShape::kDisc;
+  g.diameter = 0.04;
+  g.length = 0.02;
+  g.flat_angle = flat_angle;
+  return g;
+}
+
+}  // namespace
+
+TEST(SpecimenShape, DiscAndCylinderAxes) {
+  const auto d = disc(0);
+  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0, 0.0099, 0.0199)));   // axis y: |y| <= t/2
+  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0, 0.0101, 0)));
+  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0.015, 0, 0.015)));    // outside the circle
+  auto c = d;
+  c.shape = io::SpecimenShape::kCylinder;
+  c.length = 0.08;
+  EXPECT_TRUE(lab::inside_specimen(c, Vec3(0.0199, 0, 0.0399)));   // axis z: |z| <= L/2
+  EXPECT_FALSE(lab::inside_specimen(c, Vec3(0, 0, 0.0401)));
+}
+
+TEST(SpecimenShape, FlatsEndTheDiscAtRCosAlphaAlongTheLoad) {
+  const double two_alpha = 20 * std::numbers::pi / 180, r = 0.02;
+  const double z_flat = r * std::cos(0.5 * two_alpha);  // 0.98481 r
+  const auto d = disc(two_alpha);
+  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0, 0, 0.999 * z_flat)));
+  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0, 0, 1.001 * z_flat)));
+  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0, 0, -1.001 * z_flat)));
+  // The flat's half width r sin(alpha): a point on the flat just inside it is in.
+  const double half = r * std::sin(0.5 * two_alpha);
+  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0.99 * half, 0, 0.999 * z_flat)));
+  EXPECT_FALSE(lab::inside_specimen(d, Vec3(1.01 * half, 0, 0.9999 * z_flat)));
+  // Across the load the disc keeps its full radius.
+  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0.999 * r, 0, 0)));
+}
+
+TEST(SpecimenShape, FlatsAreForDiscsOnly) {
+  const std::string text = R"(
+[lab]
+test = "uniaxial"
+platen_velocity = 0.05
+[[material]]
+name = "mortar"
+law = "linear"
+young = "36.8 GPa"
+density = "2400 kg/m^3"
+[[bond_type]]
+name = "mortar"
+model = "softening"
+young = "36.8 GPa"
+tensile_strength = "3.85 MPa"
+fracture_energy = "80 N/m"
+[[generate]]
+kind = "bonded_specimen"
+material = "mortar"
+bond = "mortar"
+shape = "cylinder"
+diameter = "30 mm"
+length = "60 mm"
+min_radius = "1 mm"
+genesis_stress = "0.6 MPa"
+flat_angle = "12 deg"
+)";
+  test_support::expect_issue(test_support::issues_of(text), test_support::at(text, "\"12 deg\""),
+                             "generate[0].flat_angle", "a cylinder has no flats");
+}
