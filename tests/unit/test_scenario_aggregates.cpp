@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "support/mortar_specimen.hpp"
 #include "support/scenario_issues.hpp"
 
 using namespace fragdem;
@@ -12,37 +13,8 @@ using namespace fragdem::test_support;
 namespace {
 
 std::string base(const std::string& aggregates) {
-  return std::string(R"(
-[[stage]]
-name = "none"
-until = { steps = 1 }
-[[material]]
-name = "mortar"
-law = "linear"
-young = "36.8 GPa"
-density = "2400 kg/m^3"
-[[bond_type]]
-name = "mortar"
-model = "softening"
-young = "36.8 GPa"
-tensile_strength = "3.85 MPa"
-fracture_energy = "80 N/m"
-[[bond_type]]
-name = "granite"
-model = "softening"
-young = "36.8 GPa"
-tensile_strength = "3.5 MPa"
-fracture_energy = "72.7 N/m"
-[[generate]]
-kind = "bonded_specimen"
-material = "mortar"
-bond = "mortar"
-diameter = "30 mm"
-length = "60 mm"
-min_radius = "1 mm"
-genesis_stress = "0.6 MPa"
-[generate.aggregates]
-templates = ")") + FRAGDEM_SOURCE_DIR + "/examples/chapter6/aggregates\"\n" + aggregates;
+  return mortar_cylinder_text("", std::string("[generate.aggregates]\ntemplates = \"") + FRAGDEM_SOURCE_DIR +
+                                      "/examples/chapter6/aggregates\"\n" + aggregates);
 }
 
 const std::string kGood = "sieve = [\"4.75 mm\", \"6.3 mm\", 9.5e-3]\npercent_passing = [0, 40, 100]\nbond = \"granite\"\n";

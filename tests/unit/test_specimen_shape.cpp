@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "fragdem/lab/bonded_specimen.hpp"
+#include "support/mortar_specimen.hpp"
 #include "support/scenario_issues.hpp"
 
 using namespace fragdem;
@@ -52,32 +53,7 @@ TEST(SpecimenShape, FlatsEndTheDiscAtRCosAlphaAlongTheLoad) {
 }
 
 TEST(SpecimenShape, FlatsAreForDiscsOnly) {
-  const std::string text = R"(
-[lab]
-test = "uniaxial"
-platen_velocity = 0.05
-[[material]]
-name = "mortar"
-law = "linear"
-young = "36.8 GPa"
-density = "2400 kg/m^3"
-[[bond_type]]
-name = "mortar"
-model = "softening"
-young = "36.8 GPa"
-tensile_strength = "3.85 MPa"
-fracture_energy = "80 N/m"
-[[generate]]
-kind = "bonded_specimen"
-material = "mortar"
-bond = "mortar"
-shape = "cylinder"
-diameter = "30 mm"
-length = "60 mm"
-min_radius = "1 mm"
-genesis_stress = "0.6 MPa"
-flat_angle = "12 deg"
-)";
+  const std::string text = test_support::mortar_cylinder_text("shape = \"cylinder\"\nflat_angle = \"12 deg\"\n");
   test_support::expect_issue(test_support::issues_of(text), test_support::at(text, "\"12 deg\""),
                              "generate[0].flat_angle", "a cylinder has no flats");
 }
