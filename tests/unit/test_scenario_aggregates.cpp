@@ -10,7 +10,9 @@
 using namespace fragdem;
 using namespace fragdem::test_support;
 
-namespace {
+// A named namespace, not an anonymous one: the unity build puts several test files into one
+// translation unit, where their helpers would clash.
+namespace scenario_aggregates_test {
 
 std::string base(const std::string& aggregates) {
   return mortar_cylinder_text("", std::string("[generate.aggregates]\ntemplates = \"") + FRAGDEM_SOURCE_DIR +
@@ -19,7 +21,6 @@ std::string base(const std::string& aggregates) {
 
 const std::string kGood = "sieve = [\"4.75 mm\", \"6.3 mm\", 9.5e-3]\npercent_passing = [0, 40, 100]\nbond = \"granite\"\n";
 
-}  // namespace
 
 TEST(ScenarioAggregates, ReadsTheGradingInSIAndTheDefaults) {
   const auto s = io::read_scenario_string(base(kGood + "itz_contact_ratio = 0.6\nseed = 7\n"), kScenarioFile);
@@ -77,3 +78,5 @@ TEST(ScenarioAggregates, EachMistakeIsReportedAtItsLineAndKey) {
     expect_issue(issues_of(t), at(t, "[generate.aggregates]", 0), p + "sieve", "missing required key");
   }
 }
+
+}  // namespace scenario_aggregates_test

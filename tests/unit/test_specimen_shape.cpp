@@ -12,7 +12,9 @@
 
 using namespace fragdem;
 
-namespace {
+// A named namespace, not an anonymous one: the unity build puts several test files into one
+// translation unit, where their helpers would clash.
+namespace specimen_shape_test {
 
 io::BondedSpecimenGenerator disc(double flat_angle) {
   io::BondedSpecimenGenerator g;
@@ -23,7 +25,6 @@ io::BondedSpecimenGenerator disc(double flat_angle) {
   return g;
 }
 
-}  // namespace
 
 TEST(SpecimenShape, DiscAndCylinderAxes) {
   const auto d = disc(0);
@@ -57,3 +58,5 @@ TEST(SpecimenShape, FlatsAreForDiscsOnly) {
   test_support::expect_issue(test_support::issues_of(text), test_support::at(text, "\"12 deg\""),
                              "generate[0].flat_angle", "a cylinder has no flats");
 }
+
+}  // namespace specimen_shape_test

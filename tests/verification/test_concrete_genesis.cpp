@@ -35,7 +35,9 @@
 namespace fs = std::filesystem;
 using namespace fragdem;
 
-namespace {
+// A named namespace, not an anonymous one: the unity build puts several test files into one
+// translation unit, where their helpers would clash.
+namespace concrete_genesis_test {
 
 constexpr double kDiameter = 10e-3, kLength = 20e-3, kMinRadius = 0.5e-3, kRatio = 1.66;
 constexpr double kTarget = 0.30, kVoid = 0.04, kAlpha = 0.8;
@@ -101,7 +103,6 @@ double value(const lab::BuiltWorld& b, const std::string& key) {
   return 0;
 }
 
-}  // namespace
 
 TEST(ConcreteGenesis, AggregatesItzAndVoidsOnABondedCylinder) {
   const lab::BuiltWorld mortar = build("");
@@ -208,3 +209,5 @@ TEST(ConcreteGenesis, AggregatesItzAndVoidsOnABondedCylinder) {
   }
   EXPECT_GT(renamed, 100u);  // the re-typed bonds were there to compare
 }
+
+}  // namespace concrete_genesis_test
