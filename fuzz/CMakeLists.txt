@@ -30,6 +30,7 @@ add_executable(fuzz_scenario_reader
   ${io}/read_bonded_specimen.cpp
   ${fragdem_src}/fragdem/genesis/size_distribution.cpp
   ${fragdem_src}/fragdem/genesis/random_fill.cpp
+  ${fragdem_src}/fragdem/genesis/grading_curve.cpp
   ${io}/particle_checks.cpp
   ${io}/toml_precheck.cpp
 )

@@ -1,7 +1,7 @@
 fragdem_module(genesis hcp_cluster.cpp flaws.cpp touching_pairs.cpp size_distribution.cpp random_fill.cpp
   # concrete aggregates (seed sec. 6.3.3): templates, grading, placement, labels, ITZ, voids
   convex_hull.cpp min_box.cpp aggregate_template.cpp synthetic_aggregates.cpp
-  aggregate_grading.cpp aggregate_placement.cpp aggregate_labels.cpp
+  grading_curve.cpp aggregate_grading.cpp aggregate_placement.cpp aggregate_labels.cpp
   itz_bonds.cpp void_spheres.cpp concrete_specimen.cpp)
 target_link_libraries(fragdem_genesis PUBLIC fragdem_core)
 

@@ -21,13 +21,10 @@
 #include <vector>
 
 #include "fragdem/genesis/aggregate_template.hpp"
+#include "fragdem/genesis/grading_curve.hpp"
 
 namespace fragdem::genesis {
 
-struct GradingCurve {
-  std::vector<double> sieve;            // d_k [m], > 0, strictly increasing, at least 2
-  std::vector<double> percent_passing;  // P_k [%], nondecreasing, first 0, last 100
-};
 
 struct SizeFraction {
   double d1 = 0, d2 = 0;   // [m] sizes bounding the fraction
@@ -37,8 +34,6 @@ struct SizeFraction {
   std::size_t count = 0;   // n_i
 };
 
-// Throws std::invalid_argument naming the row (1-based) that breaks a rule above.
-void validate_grading(const GradingCurve& g);
 
 // kbar for `measure`: mean over the templates of volume / size(measure)^3 [-].
 double mean_volume_factor(std::span<const AggregateTemplate> templates, SizeMeasure measure);
