@@ -15,6 +15,11 @@ Vec3 to_region_frame(const io::BondedSpecimenGenerator& g, const Vec3& x) {
 
 }  // namespace
 
+int aggregate_material(const io::BondedSpecimenGenerator& g, const world::World& w) {
+  const bool own = g.aggregates && !g.aggregates->material.empty();
+  return w.material_index(own ? g.aggregates->material : g.material);
+}
+
 ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::BondedSpecimenGenerator& g,
                                 std::span<const genesis::AggregateTemplate> templates, std::uint64_t seed) {
   const io::AggregatesConfig& a = *g.aggregates;

@@ -16,6 +16,7 @@
 
 #include "fragdem/genesis/concrete_specimen.hpp"
 #include "fragdem/lab/bonded_specimen.hpp"
+#include "fragdem/world/world.hpp"
 
 namespace fragdem::lab {
 
@@ -23,6 +24,10 @@ struct ConcreteLayout {
   genesis::ConcreteSpecimen concrete;
   std::vector<std::pair<std::string, double>> report;  // run.json "specimen" entries (flat, SI)
 };
+
+// The material index of the aggregates' balls: [generate.aggregates] material, else the
+// specimen's (also for a specimen without aggregates).
+int aggregate_material(const io::BondedSpecimenGenerator& g, const world::World& w);
 
 // Throws genesis::AggregateFitError when the fraction cannot be met, std::invalid_argument or
 // std::runtime_error for options the genesis rejects (a bad alpha, more voids than mortar).

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "fragdem/io/crack_vtk.hpp"
+#include "fragdem/lab/concrete_aggregates.hpp"
 
 namespace fragdem::lab {
 
@@ -56,10 +57,7 @@ void add_concrete_walls(const io::Scenario& s, world::World& w, std::vector<Scen
   const auto& lab = s.lab;
   // The specimen's balls: mortar, and in concrete the aggregates' own material.
   std::vector<int> spec_mats{w.material_index(g->material)};
-  if (g->aggregates && !g->aggregates->material.empty()) {
-    const int a = w.material_index(g->aggregates->material);
-    if (a != spec_mats[0]) spec_mats.push_back(a);
-  }
+  if (const int a = aggregate_material(*g, w); a != spec_mats[0]) spec_mats.push_back(a);
   auto of_specimen = [&](int m) { return std::find(spec_mats.begin(), spec_mats.end(), m) != spec_mats.end(); };
   const int mat = lab.platen_material.empty() ? spec_mats[0] : w.material_index(lab.platen_material);
   if (lab.wall_friction) {

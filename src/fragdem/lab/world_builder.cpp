@@ -202,7 +202,7 @@ static std::optional<ConcreteLayout> concrete_layout(const io::Scenario& s, cons
   const auto& a = *g.aggregates;
   const auto templates =
       io::load_aggregate_templates((std::filesystem::path(s.file).parent_path() / a.templates).string());
-  const std::uint64_t own = a.seed ? mix_seed(*a.seed ^ hash_name("aggregates")) : mix_seed(seed ^ hash_name("aggregates"));
+  const std::uint64_t own = mix_seed(a.seed.value_or(seed) ^ hash_name("aggregates"));
   try {
     return lay_out_concrete(specimen, g, templates, own);
   } catch (const std::exception& e) {
@@ -235,7 +235,7 @@ static void add_bonded_specimen(world::World& w, const io::Scenario& s, const io
     throw ScenarioError({{g.where, "generate", std::string("specimen genesis failed: ") + e.what()}});
   }
   const auto concrete = concrete_layout(s, g, specimen, seed);
-  const int agg_mat = concrete && !g.aggregates->material.empty() ? w.material_index(g.aggregates->material) : mat;
+  const int agg_mat = aggregate_material(g, w);
   if (g.material_density) {
     w.materials[static_cast<std::size_t>(mat)].density = (1.0 + specimen.porosity) * *g.material_density;
     if (agg_mat != mat) w.materials[static_cast<std::size_t>(agg_mat)].density *= 1.0 + specimen.porosity;
@@ -264,22 +264,15 @@ static void add_bonded_specimen(world::World& w, const io::Scenario& s, const io
   w.bonds.reserve(w.bonds.size() + b.size());
   for (std::size_t k = 0; k < b.size(); ++k) {
     const std::uint32_t ia = b.id_a[k], ib = b.id_b[k];
-    const Vec3 d = specimen.centres[ib] - specimen.centres[ia];
-    if (!concrete) {
-      w.bonds.add_copy(b, k, ids[ia], ids[ib], d);
-      continue;
+    BondFactory* retype = nullptr;  // null: the bond keeps its mortar properties
+    if (concrete) {
+      const auto& c = concrete->concrete;
+      if (!c.bond_keep[k]) continue;
+      if (c.itz.zone[k] == genesis::BondZone::kAggregate) retype = &*aggregate_bonds;
+      if (c.itz.zone[k] == genesis::BondZone::kInterface && interface_bonds) retype = &*interface_bonds;
     }
-    const auto& c = concrete->concrete;
-    if (!c.bond_keep[k]) continue;
-    BondFactory* retype = c.itz.zone[k] == genesis::BondZone::kAggregate   ? &*aggregate_bonds
-                          : c.itz.zone[k] == genesis::BondZone::kInterface && interface_bonds ? &*interface_bonds
-                                                                                              : nullptr;
-    if (!retype) {
-      w.bonds.add_copy(b, k, ids[ia], ids[ib], d);
-      continue;
-    }
-    const world::BondParams p = retype->make(specimen.radii[ia], specimen.radii[ib]);
-    w.bonds.add_copy(b, k, ids[ia], ids[ib], d, &p);
+    const world::BondParams p = retype ? retype->make(specimen.radii[ia], specimen.radii[ib]) : world::BondParams{};
+    w.bonds.add_copy(b, k, ids[ia], ids[ib], specimen.centres[ib] - specimen.centres[ia], retype ? &p : nullptr);
   }
   auto report = specimen_report(specimen, w.materials[static_cast<std::size_t>(mat)].density, w.bonds.size(),
                                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
