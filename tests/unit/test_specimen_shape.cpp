@@ -1,6 +1,7 @@
 // The shape a bonded specimen is cut to (lab::inside_specimen): a disc along y, a cylinder along
-// z, and a flattened disc, whose loaded ends are cut flat over an arc 2 alpha (the platen then
-// bears on a flat of width D sin alpha instead of one ball).
+// z, and a flattened disc, whose loaded ends are flat over an arc 2 alpha (the platen then
+// bears on a flat of width D sin alpha instead of one ball; the flats are made by the
+// compaction walls, test_flattened_disc.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,19 +39,37 @@ TEST(SpecimenShape, DiscAndCylinderAxes) {
   EXPECT_FALSE(lab::inside_specimen(c, Vec3(0, 0, 0.0401)));
 }
 
-TEST(SpecimenShape, FlatsEndTheDiscAtRCosAlphaAlongTheLoad) {
+TEST(SpecimenShape, FlatsEndTheDiscAMeanRadiusBeyondTheChordOfHalfWidthRSinAlpha) {
+  // The specimen is the region of its ball centres; the balls that touch a flat have their
+  // centres about a mean radius below its plane, so the plane lies at r cos(alpha) + R_mean
+  // and those centres on the chord of half-width r sin(alpha), the nominal flat.
   const double two_alpha = 20 * std::numbers::pi / 180, r = 0.02;
-  const double z_flat = r * std::cos(0.5 * two_alpha);  // 0.98481 r
-  const auto d = disc(two_alpha);
-  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0, 0, 0.999 * z_flat)));
-  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0, 0, 1.001 * z_flat)));
-  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0, 0, -1.001 * z_flat)));
-  // The flat's half width r sin(alpha): a point on the flat just inside it is in.
-  const double half = r * std::sin(0.5 * two_alpha);
-  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0.99 * half, 0, 0.999 * z_flat)));
-  EXPECT_FALSE(lab::inside_specimen(d, Vec3(1.01 * half, 0, 0.9999 * z_flat)));
-  // Across the load the disc keeps its full radius.
+  auto d = disc(two_alpha);
+  d.min_radius = 1e-3;
+  d.radius_ratio = 1.66;
+  const double mean = 1.33e-3;
+  const double plane = r * std::cos(0.5 * two_alpha) + mean;
+  EXPECT_NEAR(lab::flat_distance(d), plane, 1e-12);
+  // Along the load, the centres reach the plane (inside the circle of radius r only: with
+  // these sizes the plane lies beyond r, and the circle ends the disc).
+  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0, 0, 0.999 * r)));
+  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0, 0, 1.001 * r)));
+  // A flat that lies inside the circle of centres (a wide one) ends the disc at its plane.
+  auto wide = d;
+  wide.flat_angle = 60 * std::numbers::pi / 180;
+  const double wide_plane = r * std::cos(0.5 * wide.flat_angle) + mean;
+  ASSERT_LT(wide_plane, r);
+  EXPECT_TRUE(lab::inside_specimen(wide, Vec3(0, 0, 0.999 * wide_plane)));
+  EXPECT_FALSE(lab::inside_specimen(wide, Vec3(0, 0, 1.001 * wide_plane)));
+  EXPECT_FALSE(lab::inside_specimen(wide, Vec3(0, 0, -1.001 * wide_plane)));
+  // The chord a mean radius below the plane is r sin(alpha) wide on either side.
+  const double z_centres = wide_plane - mean, half = r * std::sin(0.5 * wide.flat_angle);
+  EXPECT_NEAR(std::sqrt(r * r - z_centres * z_centres), half, 1e-12);
+  EXPECT_TRUE(lab::inside_specimen(wide, Vec3(0.999 * half, 0, z_centres)));
+  EXPECT_FALSE(lab::inside_specimen(wide, Vec3(1.001 * half, 0, z_centres)));
+  // Across the load the disc keeps its full radius; without flats the circle alone ends it.
   EXPECT_TRUE(lab::inside_specimen(d, Vec3(0.999 * r, 0, 0)));
+  EXPECT_TRUE(lab::inside_specimen(disc(0), Vec3(0, 0, 0.999 * r)));
 }
 
 TEST(SpecimenShape, FlatsAreForDiscsOnly) {

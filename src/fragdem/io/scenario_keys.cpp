@@ -215,9 +215,10 @@ std::vector<KeySpec> build_keys() {
   k.push_back(only_for(vector("generate[].center", kLength, false, "[0, 0, 0]", "Specimen centre."), specimen));
   k.push_back(only_for(quantity("generate[].flat_angle", kAngle, Interval{0, 60 * std::numbers::pi / 180, false, false},
                                 false, "0",
-                                "Disc: the arc 2 alpha cut flat at each loaded end (a flattened Brazilian disc), so that "
-                                "the platen bears on a flat of width D sin(alpha), as the ISRM jaws' ~10 deg contact "
-                                "does, instead of on one ball."),
+                                "Disc: each loaded end flat over the arc 2 alpha (a flattened Brazilian disc), so that "
+                                "the platen bears on a flat of width D sin(alpha), as ASTM C496's bearing strips "
+                                "(2 alpha ~ 20 deg) or the ISRM jaws (~10 deg) do, instead of on one ball; the flats "
+                                "are faces the compaction walls made."),
                        specimen));
   k.push_back(only_for(quantity("generate[].min_radius", kLength, kPositive, true, "",
                                 "Smallest ball radius R_min (seed: 1 mm)."), specimen));

@@ -30,14 +30,24 @@ Vec3 box_half_extent(const io::BondedSpecimenGenerator& g) {
   // box several balls wide), and its ends are then rough.
   const double r = 0.5 * g.diameter + margin;
   const double h = 0.5 * g.length < margin ? 0.5 * g.length + margin : 0.5 * g.length;
-  return g.shape == io::SpecimenShape::kDisc ? Vec3(r, h, r) : Vec3(r, r, h);
+  if (g.shape != io::SpecimenShape::kDisc) return Vec3(r, r, h);
+  // A flattened disc's flats are faces the walls compacted too, for the same reason: flats cut
+  // out of the packing are rough by a ball radius, and the platen bears on the one or two
+  // balls that stand out (the first flats were cut so; a 20 deg flat on the 40 mm disc of 1 mm
+  // balls gave 0.50 MPa, a lower BTS than no flat).
+  return Vec3(r, h, g.flat_angle > 0 ? flat_distance(g) : r);
 }
 
-// A disc's flats remove two circular segments of half-angle alpha, each r^2 (alpha - sin alpha
-// cos alpha) in area.
+// The specimen's volume: that of the region of its ball centres (each ball counted whole when
+// its centre is in, so that the balls' volume over it is the solid fraction).  A disc's flats
+// cut two circular segments off the circle of centres where the flat's plane lies inside it.
 double specimen_volume(const io::BondedSpecimenGenerator& g) {
-  const double r = 0.5 * g.diameter, a = 0.5 * g.flat_angle;
-  const double flats = g.shape == io::SpecimenShape::kDisc ? 2.0 * r * r * (a - std::sin(a) * std::cos(a)) : 0.0;
+  const double r = 0.5 * g.diameter;
+  double flats = 0;
+  if (g.shape == io::SpecimenShape::kDisc && g.flat_angle > 0 && flat_distance(g) < r) {
+    const double a = std::acos(flat_distance(g) / r);  // half-angle of the segment
+    flats = 2.0 * r * r * (a - std::sin(a) * std::cos(a));
+  }
   return (std::numbers::pi * r * r - flats) * g.length;
 }
 
@@ -55,12 +65,17 @@ Mat3 assembly_stress(const engine::Engine& e, double volume) {
 
 }  // namespace
 
+double flat_distance(const io::BondedSpecimenGenerator& g) {
+  const double mean_radius = 0.5 * (1.0 + g.radius_ratio) * g.min_radius;
+  return 0.5 * g.diameter * std::cos(0.5 * g.flat_angle) + mean_radius;
+}
+
 bool inside_specimen(const io::BondedSpecimenGenerator& g, const Vec3& d) {
   const double r = 0.5 * g.diameter, h = 0.5 * g.length;
-  // A flattened disc ends at |z| = r cos(alpha) along the load.
+  // A flattened disc ends at its flats' planes along the load.
   if (g.shape == io::SpecimenShape::kDisc)
     return d.x() * d.x() + d.z() * d.z() <= r * r && std::abs(d.y()) <= h &&
-           std::abs(d.z()) <= r * std::cos(0.5 * g.flat_angle);
+           (g.flat_angle <= 0 || std::abs(d.z()) <= flat_distance(g));
   return d.x() * d.x() + d.y() * d.y() <= r * r && std::abs(d.z()) <= h;
 }
 

@@ -51,6 +51,14 @@ struct SpecimenReport {
 };
 SpecimenReport specimen_report(const BondedSpecimen& s, double density, std::size_t bonds, double wall_seconds);
 
+// A flattened disc (flat_angle = 2 alpha): the distance from its centre to the plane of each
+// flat, r cos(alpha) + R_mean.  The specimen is the region of its ball centres (centres within
+// r of the axis), so the balls that touch a flat have their centres about R_mean below its
+// plane, on the chord of half-width r sin(alpha): the platen then bears on the flat of width
+// D sin(alpha) the scenario asked for.  (A plane at r cos(alpha) would make that chord, and the
+// bearing width, twice as wide on a 40 mm disc of 1 mm balls.)
+double flat_distance(const io::BondedSpecimenGenerator& g);
+
 // True when a point, relative to the specimen centre, lies inside its disc or cylinder.
 bool inside_specimen(const io::BondedSpecimenGenerator& g, const Vec3& relative);
 

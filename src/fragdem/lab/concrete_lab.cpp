@@ -15,10 +15,11 @@ namespace {
 
 bool brazilian(const io::Scenario& s) { return s.lab.test == io::LabTest::kBrazilian; }
 
-// The loaded length: the disc's diameter (loaded across it; between its flats, D cos alpha),
-// the cylinder's height.
+// The loaded length: the disc's diameter (loaded across it; between its flats' planes), the
+// cylinder's height.
 double loaded_length(const io::Scenario& s, const io::BondedSpecimenGenerator& g) {
-  return brazilian(s) ? g.diameter * std::cos(0.5 * g.flat_angle) : g.length;
+  if (!brazilian(s)) return g.length;
+  return g.flat_angle > 0 ? 2.0 * flat_distance(g) : g.diameter;
 }
 
 // Seed eqs. 6.1 and 6.2: the stress a platen force stands for.  A flattened disc keeps eq. 6.1,
@@ -133,6 +134,10 @@ std::vector<io::StageConfig> concrete_stages(const io::Scenario& s, const world:
   load.until.wall = "top";
   load.until.base_wall = "bottom";
   load.until.drop = lab.force_drop;
+  // A bonded specimen fails by breaking bonds: a drop of the load while all bonds hold is the
+  // platens seating or the specimen shifting between them (a 40 mm disc of 1 mm balls, loaded
+  // at 0.01 m/s on its rough rim, tipped over at 117 N with no bond broken).
+  load.until.min_breaks = 1;
   load.until.split = 0;  // counting fragments of 10^5 balls every 50 steps costs more than the test
   load.until.then = lab.post_peak_displacement.value_or(0.0);
   load.until.max_displacement = lab.max_displacement.value_or(0.02 * loaded_length(s, *g));

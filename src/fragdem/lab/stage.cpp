@@ -68,7 +68,8 @@ static double fragmentation_progress(const io::StopRule& rule, StageOrigin& o, c
       m.peak_displacement = m.displacement;
       m.peak_bonds_broken = static_cast<long long>(w.bond_breaks.size());
       m.peak_time = w.time;
-    } else if (m.peak_force > 0 && m.force < (1.0 - rule.drop) * m.peak_force) {
+    } else if (m.peak_force > 0 && m.force < (1.0 - rule.drop) * m.peak_force &&
+               static_cast<long long>(w.bond_breaks.size()) >= rule.min_breaks) {
       m.fragmented = true;
       m.trigger = 1;
       m.fragmentation_displacement = m.displacement;
