@@ -13,6 +13,7 @@ set terminal pngcairo size 600,900
 set output "$png"
 set datafile separator ","
 set size ratio -1
+set key below
 set xlabel "x [mm]"
 set ylabel "z [mm]"
 set title "broken bonds: up to the peak (red), after it (grey)"
