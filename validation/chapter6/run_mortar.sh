@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The mortar runs of docs/validation/chapter6.md (seed table 6.2, reduced specimens): the UCT
-# and BT examples as given, the UCT with the consistent shear modulus E/(2(1 + nu)), and the
-# resolution series.  Each run writes OUT/<name>/ (run.json results, history.csv, cracks/).
+# and BT examples as given, the BT on a round disc and with other flats, at other platen
+# speeds, the UCT with the consistent shear modulus E/(2(1 + nu)), and the resolution series.  Each run writes OUT/<name>/ (run.json results, history.csv, cracks/).
 # About an hour on 2 cores in all (most of it the R_min = 0.75 mm cylinder and the 0.5 mm disc).
 # Usage: validation/chapter6/run_mortar.sh [OUT]   (OUT default out/chapter6)
 set -euo pipefail
@@ -12,6 +12,9 @@ bin=build/fragdem
 run() { name=$1; file=$2; shift 2; "$bin" run "examples/chapter6/$file" --out "$out/$name" --threads 2 -q "$@"; }
 run uct_table uniaxial_mortar.toml
 run bt_table brazilian_mortar.toml
+run bt_round brazilian_mortar.toml --set "generate[0].flat_angle=0 deg"
+for a in 10 30 40; do run bt_flat$a brazilian_mortar.toml --set "generate[0].flat_angle=$a deg"; done
+for v in 0.025 0.1 0.2; do run bt_v$v brazilian_mortar.toml --set lab.platen_velocity=$v; done
 run uct_g153 uniaxial_mortar.toml --set material.mortar.shear_modulus=15.3e9
 run uct_r150 uniaxial_mortar.toml --set "generate[0].min_radius=1.5e-3"
 run uct_r075 uniaxial_mortar.toml --set "generate[0].min_radius=0.75e-3"
