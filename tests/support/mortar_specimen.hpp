@@ -1,13 +1,14 @@
-// The scenario text of a reduced mortar cylinder (seed table 6.2's mortar, a 30 x 60 mm
-// bonded_specimen of R_min = 1 mm balls), for the reader tests of specimen and concrete keys:
-// `extra_generator_keys` go into its [[generate]] table, `after` follows it.  Nothing here
-// runs a genesis.
+// The scenario text of a bonded mortar specimen (seed table 6.2's mortar, with a granite bond
+// type for concrete keys): `geometry` and `extra_generator_keys` go into its [[generate]]
+// table, `after` follows it.  mortar_cylinder_text is the reduced 30 x 60 mm cylinder of
+// R_min = 1 mm balls of the reader tests, which run no genesis.
 #pragma once
 #include <string>
 
 namespace fragdem::test_support {
 
-inline std::string mortar_cylinder_text(const std::string& extra_generator_keys, const std::string& after = "") {
+inline std::string mortar_specimen_text(const std::string& geometry, const std::string& extra_generator_keys,
+                                        const std::string& after = "") {
   return R"(
 [[stage]]
 name = "none"
@@ -33,11 +34,13 @@ fracture_energy = "72.7 N/m"
 kind = "bonded_specimen"
 material = "mortar"
 bond = "mortar"
-diameter = "30 mm"
-length = "60 mm"
-min_radius = "1 mm"
 genesis_stress = "0.6 MPa"
-)" + extra_generator_keys + after;
+)" + geometry + extra_generator_keys + after;
+}
+
+inline std::string mortar_cylinder_text(const std::string& extra_generator_keys, const std::string& after = "") {
+  return mortar_specimen_text("diameter = \"30 mm\"\nlength = \"60 mm\"\nmin_radius = \"1 mm\"\n",
+                              extra_generator_keys, after);
 }
 
 }  // namespace fragdem::test_support

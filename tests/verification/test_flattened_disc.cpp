@@ -18,6 +18,7 @@
 
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/lab/world_builder.hpp"
+#include "support/mortar_specimen.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragdem;
@@ -30,35 +31,9 @@ constexpr double kDiameter = 14e-3, kThickness = 8e-3, kMinRadius = 0.5e-3;
 constexpr double kTwoAlpha = 40 * std::numbers::pi / 180;
 
 std::string scenario_text(const fs::path& cache) {
-  return R"([run]
-seed = 5
-[[stage]]
-name = "none"
-until = { steps = 1 }
-[[material]]
-name = "mortar"
-law = "linear"
-young = "36.8 GPa"
-shear_modulus = "30.7 GPa"
-density = "2400 kg/m^3"
-friction = 0.5
-[[bond_type]]
-name = "mortar"
-model = "softening"
-young = "36.8 GPa"
-tensile_strength = "3.85 MPa"
-fracture_energy = "80 N/m"
-[[generate]]
-kind = "bonded_specimen"
-material = "mortar"
-bond = "mortar"
-shape = "disc"
-diameter = "14 mm"
-length = "8 mm"
-flat_angle = "40 deg"
-min_radius = "0.5 mm"
-genesis_stress = "0.614 MPa"
-genesis_cache = ")" + cache.string() + "\"\n";
+  return test_support::mortar_specimen_text(
+      "shape = \"disc\"\ndiameter = \"14 mm\"\nlength = \"8 mm\"\nflat_angle = \"40 deg\"\nmin_radius = \"0.5 mm\"\n",
+      "genesis_cache = \"" + cache.string() + "\"\n", "[run]\nseed = 5\n");
 }
 
 TEST(FlattenedDisc, FlatsAreWallMadeFacesLikeTheEndFaces) {

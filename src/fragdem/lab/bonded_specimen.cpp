@@ -43,9 +43,10 @@ Vec3 box_half_extent(const io::BondedSpecimenGenerator& g) {
 // cut two circular segments off the circle of centres where the flat's plane lies inside it.
 double specimen_volume(const io::BondedSpecimenGenerator& g) {
   const double r = 0.5 * g.diameter;
+  const double plane = g.flat_angle > 0 ? flat_distance(g) : r;
   double flats = 0;
-  if (g.shape == io::SpecimenShape::kDisc && g.flat_angle > 0 && flat_distance(g) < r) {
-    const double a = std::acos(flat_distance(g) / r);  // half-angle of the segment
+  if (g.shape == io::SpecimenShape::kDisc && plane < r) {
+    const double a = std::acos(plane / r);  // half-angle of the segment
     flats = 2.0 * r * r * (a - std::sin(a) * std::cos(a));
   }
   return (std::numbers::pi * r * r - flats) * g.length;
