@@ -11,11 +11,12 @@ namespace fragdem::run {
 
 namespace fs = std::filesystem;
 static constexpr std::uint64_t kMagic = 0x4652414744454d31ULL;  // "FRAGDEM1"
-static constexpr std::uint32_t kVersion = 7;  // 2: bonds and the break log; 3: grain replacement;
+static constexpr std::uint32_t kVersion = 8;  // 2: bonds and the break log; 3: grain replacement;
                                               // 4: scaled_mass_ratio in the diagnostics
                                               // 5: ledger terms, bond break areas
                                               // 6: softening bonds (model, damage, openings)
                                               // 7: softening bonds: a damage per mode
+                                              // 8: material densities, specimen reports
 
 static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
   w.pod<std::uint32_t>(p.next_id());
@@ -84,6 +85,33 @@ static void read_walls(BinaryReader& r, std::vector<world::Wall>& walls) {
   }
 }
 
+static void write_specimen_reports(BinaryWriter& w, const std::vector<lab::SpecimenReport>& reports) {
+  w.pod<std::uint64_t>(reports.size());
+  for (const auto& r : reports) {
+    w.pod<std::uint64_t>(r.values.size());
+    for (const auto& [name, value] : r.values) {
+      w.str(name);
+      w.pod(value);
+    }
+  }
+}
+
+static std::vector<lab::SpecimenReport> read_specimen_reports(BinaryReader& r) {
+  const auto count = r.pod<std::uint64_t>();
+  if (count > (1u << 16)) throw std::runtime_error("checkpoint is corrupt (specimen count)");
+  std::vector<lab::SpecimenReport> reports(count);
+  for (auto& report : reports) {
+    const auto n = r.pod<std::uint64_t>();
+    if (n > (1u << 16)) throw std::runtime_error("checkpoint is corrupt (specimen report size)");
+    report.values.resize(n);
+    for (auto& [name, value] : report.values) {
+      name = r.str();
+      value = r.pod<double>();
+    }
+  }
+  return reports;
+}
+
 void write_checkpoint(const std::string& dir, const world::World& world, engine::Engine& engine,
                       const DriverState& d, const CheckpointMeta& meta, const std::string& scenario_text) {
   const fs::path cdir = fs::path(dir) / "checkpoint";
@@ -100,6 +128,7 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     w.pod<std::uint64_t>(world.materials.size());
     for (const auto& m : world.materials) {  // `set` actions may have changed these
       w.pod(m.friction); w.pod(m.local_damping);
+      w.pod(m.density);  // a bonded specimen's genesis sets it from its porosity (seed eq. 6.8)
     }
     w.pod(world.gravity); w.pod(world.time); w.pod(world.step);
     const auto s = engine.state();
@@ -115,6 +144,7 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     w.vec(d.snapshot_times); w.vec(d.stage_wall_seconds); w.vec(d.stage_steps); w.pod(d.wall_seconds);
     w.pod(d.origin.bonds_broken); w.pod(d.origin.monitor); w.pod(d.crush);
     w.vec(d.grain_breaks); w.pod(d.next_cluster); w.pod(d.psd_written);
+    write_specimen_reports(w, d.specimens);
     w.pod(kMagic);
     out.flush();
     if (!out) throw std::runtime_error("cannot write checkpoint " + tmp.string());
@@ -162,6 +192,7 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world, e
   for (auto& m : world.materials) {
     m.friction = r.pod<double>();
     m.local_damping = r.pod<double>();
+    m.density = r.pod<double>();
   }
   world.gravity = r.pod<Vec3>();
   world.time = r.pod<double>();
@@ -188,6 +219,7 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world, e
   r.vec(d.grain_breaks);
   d.next_cluster = r.pod<std::int32_t>();
   d.psd_written = r.pod<int>();
+  d.specimens = read_specimen_reports(r);
   if (r.pod<std::uint64_t>() != kMagic) throw std::runtime_error("checkpoint/state.bin is corrupt (trailer)");
   return d;
 }

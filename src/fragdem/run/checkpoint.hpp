@@ -9,6 +9,7 @@
 
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/breakage/replacement.hpp"
+#include "fragdem/lab/bonded_specimen.hpp"
 #include "fragdem/lab/stage.hpp"
 #include "fragdem/world/world.hpp"
 
@@ -29,6 +30,9 @@ struct DriverState {
   std::vector<breakage::ReplacementEvent> grain_breaks;  // replacement breakage log
   std::int32_t next_cluster = 0;    // first free cluster id for new fragments
   int psd_written = 0;              // oedometer PSD snapshots written (lab.psd_strains)
+  // The bonded specimens' genesis reports (run.json): a resume takes the specimen from the
+  // checkpoint and does not redo its genesis, which takes tens of minutes at the seed's size.
+  std::vector<lab::SpecimenReport> specimens;
 };
 
 struct CheckpointMeta {

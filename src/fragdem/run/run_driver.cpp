@@ -294,7 +294,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         {"energy_residual", e.residual()},
         {"unbalanced_force_ratio", s.engine->diagnostics().unbalanced_force_ratio()}}},
       {"history_units", history_units(s.history->columns())},
-      {"specimens", specimens_json(s.built.specimens)},
+      {"specimens", specimens_json(s.d.specimens)},
       {"scenario", io::scenario_to_json(s.scenario)},
   };
   if (s.scenario.run.density_scaling) j["final"]["scaled_mass_ratio"] = s.engine->diagnostics().scaled_mass_ratio;
@@ -450,8 +450,10 @@ void request_interrupt_at_step(long long step) {
   g_interrupt_at_step = step;
 }
 
-static void open_session(Session& s) {
-  s.built = lab::build_world(s.scenario, s.meta.threads);
+// `resuming`: the particles and bonds come from the checkpoint, so a bonded specimen's
+// genesis is not redone (only its bond types are checked, as by `fragdem check`).
+static void open_session(Session& s, bool resuming) {
+  s.built = lab::build_world(s.scenario, s.meta.threads, /*run_genesis=*/!resuming);
   s.meta.threads = s.built.options.threads;
   // A lab preset's stages run before the file's own; they are echoed in run.json.
   auto stages = lab::lab_stages(s.scenario, s.built.world);
@@ -466,7 +468,8 @@ int run_scenario(const RunRequest& r) {
   try {
     s.scenario = io::read_scenario_file(r.scenario_file, r.overrides);
     s.meta = {fs::absolute(r.scenario_file).string(), r.overrides, r.threads};
-    open_session(s);  // may report issues found only once the world is assembled
+    open_session(s, false);  // may report issues found only once the world is assembled
+    s.d.specimens = s.built.specimens;
   } catch (const ScenarioError& e) {
     std::cerr << e.what();
     return kExitInvalid;
@@ -500,7 +503,7 @@ int resume_run(const std::string& out_dir, bool quiet) {
     // The scenario is re-read from the copy saved with the checkpoint, under its original
     // name so that relative paths (e.g. generator files) still resolve.
     s.scenario = io::read_scenario_string(text, s.meta.scenario_file, s.meta.overrides);
-    open_session(s);
+    open_session(s, true);
   } catch (const ScenarioError& e) {
     std::cerr << e.what();
     return kExitInvalid;
