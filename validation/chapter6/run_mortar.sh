@@ -2,7 +2,8 @@
 # The mortar runs of docs/validation/chapter6.md (seed table 6.2, reduced specimens): the UCT
 # and BT examples as given, the BT on a round disc and with other flats, at other platen
 # speeds, the UCT with the consistent shear modulus E/(2(1 + nu)), and the resolution series.  Each run writes OUT/<name>/ (run.json results, history.csv, cracks/).
-# About an hour on 2 cores in all (most of it the R_min = 0.75 mm cylinder and the 0.5 mm disc).
+# About 1.5 hours on 2 cores in all (most of it the 0.75 and 0.6 mm cylinders, the 50 mm one and
+# the 0.5 mm disc).
 # Usage: validation/chapter6/run_mortar.sh [OUT]   (OUT default out/chapter6)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -19,6 +20,9 @@ run uct_g153 uniaxial_mortar.toml --set material.mortar.shear_modulus=15.3e9
 run uct_r150 uniaxial_mortar.toml --set "generate[0].min_radius=1.5e-3"
 run uct_r075 uniaxial_mortar.toml --set "generate[0].min_radius=0.75e-3"
 run bt_r050 brazilian_mortar.toml --set "generate[0].min_radius=0.5e-3"
+# Size and ball size apart: the same D/R_min = 50 (about 11,800 balls each), 1 mm and 0.6 mm.
+run uct_d50 uniaxial_mortar.toml --set "generate[0].diameter=50 mm" --set "generate[0].length=100 mm"
+run uct_r060 uniaxial_mortar.toml --set "generate[0].min_radius=0.6 mm"
 for d in "$out"/*/; do
   python3 -c "import json,sys; r=json.load(open(sys.argv[1]+'run.json'))['results']; \
 print(sys.argv[1], 'strength', r.get('strength'), 'modulus', r.get('young_modulus', r.get('apparent_modulus')), \
