@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
 
   auto* res = app.add_subcommand("resume", "continue an interrupted run from its checkpoint");
   res->add_option("DIR", dir, "output directory of the interrupted run")->required()->check(CLI::ExistingDirectory);
+  res->add_option("--threads,-t", threads, "threads (default: those of the interrupted run)")->check(CLI::NonNegativeNumber);
   res->add_flag("--quiet,-q", quiet, "no progress output");
 
   auto* inf = app.add_subcommand("info", "print version, capabilities and the scenario key list");
@@ -173,7 +174,7 @@ int main(int argc, char** argv) {
   if (*chk) return check(file, overrides);
   if (*res) {
     run::install_interrupt_handlers();
-    return run::resume_run(dir, quiet);
+    return run::resume_run(dir, quiet, threads);
   }
   if (*inf) return info(keys);
   if (*swp) {

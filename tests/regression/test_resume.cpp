@@ -124,3 +124,31 @@ TEST(Resume, InterruptedAndResumedEqualsUninterrupted) {
   EXPECT_EQ(done["status"], "completed");
   EXPECT_EQ(done["steps"], 3000);
 }
+
+// `fragdem resume DIR --threads N` goes on with another thread count, and keeps it for a later
+// resume.  The 150 beads run on one thread whatever is asked (under 2 x 2000 particles), so the
+// user guide's promise holds here: the history is still the uninterrupted one, bit for bit.
+TEST(Resume, ResumedWithAnotherThreadCountTakesItAndKeepsTheResult) {
+  const fs::path base = fs::temp_directory_path() / "fragdem_test_resume_threads";
+  fs::remove_all(base);
+  const fs::path file = write_scenario(base);
+
+  run::request_interrupt_at_step(-1);
+  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "whole").string(), 1, true}), run::kExitCompleted);
+  run::request_interrupt_at_step(1200);
+  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "split").string(), 1, true}), run::kExitInterrupted);
+  EXPECT_EQ(nlohmann::json::parse(slurp(base / "split" / "checkpoint" / "meta.json"))["threads"], 1);
+
+  // Interrupted again after the resume on 2 threads: the new checkpoint records 2.
+  run::request_interrupt_at_step(2400);
+  ASSERT_EQ(run::resume_run((base / "split").string(), true, 2), run::kExitInterrupted);
+  EXPECT_EQ(nlohmann::json::parse(slurp(base / "split" / "checkpoint" / "meta.json"))["threads"], 2);
+  run::request_interrupt_at_step(-1);
+  ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
+
+  const auto done = nlohmann::json::parse(slurp(base / "split" / "run.json"));
+  EXPECT_EQ(done["status"], "completed");
+  EXPECT_EQ(done["threads_requested"], 2);
+  EXPECT_EQ(done["threads"], 1);  // what the engine used: one thread per 2000 particles
+  EXPECT_EQ(slurp(base / "whole" / "history.csv"), slurp(base / "split" / "history.csv"));
+}

@@ -501,12 +501,13 @@ int run_scenario(const RunRequest& r) {
   });
 }
 
-int resume_run(const std::string& out_dir, bool quiet) {
+int resume_run(const std::string& out_dir, bool quiet, int threads) {
   Session s;
   s.out = out_dir;
   std::string text;
   try {
     s.meta = read_checkpoint_meta(out_dir, &text);
+    if (threads > 0) s.meta.threads = threads;  // saved in the next checkpoint's meta.json
     // The scenario is re-read from the copy saved with the checkpoint, under its original
     // name so that relative paths (e.g. generator files) still resolve.
     s.scenario = io::read_scenario_string(text, s.meta.scenario_file, s.meta.overrides);

@@ -20,7 +20,9 @@ struct RunRequest {
 };
 
 int run_scenario(const RunRequest& request);
-int resume_run(const std::string& out_dir, bool quiet);
+// `threads` > 0 replaces the interrupted run's thread count (a run checkpointed on one machine
+// may go on on another); 0 keeps it.
+int resume_run(const std::string& out_dir, bool quiet, int threads = 0);
 
 // Exit codes of run/resume.
 inline constexpr int kExitCompleted = 0, kExitFailed = 1, kExitInvalid = 2, kExitInterrupted = 130;
