@@ -97,19 +97,23 @@ fs::path write_scenario(const fs::path& dir) {
   return file;
 }
 
+// A fresh `base` with the run left alone in base/whole and the same run interrupted at `step`
+// in base/split; the callers wrap it in ASSERT_NO_FATAL_FAILURE.
+void run_whole_and_interrupted(const fs::path& base, long long step) {
+  fs::remove_all(base);
+  const fs::path file = write_scenario(base);
+  run::request_interrupt_at_step(-1);
+  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "whole").string(), 1, true}), run::kExitCompleted);
+  run::request_interrupt_at_step(step);
+  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "split").string(), 1, true}), run::kExitInterrupted);
+}
+
 }  // namespace
 
 TEST(Resume, InterruptedAndResumedEqualsUninterrupted) {
   const fs::path base = fs::temp_directory_path() / "fragdem_test_resume";
-  fs::remove_all(base);
-  const fs::path file = write_scenario(base);
-
-  run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "whole").string(), 1, true}), run::kExitCompleted);
-
   // Interrupt inside the second stage, then resume.
-  run::request_interrupt_at_step(2137);
-  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "split").string(), 1, true}), run::kExitInterrupted);
+  ASSERT_NO_FATAL_FAILURE(run_whole_and_interrupted(base, 2137));
   const auto interrupted = nlohmann::json::parse(slurp(base / "split" / "run.json"));
   EXPECT_EQ(interrupted["status"], "interrupted");
   EXPECT_TRUE(fs::exists(base / "split" / "checkpoint" / "state.bin"));
@@ -130,13 +134,7 @@ TEST(Resume, InterruptedAndResumedEqualsUninterrupted) {
 // user guide's promise holds here: the history is still the uninterrupted one, bit for bit.
 TEST(Resume, ResumedWithAnotherThreadCountTakesItAndKeepsTheResult) {
   const fs::path base = fs::temp_directory_path() / "fragdem_test_resume_threads";
-  fs::remove_all(base);
-  const fs::path file = write_scenario(base);
-
-  run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "whole").string(), 1, true}), run::kExitCompleted);
-  run::request_interrupt_at_step(1200);
-  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "split").string(), 1, true}), run::kExitInterrupted);
+  ASSERT_NO_FATAL_FAILURE(run_whole_and_interrupted(base, 1200));
   EXPECT_EQ(nlohmann::json::parse(slurp(base / "split" / "checkpoint" / "meta.json"))["threads"], 1);
 
   // Interrupted again after the resume on 2 threads: the new checkpoint records 2.
