@@ -38,7 +38,23 @@ struct ShearRun {
   }
 };
 
-ShearRun make_run(bool contact_shear) {
+// The bond of make_run, with its contact_shear switch.
+world::BondParams table_bond(bool contact_shear) {
+  world::BondParams p;
+  p.model = world::BondModel::kSoftening;
+  p.radius = kR;
+  const double area = bond::softening_bond_area(kR, kR);
+  p.kn = 2.0 * 36.8e9 * 2.0 * kR;
+  p.ks = p.kn / 6.0;
+  p.tensile_strength = 3.85e6;
+  p.shear_strength = 20.0 * p.tensile_strength;
+  p.kn_soft = bond::softening_stiffness(area * p.tensile_strength, p.kn, 80.0 * area);
+  p.ks_soft = std::numeric_limits<double>::infinity();
+  p.contact_shear = contact_shear;
+  return p;
+}
+
+ShearRun make_run(bool contact_shear, bool fast_ball = true) {
   ShearRun r;
   verification::BondCase c;
   c.radius = kR;
@@ -52,20 +68,11 @@ ShearRun make_run(bool contact_shear) {
                                Vec3(0, 0, -kSlideSpeed / a));
   // A free ball far away, fast enough to rebuild the neighbour list every ~100 steps: the
   // switch must follow the bonded pair through rebuilds and particle sorts.
-  verification::add_ball(r.w, c, Vec3(0.5, 0, 0), false, Vec3(10, 0, 0));
+  if (fast_ball) verification::add_ball(r.w, c, Vec3(0.5, 0, 0), false, Vec3(10, 0, 0));
   // Seed table 6.2 mortar bond between 1 mm balls, brittle in shear so that it fails at its
   // peak F_max^s = 20 F_max.
-  world::BondParams p;
-  p.model = world::BondModel::kSoftening;
-  p.radius = kR;
+  const world::BondParams p = table_bond(contact_shear);
   const double area = bond::softening_bond_area(kR, kR);
-  p.kn = 2.0 * 36.8e9 * 2.0 * kR;
-  p.ks = p.kn / 6.0;
-  p.tensile_strength = 3.85e6;
-  p.shear_strength = 20.0 * p.tensile_strength;
-  p.kn_soft = bond::softening_stiffness(area * p.tensile_strength, p.kn, 80.0 * area);
-  p.ks_soft = std::numeric_limits<double>::infinity();
-  p.contact_shear = contact_shear;
   const auto& ps = r.w.particles;
   r.w.bonds.add(ia, r.b, p, ps.x[ps.slot_of(r.b)] - ps.x[ps.slot_of(ia)]);
   r.k_sl = p.ks;
@@ -114,4 +121,27 @@ TEST(SofteningBondContactShear, OffLeavesTheShearToTheBondThenTheContactStartsFr
   r.step_to(u0 + 3.0 * slip);
   EXPECT_NEAR(r.shear_force(), r.mu * fn, 1e-9 * r.mu * fn);
   EXPECT_GT(r.e->neighbors().builds, 10);
+}
+
+// A bond replaced between steps by one of the other switch, the bond count unchanged and no
+// neighbour-list rebuild to refresh what the engine keeps of the switches: the contact must
+// take up the shear at once.  The new bond starts unloaded, the contact's spring from zero.
+TEST(SofteningBondContactShear, ABondReplacedBetweenStepsTakesItsOwnSwitch) {
+  auto r = make_run(false, /*fast_ball=*/false);
+  const double fn = r.kn * kOverlap;
+  const double slip = r.mu * fn / r.kt;
+  r.step_to(0.1 * r.fs_max / r.k_sl);
+  const auto builds = r.e->neighbors().builds;
+  const std::uint8_t gone[] = {1};
+  r.w.bonds.remove(gone);
+  const auto& ps = r.w.particles;
+  const std::uint32_t ia = r.b == 0 ? 1 : 0;
+  r.w.bonds.add(ia, r.b, table_bond(true), ps.x[ps.slot_of(r.b)] - ps.x[ps.slot_of(ia)]);
+  ASSERT_EQ(r.w.bonds.size(), 1u);
+  const double u0 = r.offset();
+  r.step_to(u0 + 3.0 * slip);
+  ASSERT_EQ(r.e->neighbors().builds, builds);
+  ASSERT_LT(r.offset() - u0, 0.5 * r.fs_max / r.k_sl);
+  const double expected = r.k_sl * (r.offset() - u0) + r.mu * fn;
+  EXPECT_NEAR(r.shear_force(), expected, 1e-6 * expected);
 }

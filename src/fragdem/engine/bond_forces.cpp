@@ -263,7 +263,7 @@ void Engine::apply_bond_breaks() {
       ledger_.bond_breakage += c.record.energy;
     }
   b.remove(bond_flag_);
-  bond_shear_mask_bonds_ = b.size();
+  bond_shear_mask_revision_ = b.revision();
   diag_.bonds_broken = count;
   diag_.bonds = b.size();
 }

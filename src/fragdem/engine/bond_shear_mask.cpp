@@ -30,7 +30,7 @@ long long pair_of_bond(const neighbor::PairList& pl, const world::BondStore& b, 
 void Engine::refresh_bond_shear_mask() {
   const auto& b = world_.bonds;
   bond_shear_mask_.clear();
-  bond_shear_mask_bonds_ = b.size();
+  bond_shear_mask_revision_ = b.revision();
   if (b.model != world::BondModel::kSoftening ||
       std::all_of(b.contact_shear.begin(), b.contact_shear.end(), [](std::uint8_t on) { return on != 0; }))
     return;

@@ -219,7 +219,7 @@ void Engine::step(bool diagnostics) {
     if (sort) world_.bonds.refresh_slots(world_.particles);
     if (!old_ids.empty()) carry_scaled_masses(old_ids);
     refresh_bond_shear_mask();
-  } else if (world_.bonds.size() != bond_shear_mask_bonds_) {
+  } else if (world_.bonds.revision() != bond_shear_mask_revision_) {
     refresh_bond_shear_mask();  // bonds added or removed between steps, outside the bond pass
   }
   if (record) {

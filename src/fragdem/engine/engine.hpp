@@ -229,7 +229,7 @@ class Engine {
   // Per pair of list_.pairs: 1 where the contact law's tangential force is off because a
   // softening bond with contact_shear = "off" holds the pair.  Empty when no bond has it off.
   std::vector<std::uint8_t> bond_shear_mask_;
-  std::size_t bond_shear_mask_bonds_ = 0;  // the bond count the mask was built for
+  std::uint64_t bond_shear_mask_revision_ = 0;  // BondStore::revision() the mask is up to date with
   // The step over which springs are incremented and dissipation is integrated: dt in a step,
   // 0 while (re)initialising, which evaluates the forces of the state as it stands.
   double increment_dt_ = 0;

@@ -18,6 +18,7 @@ void BondStore::add(std::uint32_t a, std::uint32_t b, const BondParams& p, const
   if (empty()) model = p.model;
   if (p.model != model)
     throw std::invalid_argument("parallel and softening bonds cannot be mixed in one model");
+  ++revision_;
   id_a.push_back(a);
   id_b.push_back(b);
   slot_a.push_back(a);
@@ -65,10 +66,12 @@ void BondStore::remove(std::span<const std::uint8_t> flag) {
   for (std::uint32_t k = 0; k < size(); ++k)
     if (!flag[k]) keep.push_back(k);
   if (keep.size() == size()) return;
+  ++revision_;
   for_each_array([&keep](auto& v) { gather(v, keep); });
 }
 
 void BondStore::refresh_slots(const ParticleStore& p) {
+  ++revision_;
   const std::size_t n = size();
   bool sorted = true;
   for (std::size_t k = 0; k < n; ++k) {

@@ -77,6 +77,10 @@ class BondStore {
   // opposite) [N], and the elastic energy it stores [J]; either model.
   [[nodiscard]] Vec3 force_on_b(std::size_t k) const;
   [[nodiscard]] double stored_energy(std::size_t k) const;
+  // Counts the changes to which bonds exist and where they sit (add, add_copy, remove,
+  // refresh_slots), so that what is built from the bonds (the engine's contact-shear mask)
+  // can tell that it is stale even when as many bonds were added as removed.
+  [[nodiscard]] std::uint64_t revision() const { return revision_; }
 
   BondModel model = BondModel::kParallel;
 
@@ -102,6 +106,7 @@ class BondStore {
   std::vector<std::uint8_t> contact_shear;  // BondParams::contact_shear (1: on)
 
  private:
+  std::uint64_t revision_ = 0;
   // Applies f to every per-bond array, so that removal, sorting and reserving cannot forget one.
   template <class F>
   void for_each_array(F&& f) {
