@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Toward fragdem's own mortar set at the seed's size (docs/validation/chapter6.md, "The bond's
+# strengths scaled at a fixed brittleness"): the full-size UCT (100 x 200 mm) and round
+# Brazilian disc (150 x 100 mm, no flats) of seed table 6.2, R_min = 1 mm, in two variants:
+#   energy_s074: the "energy" shear branch with sigma_t x s and G_f x s^2, s = 61.42/83.0
+#                (83.0 MPa: the full-size UCS of the "energy" branch at table 6.2's values);
+#   tau10:       table 6.2 with tau/sigma_t = 10 (the default "shape" shear branch).
+# One thread per run, the UCT and the disc of a variant side by side, dt_safety = 0.4 (converged:
+# "The time step"); the cylinder's and the disc's compacted boxes are cached in OUT/genesis_cache
+# (without a cache each run adds 35 minutes of compaction on one thread).  About 1-1.5 hours
+# per variant on 2 cores.
+# Usage: validation/chapter6/run_calibration.sh [OUT] [VARIANT ...]   (OUT default
+#        out/chapter6_calibration; variants default: both)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+out=${1:-out/chapter6_calibration}
+shift || true
+[ $# -gt 0 ] || set -- energy_s074 tau10
+bin=build/fragdem
+[ -x "$bin" ] || { echo "run_calibration.sh: $bin not found; run scripts/setup first" >&2; exit 1; }
+mkdir -p "$out"
+cache=(--set "generate[0].genesis_cache=$out/genesis_cache" --set run.dt_safety=0.4)
+pair() {  # pair NAME [--set ...]: the UCT and the round disc of one bond set, side by side
+  local name=$1; shift
+  "$bin" run examples/chapter6/full/uniaxial_mortar.toml --out "$out/uct_$name" --threads 1 -q "${cache[@]}" "$@" &
+  "$bin" run examples/chapter6/full/brazilian_mortar.toml --out "$out/bt_round_$name" --threads 1 -q "${cache[@]}" \
+    --set "generate[0].flat_angle=0 deg" "$@"
+  wait
+}
+for v in "$@"; do
+  case $v in
+    energy_s074) pair "$v" --set "bond_type.mortar.shear_softening=energy" \
+                   --set "bond_type.mortar.tensile_strength=2.85 MPa" --set "bond_type.mortar.fracture_energy=43.8 N/m" ;;
+    tau10) pair "$v" --set "bond_type.mortar.strength_ratio=10" ;;
+    *) echo "run_calibration.sh: unknown variant '$v' (energy_s074, tau10)" >&2; exit 2 ;;
+  esac
+done
