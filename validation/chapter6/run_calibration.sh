@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Toward fragdem's own mortar set at the seed's size (docs/validation/chapter6.md, "The bond's
-# strengths scaled at a fixed brittleness"): the full-size UCT (100 x 200 mm) and round
-# Brazilian disc (150 x 100 mm, no flats) of seed table 6.2, R_min = 1 mm, in two variants:
+# Toward fragdem's own mortar set at the seed's size (docs/validation/chapter6.md, "Toward
+# fragdem's own mortar set"): the full-size UCT (100 x 200 mm) and round Brazilian disc
+# (150 x 100 mm, no flats) of seed table 6.2, R_min = 1 mm, in two variants:
 #   energy_s074: the "energy" shear branch with sigma_t x s and G_f x s^2, s = 61.42/83.0
 #                (83.0 MPa: the full-size UCS of the "energy" branch at table 6.2's values);
 #   tau10:       table 6.2 with tau/sigma_t = 10 (the default "shape" shear branch).
