@@ -26,7 +26,7 @@ constexpr double kDt = 1e-7;          // [s]: 1 nm of shear per step
 struct ShearRun {
   world::World w;
   std::unique_ptr<engine::Engine> e;
-  std::uint32_t b = 0;
+  std::uint32_t a = 0, b = 0;  // stable ids of the fixed ball and the spun one
   double k_sl = 0, fs_max = 0;  // the bond's shear spring [N/m] and peak [N]
   double kn = 0, kt = 0, mu = 0;  // the contact's
 
@@ -62,7 +62,7 @@ ShearRun make_run(bool contact_shear, bool fast_ball = true) {
   c.friction = 0.5;
   r.w.materials.push_back(c.material());
   const double a = kR - 0.5 * kOverlap;  // centre to contact point
-  const auto ia = verification::add_ball(r.w, c, Vec3::Zero(), true);
+  r.a = verification::add_ball(r.w, c, Vec3::Zero(), true);
   // Spin -w about z moves b's contact point (at -a x from its centre) by -a w along y.
   r.b = verification::add_ball(r.w, c, Vec3(2 * kR - kOverlap, 0, 0), true, Vec3::Zero(),
                                Vec3(0, 0, -kSlideSpeed / a));
@@ -74,7 +74,7 @@ ShearRun make_run(bool contact_shear, bool fast_ball = true) {
   const world::BondParams p = table_bond(contact_shear);
   const double area = bond::softening_bond_area(kR, kR);
   const auto& ps = r.w.particles;
-  r.w.bonds.add(ia, r.b, p, ps.x[ps.slot_of(r.b)] - ps.x[ps.slot_of(ia)]);
+  r.w.bonds.add(r.a, r.b, p, ps.x[ps.slot_of(r.b)] - ps.x[ps.slot_of(r.a)]);
   r.k_sl = p.ks;
   r.fs_max = area * p.shear_strength;
   const contact::PairTable table(r.w);
@@ -135,8 +135,7 @@ TEST(SofteningBondContactShear, ABondReplacedBetweenStepsTakesItsOwnSwitch) {
   const std::uint8_t gone[] = {1};
   r.w.bonds.remove(gone);
   const auto& ps = r.w.particles;
-  const std::uint32_t ia = r.b == 0 ? 1 : 0;
-  r.w.bonds.add(ia, r.b, table_bond(true), ps.x[ps.slot_of(r.b)] - ps.x[ps.slot_of(ia)]);
+  r.w.bonds.add(r.a, r.b, table_bond(true), ps.x[ps.slot_of(r.b)] - ps.x[ps.slot_of(r.a)]);
   ASSERT_EQ(r.w.bonds.size(), 1u);
   const double u0 = r.offset();
   r.step_to(u0 + 3.0 * slip);

@@ -12,7 +12,7 @@
 # (without a cache each run adds 35 minutes of compaction on one thread).  About 1-1.5 hours
 # per variant on 2 cores.
 # Usage: validation/chapter6/run_calibration.sh [OUT] [VARIANT ...]   (OUT default
-#        out/chapter6_calibration; variants default: both)
+#        out/chapter6_calibration; variants default: energy_s074 tau10)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-out/chapter6_calibration}

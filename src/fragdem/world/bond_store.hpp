@@ -1,8 +1,9 @@
 // Bonds between pairs of particles, as structure-of-arrays.  A bond names its two particles by
 // stable id (which survive spatial sorting) and caches their current slots; the Engine refreshes
 // the slots after every reordering and keeps the bonds sorted by the lower slot so that each
-// thread owns a contiguous run of them.  Bonds are only ever removed (by breakage), between
-// steps, never inside the force pass.
+// thread owns a contiguous run of them.  Bonds are added (genesis, replacement breakage) and
+// removed (breakage) only between steps, never inside the force pass; revision() counts those
+// changes.
 #pragma once
 #include <cstdint>
 #include <span>
