@@ -5,8 +5,9 @@
 #   energy_s074: the "energy" shear branch with sigma_t x s and G_f x s^2, s = 61.42/83.0
 #                (83.0 MPa: the full-size UCS of the "energy" branch at table 6.2's values);
 #   tau10:       table 6.2 with tau/sigma_t = 10 (the default "shape" shear branch);
-#   tau10_gf56:  tau10 with G_f = 56 N/m (not run by default: the next candidate, both
-#                strengths x 0.80 expected from UCS ~ G_f^0.63, if the disc still splits).
+#   tau10_gf56:  tau10 with G_f = 56 N/m (not run by default; eleventh session: UCS 71.5 MPa,
+#                G_f moves the UCS at tau/sigma_t = 10 as G_f^0.20 only);
+#   tau8_gf56:   tau/sigma_t = 8 with G_f = 56 N/m (not run by default; UCS ~ tau^0.65).
 # One thread per run, the UCT and the disc of a variant side by side, dt_safety = 0.4 (converged:
 # "The time step"); the cylinder's and the disc's compacted boxes are cached in OUT/genesis_cache
 # (without a cache each run adds 35 minutes of compaction on one thread).  About 1-1.5 hours
@@ -35,6 +36,7 @@ for v in "$@"; do
                    --set "bond_type.mortar.tensile_strength=2.85 MPa" --set "bond_type.mortar.fracture_energy=43.8 N/m" ;;
     tau10) pair "$v" --set "bond_type.mortar.strength_ratio=10" ;;
     tau10_gf56) pair "$v" --set "bond_type.mortar.strength_ratio=10" --set "bond_type.mortar.fracture_energy=56 N/m" ;;
-    *) echo "run_calibration.sh: unknown variant '$v' (energy_s074, tau10, tau10_gf56)" >&2; exit 2 ;;
+    tau8_gf56) pair "$v" --set "bond_type.mortar.strength_ratio=8" --set "bond_type.mortar.fracture_energy=56 N/m" ;;
+    *) echo "run_calibration.sh: unknown variant '$v' (energy_s074, tau10, tau10_gf56, tau8_gf56)" >&2; exit 2 ;;
   esac
 done
