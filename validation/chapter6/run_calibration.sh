@@ -6,8 +6,11 @@
 #                (83.0 MPa: the full-size UCS of the "energy" branch at table 6.2's values);
 #   tau10:       table 6.2 with tau/sigma_t = 10 (the default "shape" shear branch);
 #   tau10_gf56:  tau10 with G_f = 56 N/m (not run by default; eleventh session: UCS 71.5 MPa,
-#                G_f moves the UCS at tau/sigma_t = 10 as G_f^0.20 only);
-#   tau8_gf56:   tau/sigma_t = 8 with G_f = 56 N/m (not run by default; UCS ~ tau^0.65).
+#                BTS 4.27 MPa: G_f moves the disc, hardly the cylinder);
+#   tau8_gf56:   tau/sigma_t = 8 with G_f = 56 N/m (not run by default; eleventh session: UCS
+#                61.48 MPa, the disc not run);
+#   tau75_gf67:  tau/sigma_t = 7.5 with G_f = 67 N/m (not run by default: the candidate solved
+#                from UCS ~ tau^0.65 G_f^0.20 and BTS ~ tau^0.18 G_f^0.81, predicted 61.0 / 4.69 MPa).
 # One thread per run, the UCT and the disc of a variant side by side, dt_safety = 0.4 (converged:
 # "The time step"); the cylinder's and the disc's compacted boxes are cached in OUT/genesis_cache
 # (without a cache each run adds 35 minutes of compaction on one thread).  About 1-1.5 hours
@@ -37,6 +40,7 @@ for v in "$@"; do
     tau10) pair "$v" --set "bond_type.mortar.strength_ratio=10" ;;
     tau10_gf56) pair "$v" --set "bond_type.mortar.strength_ratio=10" --set "bond_type.mortar.fracture_energy=56 N/m" ;;
     tau8_gf56) pair "$v" --set "bond_type.mortar.strength_ratio=8" --set "bond_type.mortar.fracture_energy=56 N/m" ;;
-    *) echo "run_calibration.sh: unknown variant '$v' (energy_s074, tau10, tau10_gf56, tau8_gf56)" >&2; exit 2 ;;
+    tau75_gf67) pair "$v" --set "bond_type.mortar.strength_ratio=7.5" --set "bond_type.mortar.fracture_energy=67 N/m" ;;
+    *) echo "run_calibration.sh: unknown variant '$v' (energy_s074, tau10, tau10_gf56, tau8_gf56, tau75_gf67)" >&2; exit 2 ;;
   esac
 done
