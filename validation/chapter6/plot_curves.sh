@@ -2,6 +2,7 @@
 # Stress-strain curves of several chapter-6 runs in one figure: lab.stress (MPa) against
 # lab.strain (%) from each run's history.csv, one line per run.
 # Usage: validation/chapter6/plot_curves.sh PNG "TITLE" RUN_DIR=LABEL [RUN_DIR=LABEL ...]
+#        (KEY="bottom right" moves the legend; default top right)
 set -euo pipefail
 [ $# -ge 3 ] || { echo "usage: $0 PNG TITLE RUN_DIR=LABEL ..." >&2; exit 2; }
 source "$(dirname "$0")/plot_lib.sh"
@@ -20,4 +21,4 @@ done
 plot_png "$png" "$title" 'set datafile separator ","
 set xlabel "strain [%]"
 set ylabel "stress [MPa]"
-set key top right' "${plots[@]}"
+set key '"${KEY:-top right}" "${plots[@]}"

@@ -10,7 +10,15 @@
 #   tau8_gf56:   tau/sigma_t = 8 with G_f = 56 N/m (not run by default; eleventh session: UCS
 #                61.48 MPa, the disc not run);
 #   tau75_gf67:  tau/sigma_t = 7.5 with G_f = 67 N/m (not run by default: the candidate solved
-#                from UCS ~ tau^0.65 G_f^0.20 and BTS ~ tau^0.18 G_f^0.81, predicted 61.0 / 4.69 MPa).
+#                from UCS ~ tau^0.65 G_f^0.20 and BTS ~ tau^0.18 G_f^0.81, predicted 61.0 / 4.69 MPa;
+#                twelfth session: 60.02 / 4.37 MPa);
+#   tau76_gf73:  tau/sigma_t = 7.6 with G_f = 73 N/m (not run by default, not yet run: the next step
+#                from the exponents measured at tau75_gf67, predicted 61.4 / 4.71 MPa);
+#   concrete_tau75_gf67: the full-size concrete UCT and round disc (examples/chapter6/full/*_concrete)
+#                with that set: the mortar and ITZ bonds tau/sigma_t = 7.5 and G_f = 67 N/m, the
+#                aggregate bonds tau/sigma_t = 7.5 and the mortar's u_f = 2 G_f / sigma_t, so that
+#                their G_f follows their sigma_t (sec. 6.4.2); alpha = ALPHA (default 0.8).  Not run
+#                by default.  The concrete is cut from the mortar's cached box.
 # One thread per run, the UCT and the disc of a variant side by side, dt_safety = 0.4 (converged:
 # "The time step"); the cylinder's and the disc's compacted boxes are cached in OUT/genesis_cache
 # (without a cache each run adds 35 minutes of compaction on one thread).  About 1-1.5 hours
@@ -33,6 +41,17 @@ pair() {  # pair NAME [--set ...]: the UCT and the round disc of one bond set, s
     --set "generate[0].flat_angle=0 deg" "$@"
   wait
 }
+concrete_pair() {  # concrete_pair NAME TAU GF: the full-size concrete UCT and round disc of a mortar set
+  local name=$1 tau=$2 gf=$3 set=()
+  local uf; uf=$(python3 -c "print(2 * $gf / 3.85)")   # um: 2 G_f / sigma_t of the mortar (3.85 MPa)
+  for t in mortar itz; do set+=(--set "bond_type.$t.strength_ratio=$tau" --set "bond_type.$t.fracture_energy=$gf N/m"); done
+  set+=(--set "bond_type.granite.strength_ratio=$tau" --set "bond_type.granite.ultimate_opening=$uf um")
+  set+=(--set "generate[0].aggregates.itz_contact_ratio=${ALPHA:-0.8}")
+  "$bin" run examples/chapter6/full/uniaxial_concrete.toml --out "$out/cuct_$name" --threads 1 -q "${cache[@]}" "${set[@]}" &
+  "$bin" run examples/chapter6/full/brazilian_concrete.toml --out "$out/cbt_round_$name" --threads 1 -q "${cache[@]}" \
+    --set "generate[0].flat_angle=0 deg" "${set[@]}"
+  wait
+}
 for v in "$@"; do
   case $v in
     energy_s074) pair "$v" --set "bond_type.mortar.shear_softening=energy" \
@@ -41,6 +60,8 @@ for v in "$@"; do
     tau10_gf56) pair "$v" --set "bond_type.mortar.strength_ratio=10" --set "bond_type.mortar.fracture_energy=56 N/m" ;;
     tau8_gf56) pair "$v" --set "bond_type.mortar.strength_ratio=8" --set "bond_type.mortar.fracture_energy=56 N/m" ;;
     tau75_gf67) pair "$v" --set "bond_type.mortar.strength_ratio=7.5" --set "bond_type.mortar.fracture_energy=67 N/m" ;;
-    *) echo "run_calibration.sh: unknown variant '$v' (energy_s074, tau10, tau10_gf56, tau8_gf56, tau75_gf67)" >&2; exit 2 ;;
+    tau76_gf73) pair "$v" --set "bond_type.mortar.strength_ratio=7.6" --set "bond_type.mortar.fracture_energy=73 N/m" ;;
+    concrete_tau75_gf67) concrete_pair "$v" 7.5 67 ;;
+    *) echo "run_calibration.sh: unknown variant '$v' (energy_s074, tau10, tau10_gf56, tau8_gf56, tau75_gf67, tau76_gf73, concrete_tau75_gf67)" >&2; exit 2 ;;
   esac
 done
