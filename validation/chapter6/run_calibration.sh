@@ -17,8 +17,8 @@
 #   concrete_tau75_gf67: the full-size concrete UCT and round disc (examples/chapter6/full/*_concrete)
 #                with that set: the mortar and ITZ bonds tau/sigma_t = 7.5 and G_f = 67 N/m, the
 #                aggregate bonds tau/sigma_t = 7.5 and the mortar's u_f = 2 G_f / sigma_t, so that
-#                their G_f follows their sigma_t (sec. 6.4.2); alpha = ALPHA (default 0.8).  Not run
-#                by default.  The concrete is cut from the mortar's cached box.
+#                their G_f follows their sigma_t (sec. 6.4.2); alpha = ALPHA (default 0.8; a set ALPHA
+#                adds _alphaALPHA to the output folders).  Not run by default.  The concrete is cut from the mortar's cached box.
 # One thread per run, the UCT and the disc of a variant side by side, dt_safety = 0.4 (converged:
 # "The time step"); the cylinder's and the disc's compacted boxes are cached in OUT/genesis_cache
 # (without a cache each run adds 35 minutes of compaction on one thread).  About 1-1.5 hours
@@ -41,8 +41,11 @@ pair() {  # pair NAME [--set ...]: the UCT and the round disc of one bond set, s
     --set "generate[0].flat_angle=0 deg" "$@"
   wait
 }
+mortar_pair() {  # mortar_pair NAME TAU GF: pair with the mortar bonds' tau/sigma_t and G_f [N/m]
+  pair "$1" --set "bond_type.mortar.strength_ratio=$2" --set "bond_type.mortar.fracture_energy=$3 N/m"
+}
 concrete_pair() {  # concrete_pair NAME TAU GF: the full-size concrete UCT and round disc of a mortar set
-  local name=$1 tau=$2 gf=$3 set=()
+  local name=$1${ALPHA:+_alpha$ALPHA} tau=$2 gf=$3 set=()   # each alpha its own output folders
   local uf; uf=$(python3 -c "print(2 * $gf / 3.85)")   # um: 2 G_f / sigma_t of the mortar (3.85 MPa)
   for t in mortar itz; do set+=(--set "bond_type.$t.strength_ratio=$tau" --set "bond_type.$t.fracture_energy=$gf N/m"); done
   set+=(--set "bond_type.granite.strength_ratio=$tau" --set "bond_type.granite.ultimate_opening=$uf um")
@@ -57,10 +60,10 @@ for v in "$@"; do
     energy_s074) pair "$v" --set "bond_type.mortar.shear_softening=energy" \
                    --set "bond_type.mortar.tensile_strength=2.85 MPa" --set "bond_type.mortar.fracture_energy=43.8 N/m" ;;
     tau10) pair "$v" --set "bond_type.mortar.strength_ratio=10" ;;
-    tau10_gf56) pair "$v" --set "bond_type.mortar.strength_ratio=10" --set "bond_type.mortar.fracture_energy=56 N/m" ;;
-    tau8_gf56) pair "$v" --set "bond_type.mortar.strength_ratio=8" --set "bond_type.mortar.fracture_energy=56 N/m" ;;
-    tau75_gf67) pair "$v" --set "bond_type.mortar.strength_ratio=7.5" --set "bond_type.mortar.fracture_energy=67 N/m" ;;
-    tau76_gf73) pair "$v" --set "bond_type.mortar.strength_ratio=7.6" --set "bond_type.mortar.fracture_energy=73 N/m" ;;
+    tau10_gf56) mortar_pair "$v" 10 56 ;;
+    tau8_gf56) mortar_pair "$v" 8 56 ;;
+    tau75_gf67) mortar_pair "$v" 7.5 67 ;;
+    tau76_gf73) mortar_pair "$v" 7.6 73 ;;
     concrete_tau75_gf67) concrete_pair "$v" 7.5 67 ;;
     *) echo "run_calibration.sh: unknown variant '$v' (energy_s074, tau10, tau10_gf56, tau8_gf56, tau75_gf67, tau76_gf73, concrete_tau75_gf67)" >&2; exit 2 ;;
   esac
