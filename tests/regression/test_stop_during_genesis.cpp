@@ -1,6 +1,6 @@
 // Ctrl-C during a bonded specimen's genesis (its compaction takes up to ~25 minutes at full
 // size) stops the run within a few steps, with exit code 130 and nothing written: no output
-// directory and no compaction in the genesis cache.  A compaction that did not poll the stop
+// directory and no compaction stored in the genesis cache.  A compaction that did not poll the stop
 // request would run to its end, store itself in the cache, and stop only at the first loading
 // step, with a checkpoint in the output directory: both are checked absent.
 #include <gtest/gtest.h>
@@ -33,6 +33,8 @@ TEST(StopDuringGenesis, InterruptedCompactionExitsWithNothingWritten) {
   g_stop_requested = 0;
   EXPECT_EQ(code, run::kExitInterrupted);
   EXPECT_FALSE(fs::exists(base / "out")) << "an interrupted genesis writes no output";
-  EXPECT_TRUE(fs::is_empty(base / "cache")) << "the compaction did not run to its end";
+  // The cache holds the box's lock file (lab/compaction_cache.hpp) but no stored compaction.
+  for (const auto& entry : fs::directory_iterator(base / "cache"))
+    EXPECT_NE(entry.path().extension(), ".txt") << entry.path() << ": the compaction ran to its end";
   fs::remove_all(base);
 }

@@ -239,7 +239,8 @@ std::vector<KeySpec> build_keys() {
                        specimen));
   k.push_back(only_for(text("generate[].genesis_cache", false, "",
                             "Folder (relative to the scenario file) where compacted boxes are kept and reused: "
-                            "a run with the same box, balls, material, stress, seed and threads skips the compaction."),
+                            "a run with the same box, balls, material, stress, seed and threads skips the compaction; "
+                            "a run that finds the same box being compacted by another waits for it."),
                        specimen));
   k.push_back(only_for(quantity("generate[].relax_ratio", kDimensionless, kPositive, false, "1e-3",
                                 "The bonded box relaxes without walls until the unbalanced-force ratio is below this."),

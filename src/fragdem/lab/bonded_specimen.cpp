@@ -98,10 +98,14 @@ BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const 
   spec.seed = seed;
   spec.threads = threads;
   spec.local_damping = kGenesisDamping;
-  auto cached = cache_dir.empty() ? std::nullopt : load_compaction(cache_dir, spec);
-  out.compaction_cached = cached.has_value();
-  out.compaction = cached ? std::move(*cached) : compacted_assembly(spec);
-  if (!cache_dir.empty() && !cached) store_compaction(cache_dir, spec, out.compaction);
+  {
+    std::optional<CompactionLock> lock;  // a run of the same box that started first compacts it
+    if (!cache_dir.empty()) lock.emplace(cache_dir, spec);
+    auto cached = cache_dir.empty() ? std::nullopt : load_compaction(cache_dir, spec);
+    out.compaction_cached = cached.has_value();
+    out.compaction = cached ? std::move(*cached) : compacted_assembly(spec);
+    if (!cache_dir.empty() && !cached) store_compaction(cache_dir, spec, out.compaction);
+  }
   const auto& c = out.compaction;
 
   // 2. Bonds on every contact (P&C step 4).

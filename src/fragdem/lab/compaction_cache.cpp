@@ -1,12 +1,22 @@
 #include "fragdem/lab/compaction_cache.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "fragdem/core/random.hpp"
+#include "fragdem/core/stop_request.hpp"
 #include "fragdem/io/atomic_file.hpp"
 
 namespace fragdem::lab {
@@ -31,8 +41,8 @@ std::string compaction_key(const CompactionSpec& s) {
 }
 
 namespace {
-std::string file_of(const std::string& dir, const std::string& key) {
-  return (fs::path(dir) / fmt::format("compaction_{:016x}.txt", hash_name(key))).string();
+std::string file_of(const std::string& dir, const std::string& key, const char* extension = "txt") {
+  return (fs::path(dir) / fmt::format("compaction_{:016x}.{}", hash_name(key), extension)).string();
 }
 }  // namespace
 
@@ -79,5 +89,31 @@ void store_compaction(const std::string& dir, const CompactionSpec& spec, const 
   s += "end\n";
   io::write_file_atomic(file_of(dir, key), s);
 }
+
+CompactionLock::CompactionLock(const std::string& dir, const CompactionSpec& spec) {
+  fs::create_directories(dir);
+  const std::string path = file_of(dir, compaction_key(spec), "lock");
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(fmt::format("cannot open the genesis cache's lock {}: {}", path, std::strerror(errno)));
+  // Non-blocking tries, so that the wait can poll the stop request (a blocking flock would
+  // sleep through SIGINT when the handler restarts system calls).
+  while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK && errno != EINTR) {
+      const int e = errno;
+      ::close(fd_);
+      throw std::runtime_error(fmt::format("cannot lock the genesis cache's lock {}: {}", path, std::strerror(e)));
+    }
+    waited_ = true;
+    try {
+      throw_if_stop_requested("the wait for another run's compaction of the same box");
+    } catch (...) {
+      ::close(fd_);
+      throw;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+}
+
+CompactionLock::~CompactionLock() { ::close(fd_); }  // closing the file drops the lock
 
 }  // namespace fragdem::lab
