@@ -2,13 +2,15 @@
 # Strength against one scenario value over a set of run folders (a sweep's run_k or runs made
 # one by one), with the least-squares line y = a + b x and its R^2 = 1 - SS_res / SS_tot, as
 # `fragdem plot --fit linear` fits a sweep (run/plot_fit.hpp).  The x value is read from each
-# run's run.json "scenario" (SI), so the runs need not share a sweep's summary.csv.
+# run's run.json "scenario" (SI), so the runs need not share a sweep's summary.csv.  An argument
+# that is a file, not a folder, is a table of results recorded from runs whose folders are not
+# kept: one point per line, "x strength_MPa label", '#' starts a comment.
 # X is one of: alpha (the ITZ contact ratio of generate[0].aggregates), sigma_agg (the aggregate
 # bond type's tensile strength, in MPa: the bond type named by generate[0].aggregates.bond).
 # Prints one line per run (x, strength in MPa, run folder) and the fit; writes PNG.
-# Usage: validation/chapter6/plot_strength_fit.sh PNG "TITLE" X RUN_DIR ...
+# Usage: validation/chapter6/plot_strength_fit.sh PNG "TITLE" X RUN_DIR|TABLE ...
 set -euo pipefail
-[ $# -ge 4 ] || { echo "usage: $0 PNG TITLE alpha|sigma_agg RUN_DIR ..." >&2; exit 2; }
+[ $# -ge 4 ] || { echo "usage: $0 PNG TITLE alpha|sigma_agg RUN_DIR|TABLE ..." >&2; exit 2; }
 source "$(dirname "$0")/plot_lib.sh"
 png=$1 title=$2 x=$3
 shift 3
@@ -19,6 +21,15 @@ import json, os, sys
 x_name, dirs = sys.argv[1], sys.argv[2:]
 points = []
 for d in dirs:
+    if os.path.isfile(d):
+        for k, line in enumerate(open(d), 1):
+            f = line.split("#", 1)[0].split()
+            if not f:
+                continue
+            if len(f) < 2:
+                sys.exit(f"plot_strength_fit.sh: {d}:{k}: expected 'x strength_MPa [label]'")
+            points.append((float(f[0]), float(f[1]), f"{d}:{k} {' '.join(f[2:])}".strip()))
+        continue
     run = json.load(open(os.path.join(d, "run.json")))
     if run.get("status") != "completed" or "strength" not in run.get("results", {}):
         sys.exit(f"plot_strength_fit.sh: {d}: not a completed lab run with a strength")
