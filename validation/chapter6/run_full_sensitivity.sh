@@ -2,8 +2,9 @@
 # The sensitivity studies of seed sec. 6.5 on the full-size concrete UCT (docs/validation/
 # chapter6.md, "Sensitivity at the seed's size"): examples/chapter6/full/uniaxial_concrete.toml
 # on fragdem's mortar set (mortar and ITZ bonds tau/sigma_t = 7.5, G_f = 67 N/m; aggregate bonds
-# tau/sigma_t = 7.5 and the mortar's u_f = 2 G_f / sigma_t = 34.805 um (written to 16 digits, as the runs of the thirteenth session had it), so that their G_f follows
-# their sigma_t, sec. 6.4.2), as two `fragdem sweep`s:
+# tau/sigma_t = 7.5 and the mortar's u_f = 2 G_f / sigma_t = 34.805 um, written to 16 digits as
+# the thirteenth session's runs had it, so that their G_f follows their sigma_t, sec. 6.4.2), as
+# two `fragdem sweep`s:
 #   alpha: the ITZ contact ratio 0.5, 0.6, ..., 1.0 (aggregate sigma_t 3.5 MPa);
 #   sigma: the aggregate tensile strength 3.5, 5, 7.5, 10, 15 MPa (alpha 0.8);
 # then `fragdem plot --fit linear` on each (UCS against the swept key, R^2 in OUT/*/fits.json).
