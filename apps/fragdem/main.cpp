@@ -108,6 +108,10 @@ int main(int argc, char** argv) {
   plt->add_option("--fit", plot_request.fit, "sweep fit: none, linear (default), power (log-log), quadratic")
       ->check(CLI::IsMember({"none", "linear", "power", "quadratic"}));
   plt->add_option("--out,-o", plot_request.out, "PNG file, when one figure is drawn (default: in DIR)");
+  plt->add_option("--x-unit", plot_request.x_unit, "draw and fit x in this unit, e.g. mm (plain numbers are SI)");
+  plt->add_option("--y-unit", plot_request.y_unit, "draw and fit y in this unit, e.g. MPa (plain numbers are SI)");
+  plt->add_flag("--y-from-zero", plot_request.y_from_zero, "start the y axis at 0 (not with --fit power)");
+  plt->add_option("--title", plot_request.title, "figure title (default: from the run or the columns)");
 
   run::BreakageModelRequest breakage_request;
   auto* bm = app.add_subcommand("breakage-model",

@@ -13,15 +13,14 @@
 
 #include "fragdem/run/plot_fit.hpp"
 #include "fragdem/run/plot_gnuplot.hpp"
-
 #include "support/cli.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
-using fragdem::test_support::run_cli;
-using fragdem::test_support::slurp;
 using fragdem::run::fit_curve;
 using fragdem::run::FitModel;
+using fragdem::test_support::run_cli;
+using fragdem::test_support::slurp;
 
 namespace {
 
@@ -44,6 +43,14 @@ void expect_png(const fs::path& p) {
   GTEST_SKIP() << "gnuplot is not installed (scripts/setup installs gnuplot-nox)"
 
 const std::vector<double> kX{0.5, 1, 1.5, 2, 3, 4.5};
+
+// DIR/summary.csv as `fragdem sweep` writes it, opened with its header row written.
+std::ofstream summary_csv(const fs::path& d, const std::string& header) {
+  std::ofstream s(d / "summary.csv");
+  s.precision(17);
+  s << header << "\n";
+  return s;
+}
 
 }  // namespace
 
@@ -208,6 +215,18 @@ TEST(Plot, LabRunGivesForceDisplacementAndBrokenBonds) {
   expect_png(d / "force_displacement.png");
   expect_png(d / "broken_bonds.png");
   EXPECT_FALSE(fs::exists(d / "energy.png"));
+  // history.csv's units are known (run.json history_units): a force converts to kN, not to MPa.
+  const auto k = run_cli("plot " + d.string() +
+                             " --x lab.platen_displacement --x-unit mm"
+                             " --y lab.platen_force --y-unit kN --y-from-zero",
+                         d);
+  ASSERT_EQ(k.code, 0) << k.err;
+  expect_png(d / "lab_platen_force_vs_lab_platen_displacement.png");
+  const auto e = run_cli("plot " + d.string() + " --y lab.platen_force --y-unit MPa", d);
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find("--y-unit MPa: column `lab.platen_force` is a force (N), not a pressure"),
+            std::string::npos)
+      << e.err;
 }
 
 TEST(Plot, SweepSummaryFitsAndFitsJson) {
@@ -215,9 +234,8 @@ TEST(Plot, SweepSummaryFitsAndFitsJson) {
   const fs::path d = plot_dir("sweep");
   {
     // y = 2 x^1.5 exactly, x written with a unit as a range sweep writes it.
-    std::ofstream s(d / "summary.csv");
-    s.precision(17);
-    s << "run,generate[0].radius,seed,status,exit_code,wall_seconds,first_peak_force,error\n";
+    auto s = summary_csv(
+        d, "run,generate[0].radius,seed,status,exit_code,wall_seconds,first_peak_force,error");
     const double xs[] = {0.1, 0.2, 0.3, 0.4};
     for (int i = 0; i < 4; ++i)
       s << i << "," << xs[i] << " mm,1,completed,0,0.5," << 2 * std::pow(xs[i], 1.5) << ",\n";
@@ -246,6 +264,55 @@ TEST(Plot, SweepSummaryFitsAndFitsJson) {
   ASSERT_EQ(q.code, 0) << q.err;
   expect_png(d / "q.png");
   EXPECT_NE(q.out.find("model=quadratic"), std::string::npos) << q.out;
+}
+
+// A strength recorded in Pa (run.json results are SI), swept over a quantity in MPa: --y-unit
+// draws and fits it in MPa, so the line's coefficients are the Pa ones divided by 1e6.
+TEST(Plot, SweepUnitsConvertTheFitAndCheckTheDimension) {
+  SKIP_WITHOUT_GNUPLOT();
+  const fs::path d = plot_dir("sweep_units");
+  {
+    auto s = summary_csv(
+        d, "run,bond_type.granite.tensile_strength,seed,wall_seconds,status,strength,error");
+    const double sigma[] = {3.5, 5, 7.5, 15};
+    for (int i = 0; i < 4; ++i)
+      s << i << "," << sigma[i] << " MPa,1,10,completed," << (20.0 + 0.8 * sigma[i]) * 1e6 << ",\n";
+  }
+  const std::string png = (d / "ucs.png").string();
+  const auto p =
+      run_cli("plot " + d.string() +
+                  " --x bond_type.granite.tensile_strength --y strength"
+                  " --y-unit MPa --y-from-zero --title 'UCS against aggregate strength' -o " +
+                  png,
+              d);
+  ASSERT_EQ(p.code, 0) << p.err;
+  expect_png(png);
+  EXPECT_NE(p.out.find("model=linear a=20 b=0.8 r2=1 n=4 x_unit=MPa y_unit=MPa"), std::string::npos)
+      << p.out;
+  const auto fits = nlohmann::json::parse(slurp(d / "fits.json"));
+  EXPECT_EQ(fits["fits"][0]["y_unit"], "MPa");
+  EXPECT_NEAR(fits["fits"][0]["coefficients"]["a"].get<double>(), 20.0, 1e-9);
+  // The x column is a quantity in MPa: --x-unit Pa multiplies the slope's denominator by 1e6.
+  const auto q = run_cli("plot " + d.string() +
+                             " --x bond_type.granite.tensile_strength --y strength"
+                             " --x-unit Pa --y-unit MPa -o " +
+                             png,
+                         d);
+  ASSERT_EQ(q.code, 0) << q.err;
+  EXPECT_NE(q.out.find("a=20 b=8e-07 r2=1 n=4 x_unit=Pa y_unit=MPa"), std::string::npos) << q.out;
+  // A unit of another dimension than the column's is refused, naming both.
+  const auto e = run_cli("plot " + d.string() +
+                             " --x bond_type.granite.tensile_strength --y strength"
+                             " --x-unit mm",
+                         d);
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find("--x-unit mm: column `bond_type.granite.tensile_strength` is a pressure"),
+            std::string::npos)
+      << e.err;
+  const auto z = run_cli("plot " + d.string() + " --fit power --y-from-zero", d);
+  EXPECT_EQ(z.code, 2);
+  EXPECT_NE(z.err.find("--y-from-zero cannot be drawn on the log axes"), std::string::npos)
+      << z.err;
 }
 
 TEST(Plot, MissingGnuplotOrDataIsReported) {

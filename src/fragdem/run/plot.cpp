@@ -59,6 +59,41 @@ std::string label(const std::string& name, const std::string& unit) {
   return unit.empty() || unit == "1" ? name : fmt::format("{} [{}]", name, unit);
 }
 
+// The factor that takes a column's values from `from` (its unit; empty or "1": plain numbers,
+// read as SI) to the unit asked for by `option` (--x-unit/--y-unit), or why it cannot.
+Parsed<double> unit_factor(const std::string& column, const std::string& from,
+                           const std::string& to, const char* option) {
+  const auto target = parse_unit(to);
+  if (!target) return Parsed<double>::failure(fmt::format("{} {}: {}", option, to, target.error()));
+  Quantity source{1.0, target.value().dimension};  // plain numbers: SI of the asked dimension
+  if (!from.empty() && from != "1") {
+    const auto f = parse_unit(from);
+    if (!f)
+      return Parsed<double>::failure(
+          fmt::format("column `{}`: unit {}: {}", column, from, f.error()));
+    source = f.value();
+  }
+  if (source.dimension != target.value().dimension)
+    return Parsed<double>::failure(fmt::format("{} {}: column `{}` is {} ({}), not {}", option, to,
+                                               column, describe(source.dimension), from,
+                                               describe(target.value().dimension)));
+  return Parsed<double>::success(source.value / target.value().value);
+}
+
+// Converts `values` in place by unit_factor; false (after saying why) when it cannot.
+bool convert(std::vector<double>& values, std::string& unit, const std::string& column,
+             const std::string& to, const char* option) {
+  if (to.empty()) return true;
+  const auto factor = unit_factor(column, unit, to, option);
+  if (!factor) {
+    std::cerr << "fragdem plot: " << factor.error() << "\n";
+    return false;
+  }
+  for (double& v : values) v *= factor.value();
+  unit = to;
+  return true;
+}
+
 // "material[0].friction" -> "material_0_friction": a column name as part of a file name.
 std::string file_part(const std::string& name) {
   std::string s;
@@ -175,11 +210,15 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     const std::string x = r.x.empty() ? "time" : r.x;
     for (const auto& c : {x, r.y})
       if (t.column(c) < 0) return unknown_column(c, (dir / "history.csv").string(), t.header);
+    std::vector<double> xv = column_values(t, t.column(x)), yv = column_values(t, t.column(r.y));
+    std::string xu = unit(x), yu = unit(r.y);
+    if (!convert(xv, xu, x, r.x_unit, "--x-unit") || !convert(yv, yu, r.y, r.y_unit, "--y-unit"))
+      return kBadArguments;
     Figure f{figure_path(r, dir, file_part(r.y) + "_vs_" + file_part(x) + ".png"), ""};
-    f.body =
-        gnuplot_datablock("d", {column_values(t, t.column(x)), column_values(t, t.column(r.y))}) +
-        plot_commands(name, label(x, unit(x)), label(r.y, unit(r.y))) +
-        fmt::format("plot $d using 1:2 with lines lw 2 title {}\n", gnuplot_quote(r.y));
+    f.body = gnuplot_datablock("d", {xv, yv}) +
+             plot_commands(r.title.empty() ? name : r.title, label(x, xu), label(r.y, yu)) +
+             (r.y_from_zero ? "set yrange [0:*]\n" : "") +
+             fmt::format("plot $d using 1:2 with lines lw 2 title {}\n", gnuplot_quote(r.y));
     figures.push_back(std::move(f));
     return render(figures, gnuplot);
   }
@@ -328,6 +367,10 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
     std::cerr << "fragdem plot: --fit " << r.fit << ": expected none, linear, power or quadratic\n";
     return kBadArguments;
   }
+  if (r.y_from_zero && *model == FitModel::kPower) {
+    std::cerr << "fragdem plot: --y-from-zero cannot be drawn on the log axes of --fit power\n";
+    return kBadArguments;
+  }
   std::vector<std::size_t> completed;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     if (t.rows[i][static_cast<std::size_t>(status)] == "completed") completed.push_back(i);
@@ -346,18 +389,20 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
   nlohmann::json fits = nlohmann::json::array();
   const bool power = *model == FitModel::kPower;
   for (const auto& x : xs) {
-    const Axis ax = axis_values(cells(x));
+    Axis ax = axis_values(cells(x));
     if (!ax.ok) {
       std::cerr << "fragdem plot: cannot plot against `" << x << "`: its values are not numbers\n";
       continue;
     }
+    if (!convert(ax.values, ax.unit, x, r.x_unit, "--x-unit")) return kBadArguments;
     for (const auto& y : ys) {
       if (y == x) continue;
-      const Axis ay = axis_values(cells(y));
+      Axis ay = axis_values(cells(y));
       if (!ay.ok) {
         std::cerr << "fragdem plot: cannot plot `" << y << "`: its values are not numbers\n";
         continue;
       }
+      if (!convert(ay.values, ay.unit, y, r.y_unit, "--y-unit")) return kBadArguments;
       std::vector<double> px, py;
       std::size_t dropped = 0;
       for (std::size_t i = 0; i < ax.values.size(); ++i) {
@@ -381,15 +426,18 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
       Figure f{(dir / (file_part(y) + "_vs_" + file_part(x) + ".png")).string(), ""};
       f.body =
           gnuplot_datablock("d", {px, py}) +
-          plot_commands(fmt::format("{} vs {} ({} completed run{})", y, x, px.size(),
-                                    px.size() == 1 ? "" : "s"),
+          plot_commands(r.title.empty() ? fmt::format("{} vs {} ({} completed run{})", y, x,
+                                                      px.size(), px.size() == 1 ? "" : "s")
+                                        : r.title,
                         label(x, ax.unit), label(y, ay.unit)) +
-          "set samples 400\nset key tmargin center vertical nobox noopaque\nset autoscale fix\n"
-          "set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n";
+          "set samples 400\nset key tmargin center vertical nobox noopaque\nset autoscale fix\n" +
+          fmt::format("set offsets graph 0.05, graph 0.05, graph 0.08, graph {}\n",
+                      r.y_from_zero ? 0 : 0.08);  // no margin below a y axis that starts at 0
       if (power)
         f.body += "set logscale xy\n" + log_axis("x", px) + log_axis("y", py);
       else
-        f.body += constant_axis("x", px) + constant_axis("y", py);
+        f.body += constant_axis("x", px) + constant_axis("y", py) +
+                  (r.y_from_zero ? "set yrange [0:*]\n" : "");
       std::string plot = "plot $d using 1:2 with points pt 7 ps 1.5 title 'runs'";
       nlohmann::json record = {{"x", x},
                                {"y", y},
@@ -411,6 +459,7 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
           }
           line += fmt::format(" r2={:.10g} n={}", fr.r_squared, fr.points);
           if (!ax.unit.empty()) line += " x_unit=" + ax.unit;
+          if (!ay.unit.empty()) line += " y_unit=" + ay.unit;
           std::cout << line << "\n";
           record["coefficients"] = coefficients;
           record["equation"] = fr.equation();

@@ -7,6 +7,10 @@
 //           least-squares fit (plot_fit.hpp) whose equation and R^2 are in the key, printed to
 //           stdout as `fit x=... y=... model=... a=... b=... r2=... n=...` and written to
 //           DIR/fits.json.
+//   --x-unit/--y-unit convert a column to a unit of its dimension ("MPa" for a strength in Pa):
+//   a column of plain numbers is read as SI (the units of history.csv and of run.json results),
+//   a column of quantity strings from its own unit; the fit's coefficients are then in those
+//   units.  --y-from-zero and --title are for report figures.
 // Exit codes: 0 figures written; 1 gnuplot missing or failed, or nothing to plot; 2 bad
 // arguments (no history.csv or summary.csv in DIR, unknown column, --out with several figures).
 #pragma once
@@ -19,6 +23,9 @@ struct PlotRequest {
   std::string x, y;            // --x, --y column names; empty = the defaults above
   std::string fit = "linear";  // none | linear | power | quadratic (sweeps)
   std::string out;             // --out FILE.png, when one figure is drawn; empty = in DIR
+  std::string x_unit, y_unit;  // --x-unit, --y-unit: draw (and fit) the column in this unit
+  bool y_from_zero = false;    // --y-from-zero: the y axis starts at 0 (not with --fit power)
+  std::string title;           // --title: replaces the figure's own title
 };
 
 int plot_dir(const PlotRequest& request);
