@@ -12,11 +12,11 @@ out=$(mkdir -p "${1:-out/chapter6-concrete}" && cd "${1:-out/chapter6-concrete}"
 bin=$PWD/build/fragdem
 [ -x "$bin" ] || { echo "run_concrete.sh: $bin not found; run scripts/setup first" >&2; exit 1; }
 examples=$PWD/examples/chapter6
+source validation/chapter6/example_lib.sh
 
 # A sweep file: the example with absolute template and cache folders, and a [sweep] table.
 sweep_file() {  # example name parameters
-  sed -e "s|^templates = \"aggregates\"|templates = \"$examples/aggregates\"|" \
-      -e "s|^genesis_cache = \"genesis_cache\"|genesis_cache = \"$out/genesis_cache\"|" "$examples/$1" > "$out/$2.toml"
+  absolute_example "$examples/$1" "$out/$2.toml" "$out/genesis_cache"
   printf '\n[sweep]\nparameters = { %s }\nreplicas = 3\njobs = 2\n' "$3" >> "$out/$2.toml"
 }
 alpha='"generate[0].aggregates.itz_contact_ratio" = [0.5, 0.6, 0.7, 0.8, 0.9, 1.0]'

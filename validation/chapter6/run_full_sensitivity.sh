@@ -22,6 +22,7 @@ shift || true
 bin=$PWD/build/fragdem
 [ -x "$bin" ] || { echo "run_full_sensitivity.sh: $bin not found; run scripts/setup first" >&2; exit 1; }
 examples=$PWD/examples/chapter6
+source validation/chapter6/example_lib.sh
 alpha_key='generate[0].aggregates.itz_contact_ratio'
 sigma_key='bond_type.granite.tensile_strength'
 # fragdem's set as single-valued lists, so part of every run's overrides (TOML's inline table is one line).
@@ -30,9 +31,7 @@ set_keys+='"bond_type.itz.strength_ratio" = [7.5], "bond_type.itz.fracture_energ
 set_keys+='"bond_type.granite.strength_ratio" = [7.5], "bond_type.granite.ultimate_opening" = ["34.80519480519481 um"], '
 set_keys+='"run.dt_safety" = [0.4]'
 sweep_file() {  # NAME SWEPT_KEYS: the full-size example with absolute folders and a [sweep] table
-  sed -e "s|^templates = \"../aggregates\"|templates = \"$examples/aggregates\"|" \
-      -e "s|^genesis_cache = \"genesis_cache\"|genesis_cache = \"$out/genesis_cache\"|" \
-      "$examples/full/uniaxial_concrete.toml" > "$out/$1.toml"
+  absolute_example "$examples/full/uniaxial_concrete.toml" "$out/$1.toml" "$out/genesis_cache"
   printf '\n[sweep]\nparameters = { %s, %s }\nreplicas = %d\njobs = 2\nthreads_per_run = 1\n' \
     "$set_keys" "$2" "${REPLICAS:-1}" >> "$out/$1.toml"
 }

@@ -1,7 +1,9 @@
 // [[generate]] kind = "bonded_specimen" (seed sec. 6.3.2): the specimen's shape and size, the
 // genesis parameters and the bond installed on every contact.  The genesis itself runs when the
 // world is built (lab/bonded_specimen.hpp).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <numbers>
 
@@ -89,6 +91,7 @@ void read_bonded_specimen(const TableReader& r, ReadContext& c, const std::strin
   g.material_density = r.quantity("material_density");
   if (auto v = r.quantity("relax_ratio")) g.relax_ratio = *v;
   if (auto v = r.string("genesis_cache")) g.genesis_cache = *v;
+  if (auto v = r.integer("genesis_threads")) g.genesis_threads = static_cast<int>(std::min<std::int64_t>(*v, 4096));
   if (auto v = r.string("bond")) {
     c.bond_types.check(r, "bond", *v);
     g.bond = *v;

@@ -164,6 +164,7 @@ struct BondedSpecimenGenerator {
   double bond_gap = 0;                  // surfaces closer than this are bonded [m]
   double relax_ratio = 1e-3;            // relaxation ends below this unbalanced-force ratio
   std::string genesis_cache;            // folder of cached compactions, relative to the scenario; empty: none
+  int genesis_threads = 0;              // threads of the compaction (part of its cache key); 0: the run's
   std::optional<AggregatesConfig> aggregates;  // concrete; none: mortar
   SourcePosition where;
 };

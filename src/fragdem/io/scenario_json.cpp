@@ -156,7 +156,8 @@ json generator_json(const GeneratorConfig& g) {
             {"bond", b->bond},
             {"bond_gap", b->bond_gap},
             {"relax_ratio", b->relax_ratio},
-            {"genesis_cache", b->genesis_cache}};
+            {"genesis_cache", b->genesis_cache},
+            {"genesis_threads", b->genesis_threads}};
     if (b->aggregates) j["aggregates"] = aggregates_json(*b->aggregates);
     return j;
   }

@@ -242,6 +242,11 @@ std::vector<KeySpec> build_keys() {
                             "a run with the same box, balls, material, stress, seed and threads skips the compaction; "
                             "a run that finds the same box being compacted by another waits for it."),
                        specimen));
+  k.push_back(only_for(integer("generate[].genesis_threads", kNonNegative, "0",
+                               "Threads of the compaction; 0 = the run's.  The compacted box depends on the thread "
+                               "count (its sums run in another order), so the cache is keyed by it: a fixed value "
+                               "lets runs on other thread counts share a genesis_cache entry."),
+                       specimen));
   k.push_back(only_for(quantity("generate[].relax_ratio", kDimensionless, kPositive, false, "1e-3",
                                 "The bonded box relaxes without walls until the unbalanced-force ratio is below this."),
                        specimen));

@@ -96,7 +96,7 @@ BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const 
   spec.target_stress = g.genesis_stress;
   spec.material = material;
   spec.seed = seed;
-  spec.threads = threads;
+  spec.threads = g.genesis_threads > 0 ? g.genesis_threads : threads;
   spec.local_damping = kGenesisDamping;
   {
     std::optional<CompactionLock> lock;  // a run of the same box that started first compacts it

@@ -40,7 +40,8 @@ struct BondedSpecimen {
 // `make_bond(ra, rb)` gives the properties of a new bond (lab::BondFactory::make).  The
 // compaction and the relaxation use `material` with local damping 0.7 (PFC's default for
 // quasi-static genesis); the returned specimen is at rest.  A non-empty `cache_dir` keeps
-// compacted boxes between runs (lab/compaction_cache.hpp).
+// compacted boxes between runs (lab/compaction_cache.hpp).  The compaction runs on
+// g.genesis_threads when set, else on `threads`, as does everything after it.
 BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const world::Material& material,
                                     const std::function<world::BondParams(double, double)>& make_bond,
                                     std::uint64_t seed, int threads, const std::string& cache_dir = "");
