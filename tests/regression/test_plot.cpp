@@ -44,6 +44,31 @@ void expect_png(const fs::path& p) {
 
 const std::vector<double> kX{0.5, 1, 1.5, 2, 3, 4.5};
 
+// A gnuplot first on PATH that keeps the script it is fed in DIR/script.gp and passes it on to
+// the real one; returns the environment for run_cli.
+std::string recording_gnuplot(const fs::path& d) {
+  const fs::path bin = d / "bin";
+  fs::create_directories(bin);
+  std::ofstream(bin / "gnuplot") << "#!/bin/sh\ntee '" << (d / "script.gp").string() << "' | '"
+                                 << *fragdem::run::find_gnuplot() << "'\n";
+  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
+  return "PATH=" + bin.string() + ":\"$PATH\"";
+}
+
+// The rows of the datablock $d in a recorded script.
+std::vector<std::pair<double, double>> datablock_rows(const std::string& script) {
+  std::vector<std::pair<double, double>> rows;
+  std::istringstream in(script.substr(script.find("$d << EOD\n") + 10));
+  std::string line;
+  while (std::getline(in, line) && line != "EOD") {
+    std::istringstream l(line);
+    double x = 0, y = 0;
+    l >> x >> y;
+    rows.emplace_back(x, y);
+  }
+  return rows;
+}
+
 // DIR/summary.csv as `fragdem sweep` writes it, opened with its header row written.
 std::ofstream summary_csv(const fs::path& d, const std::string& header) {
   std::ofstream s(d / "summary.csv");
@@ -219,9 +244,26 @@ TEST(Plot, LabRunGivesForceDisplacementAndBrokenBonds) {
   const auto k = run_cli("plot " + d.string() +
                              " --x lab.platen_displacement --x-unit mm"
                              " --y lab.platen_force --y-unit kN --y-from-zero",
-                         d);
+                         d, recording_gnuplot(d));
   ASSERT_EQ(k.code, 0) << k.err;
   expect_png(d / "lab_platen_force_vs_lab_platen_displacement.png");
+  const std::string script = slurp(d / "script.gp");
+  EXPECT_NE(script.find("set xlabel 'lab.platen_displacement [mm]'"), std::string::npos);
+  EXPECT_NE(script.find("set ylabel 'lab.platen_force [kN]'"), std::string::npos);
+  EXPECT_NE(script.find("set yrange [0:*]"), std::string::npos);
+  const auto rows = datablock_rows(script);
+  ASSERT_EQ(rows.size(), 101u);
+  EXPECT_NEAR(rows[60].first, 0.06, 1e-12);   // 60 um in mm
+  EXPECT_NEAR(rows[60].second, 6e-4, 1e-15);  // the 0.6 N peak in kN
+  EXPECT_NEAR(rows[30].second, 3e-4, 1e-15);
+  // A count is dimensionless: it has no kN either.
+  const auto c = run_cli("plot " + d.string() + " --y lab.broken_bonds --y-unit kN", d);
+  EXPECT_EQ(c.code, 2);
+  EXPECT_NE(c.err.find("column `lab.broken_bonds` is a dimensionless"), std::string::npos) << c.err;
+  // The default figures have their own units.
+  const auto u = run_cli("plot " + d.string() + " --y-unit kN", d);
+  EXPECT_EQ(u.code, 2);
+  EXPECT_NE(u.err.find("--x-unit and --y-unit need --y COLUMN"), std::string::npos) << u.err;
   const auto e = run_cli("plot " + d.string() + " --y lab.platen_force --y-unit MPa", d);
   EXPECT_EQ(e.code, 2);
   EXPECT_NE(e.err.find("--y-unit MPa: column `lab.platen_force` is a force (N), not a pressure"),
@@ -273,10 +315,12 @@ TEST(Plot, SweepUnitsConvertTheFitAndCheckTheDimension) {
   const fs::path d = plot_dir("sweep_units");
   {
     auto s = summary_csv(
-        d, "run,bond_type.granite.tensile_strength,seed,wall_seconds,status,strength,error");
+        d,
+        "run,bond_type.granite.tensile_strength,seed,status,exit_code,wall_seconds,strength,error");
     const double sigma[] = {3.5, 5, 7.5, 15};
     for (int i = 0; i < 4; ++i)
-      s << i << "," << sigma[i] << " MPa,1,10,completed," << (20.0 + 0.8 * sigma[i]) * 1e6 << ",\n";
+      s << i << "," << sigma[i] << " MPa,1,completed,0,10," << (20.0 + 0.8 * sigma[i]) * 1e6
+        << ",\n";
   }
   const std::string png = (d / "ucs.png").string();
   const auto p =
@@ -284,9 +328,19 @@ TEST(Plot, SweepUnitsConvertTheFitAndCheckTheDimension) {
                   " --x bond_type.granite.tensile_strength --y strength"
                   " --y-unit MPa --y-from-zero --title 'UCS against aggregate strength' -o " +
                   png,
-              d);
+              d, recording_gnuplot(d));
   ASSERT_EQ(p.code, 0) << p.err;
   expect_png(png);
+  const std::string script = slurp(d / "script.gp");
+  EXPECT_NE(script.find("set title 'UCS against aggregate strength'"), std::string::npos) << script;
+  EXPECT_NE(script.find("set yrange [0:*]"), std::string::npos) << script;
+  EXPECT_NE(script.find("graph 0.08, graph 0\n"), std::string::npos)
+      << script;  // no margin below 0
+  const auto rows = datablock_rows(script);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_NEAR(rows[0].first, 3.5, 1e-12);
+  EXPECT_NEAR(rows[0].second, 22.8, 1e-9);  // 22.8e6 Pa in MPa
+  EXPECT_NEAR(rows[3].second, 32.0, 1e-9);
   EXPECT_NE(p.out.find("model=linear a=20 b=0.8 r2=1 n=4 x_unit=MPa y_unit=MPa"), std::string::npos)
       << p.out;
   const auto fits = nlohmann::json::parse(slurp(d / "fits.json"));
@@ -309,6 +363,10 @@ TEST(Plot, SweepUnitsConvertTheFitAndCheckTheDimension) {
   EXPECT_NE(e.err.find("--x-unit mm: column `bond_type.granite.tensile_strength` is a pressure"),
             std::string::npos)
       << e.err;
+  // Without --y the unit would fall on every results column: it has to name its column.
+  const auto n = run_cli("plot " + d.string() + " --y-unit MPa", d);
+  EXPECT_EQ(n.code, 2);
+  EXPECT_NE(n.err.find("--y-unit --y COLUMN for a sweep"), std::string::npos) << n.err;
   const auto z = run_cli("plot " + d.string() + " --fit power --y-from-zero", d);
   EXPECT_EQ(z.code, 2);
   EXPECT_NE(z.err.find("--y-from-zero cannot be drawn on the log axes"), std::string::npos)

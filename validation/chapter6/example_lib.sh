@@ -8,7 +8,8 @@ absolute_example() {
   templates=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../examples/chapter6/aggregates" && pwd)
   sed -e "s|^templates = \"\(\.\./\)\{0,1\}aggregates\"|templates = \"$templates\"|" \
       -e "s|^genesis_cache = \"genesis_cache\"|genesis_cache = \"$3\"|" "$1" > "$2"
-  grep -q "^templates = \"$templates\"" "$2" && grep -q "^genesis_cache = \"$3\"" "$2" || {
+  # Fixed strings: a folder may hold characters that a pattern reads as operators.
+  grep -qF "templates = \"$templates\"" "$2" && grep -qF "genesis_cache = \"$3\"" "$2" || {
     echo "absolute_example: $1 has no templates = \"aggregates\" or genesis_cache = \"genesis_cache\" line" >&2
     return 1
   }

@@ -50,12 +50,12 @@ for d in sources:
 points.sort()
 with open(summary, "w", newline="") as f:
     w = csv.writer(f)
-    w.writerow(["run", column, "seed", "wall_seconds", "status", "strength", "error"])
+    w.writerow(["run", column, "seed", "status", "exit_code", "wall_seconds", "strength", "error"])
     for k, (xv, yv, d) in enumerate(points):
         print(f"{xv:.6g} {yv:.6g} {d}")
-        w.writerow([k, f"{xv!r} MPa" if x_name == "sigma_agg" else repr(xv), 1, 0, "completed",
+        w.writerow([k, f"{xv!r} MPa" if x_name == "sigma_agg" else repr(xv), 1, "completed", 0, 0,
                     repr(yv * 1e6), ""])
 PY
 "$bin" plot "$sweep" --x "$column" --y strength --y-unit MPa --y-from-zero --fit linear \
-  --title "$title" -o "$png" | grep -v '^wrote '
+  --title "$title" -o "$png" | { grep -v '^wrote ' || true; }   # no fit line: one x value
 echo "wrote $png"

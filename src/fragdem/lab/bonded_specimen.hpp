@@ -41,7 +41,8 @@ struct BondedSpecimen {
 // compaction and the relaxation use `material` with local damping 0.7 (PFC's default for
 // quasi-static genesis); the returned specimen is at rest.  A non-empty `cache_dir` keeps
 // compacted boxes between runs (lab/compaction_cache.hpp).  The compaction runs on
-// g.genesis_threads when set, else on `threads`, as does everything after it.
+// g.genesis_threads when set, else on `threads`; the relaxation of the bonded box always on
+// `threads`.
 BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const world::Material& material,
                                     const std::function<world::BondParams(double, double)>& make_bond,
                                     std::uint64_t seed, int threads, const std::string& cache_dir = "");

@@ -59,14 +59,17 @@ std::string label(const std::string& name, const std::string& unit) {
   return unit.empty() || unit == "1" ? name : fmt::format("{} [{}]", name, unit);
 }
 
-// The factor that takes a column's values from `from` (its unit; empty or "1": plain numbers,
-// read as SI) to the unit asked for by `option` (--x-unit/--y-unit), or why it cannot.
+// The factor that takes a column's values from `from` (its unit: empty for a column whose unit
+// is not known, read as SI of the unit asked for; "1" for a count or ratio) to the unit asked
+// for by `option` (--x-unit/--y-unit), or why it cannot.
 Parsed<double> unit_factor(const std::string& column, const std::string& from,
                            const std::string& to, const char* option) {
   const auto target = parse_unit(to);
   if (!target) return Parsed<double>::failure(fmt::format("{} {}: {}", option, to, target.error()));
   Quantity source{1.0, target.value().dimension};  // plain numbers: SI of the asked dimension
-  if (!from.empty() && from != "1") {
+  if (from == "1") {
+    source = Quantity{1.0, Dimension{}};
+  } else if (!from.empty()) {
     const auto f = parse_unit(from);
     if (!f)
       return Parsed<double>::failure(
@@ -223,6 +226,13 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     return render(figures, gnuplot);
   }
 
+  if (!r.x_unit.empty() || !r.y_unit.empty()) {
+    std::cerr << "fragdem plot: --x-unit and --y-unit need --y COLUMN (the default figures draw "
+                 "their columns in their own units)\n";
+    return kBadArguments;
+  }
+  if (!r.title.empty()) name = r.title;
+  const std::string y_range = r.y_from_zero ? "set yrange [0:*]\n" : "";
   const int disp = t.column("lab.platen_displacement");
   const int force = t.column("lab.platen_force");
   const int broken = t.column("lab.broken_bonds");
@@ -231,7 +241,7 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     for (double& v : mm) v *= 1e3;
     Figure f{(dir / "force_displacement.png").string(), ""};
     f.body = gnuplot_datablock("d", {mm, column_values(t, force)}) +
-             plot_commands(name, "platen displacement [mm]", "platen force [N]");
+             plot_commands(name, "platen displacement [mm]", "platen force [N]") + y_range;
     std::string plot = "plot $d using 1:2 with lines lw 2 title 'platen force'";
     if (run_json && run_json->is_object() && run_json->contains("results")) {
       const auto& res = (*run_json)["results"];
@@ -251,7 +261,7 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     if (broken >= 0) {
       Figure b{(dir / "broken_bonds.png").string(), ""};
       b.body = gnuplot_datablock("d", {mm, column_values(t, broken)}) +
-               plot_commands(name, "platen displacement [mm]", "broken bonds") +
+               plot_commands(name, "platen displacement [mm]", "broken bonds") + y_range +
                "plot $d using 1:2 with steps lw 2 title 'broken bonds'\n";
       figures.push_back(std::move(b));
     }
@@ -275,7 +285,7 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     }
     Figure f{(dir / "energy.png").string(), ""};
     f.body = gnuplot_datablock("d", columns) + plot_commands(name, "time [s]", "energy [J]") +
-             plot + "\n";
+             y_range + plot + "\n";
     figures.push_back(std::move(f));
   }
   if (!r.out.empty()) {
@@ -365,6 +375,13 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
   const auto model = parse_fit_model(r.fit);
   if (!model) {
     std::cerr << "fragdem plot: --fit " << r.fit << ": expected none, linear, power or quadratic\n";
+    return kBadArguments;
+  }
+  // A summary's results are plain numbers (SI by the run.json contract): the unit asked for
+  // is taken to be of their dimension, so it must name the one column it is meant for.
+  if ((!r.x_unit.empty() && r.x.empty()) || (!r.y_unit.empty() && r.y.empty())) {
+    std::cerr << "fragdem plot: --x-unit needs --x COLUMN and --y-unit --y COLUMN for a sweep "
+                 "(the unit is for that column)\n";
     return kBadArguments;
   }
   if (r.y_from_zero && *model == FitModel::kPower) {

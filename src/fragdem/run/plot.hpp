@@ -7,10 +7,11 @@
 //           least-squares fit (plot_fit.hpp) whose equation and R^2 are in the key, printed to
 //           stdout as `fit x=... y=... model=... a=... b=... r2=... n=...` and written to
 //           DIR/fits.json.
-//   --x-unit/--y-unit convert a column to a unit of its dimension ("MPa" for a strength in Pa):
-//   a column of plain numbers is read as SI (the units of history.csv and of run.json results),
-//   a column of quantity strings from its own unit; the fit's coefficients are then in those
-//   units.  --y-from-zero and --title are for report figures.
+//   --x-unit/--y-unit convert a named column (--x/--y) to a unit of its dimension ("MPa" for a
+//   strength in Pa): a history column from its known unit, a swept column of quantity strings
+//   from its own, a sweep's results (plain numbers, SI by the run.json contract) from SI of the
+//   unit asked for; the fit's coefficients are then in those units.  --y-from-zero and --title
+//   are for report figures.
 // Exit codes: 0 figures written; 1 gnuplot missing or failed, or nothing to plot; 2 bad
 // arguments (no history.csv or summary.csv in DIR, unknown column, --out with several figures).
 #pragma once
