@@ -216,6 +216,16 @@ history_every = 5
                          d);
   ASSERT_EQ(q.code, 0) << q.err;
   expect_png(d / "ke.png");
+  // The energy figure takes a time and an energy unit; a displacement unit for time is refused.
+  const auto k =
+      run_cli("plot " + (d / "out").string() + " --x-unit ms --y-unit mJ", d, recording_gnuplot(d));
+  ASSERT_EQ(k.code, 0) << k.err;
+  const std::string k_script = slurp(d / "script.gp");
+  EXPECT_NE(k_script.find("set xlabel 'time [ms]'"), std::string::npos) << k_script;
+  EXPECT_NE(k_script.find("set ylabel 'energy [mJ]'"), std::string::npos) << k_script;
+  const auto t = run_cli("plot " + (d / "out").string() + " --x-unit mm", d);
+  EXPECT_EQ(t.code, 2);
+  EXPECT_NE(t.err.find("column `time` is a time (s), not a length"), std::string::npos) << t.err;
   const auto bad = run_cli("plot " + (d / "out").string() + " --y kinetc_energy", d);
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("did you mean `kinetic_energy`"), std::string::npos) << bad.err;
@@ -260,10 +270,34 @@ TEST(Plot, LabRunGivesForceDisplacementAndBrokenBonds) {
   const auto c = run_cli("plot " + d.string() + " --y lab.broken_bonds --y-unit kN", d);
   EXPECT_EQ(c.code, 2);
   EXPECT_NE(c.err.find("column `lab.broken_bonds` is a dimensionless"), std::string::npos) << c.err;
-  // The default figures have their own units.
-  const auto u = run_cli("plot " + d.string() + " --y-unit kN", d);
-  EXPECT_EQ(u.code, 2);
-  EXPECT_NE(u.err.find("--x-unit and --y-unit need --y COLUMN"), std::string::npos) << u.err;
+  // The default figures draw the displacement in mm unless told otherwise: 60 um is 0.06 mm.
+  const auto m = run_cli("plot " + d.string(), d, recording_gnuplot(d));
+  ASSERT_EQ(m.code, 0) << m.err;
+  const std::string mm_script = slurp(d / "script.gp");
+  EXPECT_NE(mm_script.find("set xlabel 'platen displacement [mm]'"), std::string::npos);
+  EXPECT_NE(mm_script.find("set ylabel 'platen force [N]'"), std::string::npos);
+  EXPECT_NEAR(datablock_rows(mm_script)[60].first, 0.06, 1e-12);
+  EXPECT_NE(mm_script.find("first peak: 0.6 N at 0.06 mm"), std::string::npos);
+  // ... and take units for their force and displacement axes, the peak marker converted with
+  // its curve; the broken-bonds figure keeps its count on the converted displacement axis.
+  const auto u =
+      run_cli("plot " + d.string() + " --x-unit um --y-unit kN", d, recording_gnuplot(d));
+  ASSERT_EQ(u.code, 0) << u.err;
+  const std::string u_script = slurp(d / "script.gp");
+  EXPECT_NE(u_script.find("set xlabel 'platen displacement [um]'"), std::string::npos);
+  EXPECT_NE(u_script.find("set ylabel 'platen force [kN]'"), std::string::npos);
+  EXPECT_NE(u_script.find("set ylabel 'broken bonds'"), std::string::npos);
+  EXPECT_NE(u_script.find("first peak: 0.0006 kN at 60 um"), std::string::npos) << u_script;
+  const auto u_rows = datablock_rows(u_script);
+  ASSERT_EQ(u_rows.size(), 101u);
+  EXPECT_NEAR(u_rows[60].first, 60.0, 1e-9);
+  EXPECT_NEAR(u_rows[60].second, 6e-4, 1e-15);
+  // A unit of the wrong dimension is refused on the default figures too.
+  const auto w = run_cli("plot " + d.string() + " --y-unit MPa", d);
+  EXPECT_EQ(w.code, 2);
+  EXPECT_NE(w.err.find("column `lab.platen_force` is a force (N), not a pressure"),
+            std::string::npos)
+      << w.err;
   const auto e = run_cli("plot " + d.string() + " --y lab.platen_force --y-unit MPa", d);
   EXPECT_EQ(e.code, 2);
   EXPECT_NE(e.err.find("--y-unit MPa: column `lab.platen_force` is a force (N), not a pressure"),

@@ -78,4 +78,12 @@ TEST(SpecimenShape, FlatsAreForDiscsOnly) {
                              "generate[0].flat_angle", "a cylinder has no flats");
 }
 
+// The compaction's thread count is refused beyond the run's own limit, as run.threads is, not
+// clamped to it.
+TEST(SpecimenShape, GenesisThreadsBeyondTheLimitAreRefused) {
+  const std::string text = test_support::mortar_cylinder_text("genesis_threads = 5000\n");
+  test_support::expect_issue(test_support::issues_of(text), test_support::at(text, "5000"),
+                             "generate[0].genesis_threads", "expected at most 4096 threads, got 5000");
+}
+
 }  // namespace specimen_shape_test

@@ -91,7 +91,11 @@ void read_bonded_specimen(const TableReader& r, ReadContext& c, const std::strin
   g.material_density = r.quantity("material_density");
   if (auto v = r.quantity("relax_ratio")) g.relax_ratio = *v;
   if (auto v = r.string("genesis_cache")) g.genesis_cache = *v;
-  if (auto v = r.integer("genesis_threads")) g.genesis_threads = static_cast<int>(std::min<std::int64_t>(*v, 4096));
+  if (auto v = r.integer("genesis_threads")) {
+    if (*v > 4096)
+      r.report("genesis_threads", fmt::format("out of range: expected at most 4096 threads, got {}", *v));
+    g.genesis_threads = static_cast<int>(std::min<std::int64_t>(*v, 4096));
+  }
   if (auto v = r.string("bond")) {
     c.bond_types.check(r, "bond", *v);
     g.bond = *v;

@@ -243,7 +243,7 @@ std::vector<KeySpec> build_keys() {
                             "a run that finds the same box being compacted by another waits for it."),
                        specimen));
   k.push_back(only_for(integer("generate[].genesis_threads", kNonNegative, "0",
-                               "Threads of the compaction; 0 = the run's.  The compacted box depends on the thread "
+                               "Threads of the compaction, at most 4096; 0 = the run's.  The compacted box depends on the thread "
                                "count (its sums run in another order), so the cache is keyed by it: a fixed value "
                                "lets runs on other thread counts share a genesis_cache entry."),
                        specimen));

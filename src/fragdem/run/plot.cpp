@@ -226,42 +226,51 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     return render(figures, gnuplot);
   }
 
-  if (!r.x_unit.empty() || !r.y_unit.empty()) {
-    std::cerr << "fragdem plot: --x-unit and --y-unit need --y COLUMN (the default figures draw "
-                 "their columns in their own units)\n";
-    return kBadArguments;
-  }
+  // The default figures: --x-unit sets the displacement (default mm) or time axis, --y-unit the
+  // force or energy axis; the broken-bonds figure keeps its count.
   if (!r.title.empty()) name = r.title;
   const std::string y_range = r.y_from_zero ? "set yrange [0:*]\n" : "";
   const int disp = t.column("lab.platen_displacement");
   const int force = t.column("lab.platen_force");
   const int broken = t.column("lab.broken_bonds");
   if (disp >= 0 && force >= 0) {
-    std::vector<double> mm = column_values(t, disp);
-    for (double& v : mm) v *= 1e3;
-    Figure f{(dir / "force_displacement.png").string(), ""};
-    f.body = gnuplot_datablock("d", {mm, column_values(t, force)}) +
-             plot_commands(name, "platen displacement [mm]", "platen force [N]") + y_range;
-    std::string plot = "plot $d using 1:2 with lines lw 2 title 'platen force'";
+    std::vector<double> xv = column_values(t, disp), yv = column_values(t, force);
+    std::string xu = unit("lab.platen_displacement"), yu = unit("lab.platen_force");
+    // The peak marker goes through the same conversion as its curve (run.json is in SI).
+    std::vector<double> peak_x, peak_y;
     if (run_json && run_json->is_object() && run_json->contains("results")) {
       const auto& res = (*run_json)["results"];
       if (res.is_object() && res.contains("first_peak_force") &&
           res.contains("displacement_at_peak") && res["first_peak_force"].is_number() &&
           res["displacement_at_peak"].is_number()) {
-        const double pf = res["first_peak_force"].get<double>();
-        const double pd = res["displacement_at_peak"].get<double>() * 1e3;
-        f.body += gnuplot_datablock("peak", {{pd}, {pf}});
-        plot +=
-            fmt::format(", $peak using 1:2 with points pt 7 ps 2 lc rgb 'red' title {}",
-                        gnuplot_quote(fmt::format("first peak: {:.4g} N at {:.4g} mm", pf, pd)));
+        peak_x = {res["displacement_at_peak"].get<double>()};
+        peak_y = {res["first_peak_force"].get<double>()};
       }
+    }
+    std::string pxu = xu, pyu = yu;
+    const std::string x_to = r.x_unit.empty() ? "mm" : r.x_unit;
+    if (!convert(xv, xu, "lab.platen_displacement", x_to, "--x-unit") ||
+        !convert(yv, yu, "lab.platen_force", r.y_unit, "--y-unit") ||
+        !convert(peak_x, pxu, "lab.platen_displacement", x_to, "--x-unit") ||
+        !convert(peak_y, pyu, "lab.platen_force", r.y_unit, "--y-unit"))
+      return kBadArguments;
+    const std::string xlabel = fmt::format("platen displacement [{}]", xu);
+    Figure f{(dir / "force_displacement.png").string(), ""};
+    f.body = gnuplot_datablock("d", {xv, yv}) +
+             plot_commands(name, xlabel, fmt::format("platen force [{}]", yu)) + y_range;
+    std::string plot = "plot $d using 1:2 with lines lw 2 title 'platen force'";
+    if (!peak_x.empty()) {
+      f.body += gnuplot_datablock("peak", {peak_x, peak_y});
+      plot += fmt::format(", $peak using 1:2 with points pt 7 ps 2 lc rgb 'red' title {}",
+                          gnuplot_quote(fmt::format("first peak: {:.4g} {} at {:.4g} {}", peak_y[0],
+                                                    yu, peak_x[0], xu)));
     }
     f.body += plot + "\n";
     figures.push_back(std::move(f));
     if (broken >= 0) {
       Figure b{(dir / "broken_bonds.png").string(), ""};
-      b.body = gnuplot_datablock("d", {mm, column_values(t, broken)}) +
-               plot_commands(name, "platen displacement [mm]", "broken bonds") + y_range +
+      b.body = gnuplot_datablock("d", {xv, column_values(t, broken)}) +
+               plot_commands(name, xlabel, "broken bonds") + y_range +
                "plot $d using 1:2 with steps lw 2 title 'broken bonds'\n";
       figures.push_back(std::move(b));
     }
@@ -269,12 +278,16 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     const int time = t.column("time");
     if (time < 0) return unknown_column("time", (dir / "history.csv").string(), t.header);
     std::vector<std::vector<double>> columns{column_values(t, time)};
+    std::string tu = unit("time"), eu = "J";
+    if (!convert(columns[0], tu, "time", r.x_unit, "--x-unit")) return kBadArguments;
     std::string plot;
     for (const char* c : {"kinetic_energy", "strain_energy", "friction_dissipated",
                           "damping_dissipated", "boundary_work"}) {
       const int k = t.column(c);
       if (k < 0) continue;
       columns.push_back(column_values(t, k));
+      eu = unit(c);
+      if (!convert(columns.back(), eu, c, r.y_unit, "--y-unit")) return kBadArguments;
       plot += fmt::format("{}$d using 1:{} with lines lw 2 title '{}'",
                           plot.empty() ? "plot " : ", ", columns.size(), c);
     }
@@ -284,7 +297,8 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
       return kFailed;
     }
     Figure f{(dir / "energy.png").string(), ""};
-    f.body = gnuplot_datablock("d", columns) + plot_commands(name, "time [s]", "energy [J]") +
+    f.body = gnuplot_datablock("d", columns) +
+             plot_commands(name, fmt::format("time [{}]", tu), fmt::format("energy [{}]", eu)) +
              y_range + plot + "\n";
     figures.push_back(std::move(f));
   }
