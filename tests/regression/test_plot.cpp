@@ -407,6 +407,43 @@ TEST(Plot, SweepUnitsConvertTheFitAndCheckTheDimension) {
       << z.err;
 }
 
+TEST(Plot, SweepResultsTakeTheirUnitsFromTheRunsRunJson) {
+  SKIP_WITHOUT_GNUPLOT();
+  const fs::path d = plot_dir("sweep_results_units");
+  {
+    auto s = summary_csv(d,
+                         "run,lab.platen_velocity,seed,status,exit_code,wall_seconds,"
+                         "bonds_broken,strength,error");
+    for (int i = 0; i < 3; ++i)
+      s << i << "," << 0.01 * (i + 1) << " m/s,1,completed,0,10," << 100 * (i + 1) << ","
+        << 3e6 * (i + 1) << ",\n";
+  }
+  // Only the results units that run.json lists beside its results: no run folder, no check.
+  const auto unchecked = run_cli("plot " + d.string() + " --y bonds_broken --y-unit MPa", d);
+  EXPECT_EQ(unchecked.code, 0) << unchecked.err;
+  fs::create_directories(d / "run_0001");
+  std::ofstream(d / "run_0001" / "run.json")
+      << R"({"status": "completed", "results": {"bonds_broken": 200, "strength": 6e6},
+             "results_units": {"bonds_broken": "1", "strength": "Pa"}})";
+  const auto count = run_cli("plot " + d.string() + " --y bonds_broken --y-unit MPa", d);
+  EXPECT_EQ(count.code, 2);
+  EXPECT_NE(count.err.find("column `bonds_broken` is a dimensionless"), std::string::npos)
+      << count.err;
+  const auto force = run_cli("plot " + d.string() + " --y strength --y-unit kN", d);
+  EXPECT_EQ(force.code, 2);
+  EXPECT_NE(force.err.find("--y-unit kN: column `strength` is a pressure (Pa), not a force"),
+            std::string::npos)
+      << force.err;
+  const auto mpa = run_cli("plot " + d.string() + " --y strength --y-unit MPa", d);
+  ASSERT_EQ(mpa.code, 0) << mpa.err;
+  EXPECT_NE(mpa.out.find("b=300 r2=1 n=3 x_unit=m/s y_unit=MPa"), std::string::npos) << mpa.out;
+  // The summary's own wall_seconds is a time.
+  const auto wall = run_cli("plot " + d.string() + " --y wall_seconds --y-unit ms", d);
+  EXPECT_EQ(wall.code, 0) << wall.err;
+  const auto wall_bad = run_cli("plot " + d.string() + " --y wall_seconds --y-unit m", d);
+  EXPECT_EQ(wall_bad.code, 2);
+}
+
 TEST(Plot, MissingGnuplotOrDataIsReported) {
   const fs::path d = plot_dir("missing");
   std::ofstream(d / "history.csv") << "time,kinetic_energy\n0,0\n1,1\n";

@@ -12,6 +12,7 @@
 #include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/world_builder.hpp"
 #include "fragdem/run/run_driver.hpp"
+#include "support/run_json_units.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragdem;
@@ -72,6 +73,7 @@ TEST(BondedCrush, EnergyLedgerClosesThroughBreakage) {
   r.quiet = true;
   ASSERT_EQ(run::run_scenario(r), run::kExitCompleted);
   const auto j = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
+  fragdem::test_support::expect_known_units(j);  // every result and column has its unit listed
   const auto& f = j.at("final");
   const double work = f.at("boundary_work").get<double>();
   ASSERT_GT(work, 0);

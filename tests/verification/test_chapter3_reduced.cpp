@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fragdem/run/run_driver.hpp"
+#include "support/run_json_units.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragdem;
@@ -30,7 +31,9 @@ nlohmann::json crush(const std::string& name, std::vector<std::string> overrides
   r.overrides = {"generate[0].diameter=0.2e-3", "output.history_every=1000", "output.snapshot_every=1000000"};
   r.overrides.insert(r.overrides.end(), overrides.begin(), overrides.end());
   EXPECT_EQ(run::run_scenario(r), run::kExitCompleted) << name;
-  return nlohmann::json::parse(std::ifstream(out / "run.json")).at("results");
+  const auto run = nlohmann::json::parse(std::ifstream(out / "run.json"));
+  test_support::expect_known_units(run);  // every result and column has its unit listed
+  return run.at("results");
 }
 
 double peak(const nlohmann::json& r) { return r.at("first_peak_force").get<double>(); }

@@ -24,6 +24,7 @@
 
 #include "fragdem/run/run_driver.hpp"
 #include "support/read_csv.hpp"
+#include "support/run_json_units.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragdem;
@@ -54,7 +55,9 @@ LabRun uniaxial(const std::string& name, double stress_scale, double velocity_sc
                  pa("bond_type[0].fracture_energy", 80.0), pa("generate[0].genesis_stress", 0.614e6),
                  "lab.platen_velocity=" + std::to_string(0.05 * velocity_scale)};
   EXPECT_EQ(run::run_scenario(r), run::kExitCompleted) << name;
-  return {out, nlohmann::json::parse(std::ifstream(out / "run.json")).at("results")};
+  const auto run = nlohmann::json::parse(std::ifstream(out / "run.json"));
+  test_support::expect_known_units(run);  // every result and column has its unit listed
+  return {out, run.at("results")};
 }
 
 const LabRun& base() {

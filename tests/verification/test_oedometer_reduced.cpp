@@ -25,6 +25,7 @@
 
 #include "fragdem/run/run_driver.hpp"
 #include "support/read_csv.hpp"
+#include "support/run_json_units.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragdem;
@@ -59,6 +60,7 @@ struct ReducedOedometer {
                    "output.snapshot_every=1000000"};
     EXPECT_EQ(run::run_scenario(r), run::kExitCompleted);
     run = nlohmann::json::parse(std::ifstream(out / "run.json"));
+    fragdem::test_support::expect_known_units(run);  // every result and column has its unit listed
   }
 };
 

@@ -361,6 +361,22 @@ Axis axis_values(const std::vector<std::string>& cells) {
   return a;
 }
 
+// The units of a sweep's results columns: the "results_units" of the first completed run's
+// run.json (every run of a sweep reports the same keys).  Empty when the run folders are gone
+// or older than that list; the columns are then taken as SI of the unit asked for, unchecked.
+nlohmann::json sweep_results_units(const fs::path& dir, const CsvTable& t,
+                                   const std::vector<std::size_t>& completed) {
+  const int run = t.column("run");
+  for (std::size_t i : completed) {
+    const auto index = number(t.rows[i][static_cast<std::size_t>(run)]);
+    if (!index) continue;
+    const auto j = io::read_json(dir / run_dir_name(static_cast<int>(*index)) / "run.json");
+    if (j && j->is_object() && j->contains("results_units") && (*j)["results_units"].is_object())
+      return (*j)["results_units"];
+  }
+  return nlohmann::json::object();
+}
+
 int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnuplot) {
   const std::string file = (dir / "summary.csv").string();
   const CsvTable t = read_csv(file);
@@ -416,6 +432,7 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
     return v;
   };
 
+  const nlohmann::json units = sweep_results_units(dir, t, completed);
   std::vector<Figure> figures;
   nlohmann::json fits = nlohmann::json::array();
   const bool power = *model == FitModel::kPower;
@@ -433,6 +450,7 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
         std::cerr << "fragdem plot: cannot plot `" << y << "`: its values are not numbers\n";
         continue;
       }
+      if (ay.unit.empty()) ay.unit = y == "wall_seconds" ? "s" : units.value(y, std::string());
       if (!convert(ay.values, ay.unit, y, r.y_unit, "--y-unit")) return kBadArguments;
       std::vector<double> px, py;
       std::size_t dropped = 0;

@@ -315,6 +315,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
       for (const auto& [k, v] : lab::oedometer_results(s.scenario, s.world(), *s.engine)) results[k] = v;
     for (const auto& [k, v] : s.final_report) results[k] = v;
     j["results"] = results;
+    j["results_units"] = results_units(results);
   }
   if (s.breakage) {
     nlohmann::json b = nlohmann::json::object();

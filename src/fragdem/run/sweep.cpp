@@ -59,8 +59,6 @@ struct Row {
   std::string error;
 };
 
-std::string run_dir_name(int index) { return fmt::format("run_{:04d}", index); }
-
 std::string one_line(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
   std::string out;

@@ -1,5 +1,7 @@
 #include "fragdem/run/sweep_csv.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -95,5 +97,7 @@ CsvTable read_csv(const std::string& path) {
   s << in.rdbuf();
   return parse_csv(s.str());
 }
+
+std::string run_dir_name(int index) { return fmt::format("run_{:04d}", index); }
 
 }  // namespace fragdem::run

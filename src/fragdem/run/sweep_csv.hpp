@@ -28,4 +28,7 @@ CsvTable parse_csv(std::string_view text);
 // Reads and parses a file; throws std::runtime_error when it cannot be read.
 CsvTable read_csv(const std::string& path);
 
+// The folder of run INDEX (summary.csv's `run` column) in a sweep's output: run_0001.
+std::string run_dir_name(int index);
+
 }  // namespace fragdem::run
