@@ -14,6 +14,7 @@
 #include "fragdem/run/plot_fit.hpp"
 #include "fragdem/run/plot_gnuplot.hpp"
 #include "support/cli.hpp"
+#include "support/read_csv.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
@@ -223,6 +224,17 @@ history_every = 5
   const std::string k_script = slurp(d / "script.gp");
   EXPECT_NE(k_script.find("set xlabel 'time [ms]'"), std::string::npos) << k_script;
   EXPECT_NE(k_script.find("set ylabel 'energy [mJ]'"), std::string::npos) << k_script;
+  {
+    // The values too: time and kinetic energy (the datablock's first two columns) times 1000.
+    const auto history = test_support::read_csv(d / "out" / "history.csv");
+    const auto rows = datablock_rows(k_script);
+    ASSERT_EQ(rows.size(), history.at("time").size());
+    const std::size_t last = rows.size() - 1;
+    EXPECT_NEAR(rows[last].first, 1e3 * history.at("time")[last], 1e-9 * rows[last].first);
+    EXPECT_NEAR(rows[last].second, 1e3 * history.at("kinetic_energy")[last],
+                1e-9 * rows[last].second);
+    EXPECT_GT(rows[last].second, 0.0);
+  }
   const auto t = run_cli("plot " + (d / "out").string() + " --x-unit mm", d);
   EXPECT_EQ(t.code, 2);
   EXPECT_NE(t.err.find("column `time` is a time (s), not a length"), std::string::npos) << t.err;
@@ -437,11 +449,42 @@ TEST(Plot, SweepResultsTakeTheirUnitsFromTheRunsRunJson) {
   const auto mpa = run_cli("plot " + d.string() + " --y strength --y-unit MPa", d);
   ASSERT_EQ(mpa.code, 0) << mpa.err;
   EXPECT_NE(mpa.out.find("b=300 r2=1 n=3 x_unit=m/s y_unit=MPa"), std::string::npos) << mpa.out;
-  // The summary's own wall_seconds is a time.
-  const auto wall = run_cli("plot " + d.string() + " --y wall_seconds --y-unit ms", d);
-  EXPECT_EQ(wall.code, 0) << wall.err;
+  // Without a unit asked for, the columns keep their plain labels and fit lines.
+  const auto plain = run_cli("plot " + d.string() + " --y strength", d);
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(plain.out.find("n=3 x_unit=m/s\n"), std::string::npos) << plain.out;
+  // An x column is checked the same way.
+  const auto x_bad =
+      run_cli("plot " + d.string() + " --x strength --x-unit mm --y bonds_broken", d);
+  EXPECT_EQ(x_bad.code, 2);
+  EXPECT_NE(x_bad.err.find("--x-unit mm: column `strength` is a pressure"), std::string::npos)
+      << x_bad.err;
+  // The summary's own wall_seconds is a time: 10 s is 1e4 ms.
+  const auto wall =
+      run_cli("plot " + d.string() + " --y wall_seconds --y-unit ms", d, recording_gnuplot(d));
+  ASSERT_EQ(wall.code, 0) << wall.err;
+  const auto wall_rows = datablock_rows(slurp(d / "script.gp"));
+  ASSERT_EQ(wall_rows.size(), 3u);
+  EXPECT_NEAR(wall_rows[0].second, 1e4, 1e-9);
   const auto wall_bad = run_cli("plot " + d.string() + " --y wall_seconds --y-unit m", d);
   EXPECT_EQ(wall_bad.code, 2);
+  // A key that the first run lacks is found in a later one (bonds_broken_<type> may be so).
+  fs::create_directories(d / "run_0002");
+  std::ofstream(d / "run_0002" / "run.json")
+      << R"({"status": "completed", "results": {"bonds_broken_itz": 5},
+             "results_units": {"bonds_broken_itz": "1"}})";
+  {
+    auto s = summary_csv(d,
+                         "run,lab.platen_velocity,seed,status,exit_code,wall_seconds,"
+                         "bonds_broken_itz,strength,error");
+    for (int i = 0; i < 3; ++i)
+      s << i << "," << 0.01 * (i + 1) << " m/s,1,completed,0,10," << i << "," << 3e6 * (i + 1)
+        << ",\n";
+  }
+  const auto later = run_cli("plot " + d.string() + " --y bonds_broken_itz --y-unit kN", d);
+  EXPECT_EQ(later.code, 2);
+  EXPECT_NE(later.err.find("column `bonds_broken_itz` is a dimensionless"), std::string::npos)
+      << later.err;
 }
 
 TEST(Plot, MissingGnuplotOrDataIsReported) {

@@ -1,7 +1,8 @@
 // The units run.json lists for history columns and lab results (run/run_units.cpp), against
 // the quantities the names stand for: a strength is a stress, a crack map's time a time and its
-// counts counts, a grading's d50 a size; a wall or probe column keeps its own rule whatever the
-// user named the wall; a name no rule knows gets no unit rather than a wrong one.
+// counts counts, a grading's d50 a size, a shape histogram a percentage; a wall, probe or bond
+// type keeps its own rule whatever the user named it; a name no rule knows gets no unit rather than
+// a wrong one.
 #include <gtest/gtest.h>
 
 #include <initializer_list>
@@ -42,7 +43,13 @@ TEST(RunUnits, LabResultsHaveTheUnitsOfWhatTheyMeasure) {
       {"strain_at_peak", "1"},
       {"bonds_broken_granite", "1"},
       {"hardin_breakage", "1"},
-      {"fr_percent_0.4_0.5", "1"},
+      {"cracks_100_near_platens", "1"},
+      {"modulus_points", "1"},  // a count, not a modulus
+      {"fr_percent_0.4_0.5", "%"},
+      {"coarse_ar_percent_1.0_1.2", "%"},
+      {"marsal_breakage", "%"},  // Marsal's B_g is in percent
+      {"einav_breakage", "1"},
+      {"apparent_modulus", "Pa"},
       {"largest_fragment_mass_fraction", "1"},
   });
 }
@@ -65,6 +72,9 @@ TEST(RunUnits, HistoryColumnsKeepTheirPresetsAndUsersNames) {
       {"p3.vx", "m/s"},
       {"p3.wz", "rad/s"},
       {"particles", "1"},  // starts with p, is not a probe
+      // A bond type named like a quantity still counts broken bonds.
+      {"bonds_broken_high_strength", "1"},
+      {"bonds_broken_low_energy", "1"},
       {"something_new", ""},
   });
 }

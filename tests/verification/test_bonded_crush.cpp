@@ -73,7 +73,7 @@ TEST(BondedCrush, EnergyLedgerClosesThroughBreakage) {
   r.quiet = true;
   ASSERT_EQ(run::run_scenario(r), run::kExitCompleted);
   const auto j = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
-  fragdem::test_support::expect_known_units(j);  // every result and column has its unit listed
+  fragdem::test_support::expect_known_units(j, dir / "out");  // every result and column has its unit listed
   const auto& f = j.at("final");
   const double work = f.at("boundary_work").get<double>();
   ASSERT_GT(work, 0);

@@ -32,7 +32,7 @@ nlohmann::json crush(const std::string& name, std::vector<std::string> overrides
   r.overrides.insert(r.overrides.end(), overrides.begin(), overrides.end());
   EXPECT_EQ(run::run_scenario(r), run::kExitCompleted) << name;
   const auto run = nlohmann::json::parse(std::ifstream(out / "run.json"));
-  test_support::expect_known_units(run);  // every result and column has its unit listed
+  test_support::expect_known_units(run, out);  // every result and column has its unit listed
   return run.at("results");
 }
 

@@ -56,7 +56,7 @@ LabRun uniaxial(const std::string& name, double stress_scale, double velocity_sc
                  "lab.platen_velocity=" + std::to_string(0.05 * velocity_scale)};
   EXPECT_EQ(run::run_scenario(r), run::kExitCompleted) << name;
   const auto run = nlohmann::json::parse(std::ifstream(out / "run.json"));
-  test_support::expect_known_units(run);  // every result and column has its unit listed
+  test_support::expect_known_units(run, out);  // every result and column has its unit listed
   return {out, run.at("results")};
 }
 

@@ -60,7 +60,7 @@ struct ReducedOedometer {
                    "output.snapshot_every=1000000"};
     EXPECT_EQ(run::run_scenario(r), run::kExitCompleted);
     run = nlohmann::json::parse(std::ifstream(out / "run.json"));
-    fragdem::test_support::expect_known_units(run);  // every result and column has its unit listed
+    fragdem::test_support::expect_known_units(run, out);  // every result and column has its unit listed
   }
 };
 

@@ -94,7 +94,8 @@ void read_bonded_specimen(const TableReader& r, ReadContext& c, const std::strin
   if (auto v = r.integer("genesis_threads")) {
     if (*v > 4096)
       r.report("genesis_threads", fmt::format("out of range: expected at most 4096 threads, got {}", *v));
-    g.genesis_threads = static_cast<int>(std::min<std::int64_t>(*v, 4096));
+    else
+      g.genesis_threads = static_cast<int>(*v);
   }
   if (auto v = r.string("bond")) {
     c.bond_types.check(r, "bond", *v);

@@ -361,20 +361,37 @@ Axis axis_values(const std::vector<std::string>& cells) {
   return a;
 }
 
-// The units of a sweep's results columns: the "results_units" of the first completed run's
-// run.json (every run of a sweep reports the same keys).  Empty when the run folders are gone
-// or older than that list; the columns are then taken as SI of the unit asked for, unchecked.
-nlohmann::json sweep_results_units(const fs::path& dir, const CsvTable& t,
-                                   const std::vector<std::size_t>& completed) {
+// The units of a sweep's plain-number columns named by --x/--y with a unit asked for, to check
+// that unit: wall_seconds is a time; a results column's unit comes from "results_units" in the
+// completed runs' run.json, merged until every column asked about is found (a key may be
+// missing from some runs, e.g. bonds_broken_<type>).  A column left out (the run folders gone,
+// or older than that list) is taken as SI of the unit asked for, unchecked.
+nlohmann::json sweep_column_units(const fs::path& dir, const CsvTable& t,
+                                  const std::vector<std::size_t>& completed,
+                                  const std::vector<std::string>& wanted) {
+  nlohmann::json units = nlohmann::json::object();
+  std::size_t missing = 0;
+  for (const auto& c : wanted) {
+    if (c == "wall_seconds")
+      units[c] = "s";
+    else if (!c.empty())
+      ++missing;
+  }
   const int run = t.column("run");
-  for (std::size_t i : completed) {
-    const auto index = number(t.rows[i][static_cast<std::size_t>(run)]);
+  for (std::size_t k = 0; k < completed.size() && missing > 0; ++k) {
+    const auto index = number(t.rows[completed[k]][static_cast<std::size_t>(run)]);
     if (!index) continue;
     const auto j = io::read_json(dir / run_dir_name(static_cast<int>(*index)) / "run.json");
-    if (j && j->is_object() && j->contains("results_units") && (*j)["results_units"].is_object())
-      return (*j)["results_units"];
+    if (!j || !j->is_object() || !j->contains("results_units") ||
+        !(*j)["results_units"].is_object())
+      continue;
+    for (const auto& c : wanted)
+      if (!c.empty() && !units.contains(c) && (*j)["results_units"].contains(c)) {
+        units[c] = (*j)["results_units"][c];
+        --missing;
+      }
   }
-  return nlohmann::json::object();
+  return units;
 }
 
 int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnuplot) {
@@ -432,7 +449,12 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
     return v;
   };
 
-  const nlohmann::json units = sweep_results_units(dir, t, completed);
+  // Units to check --x-unit/--y-unit against; without them the columns keep their own labels.
+  const nlohmann::json units = sweep_column_units(
+      dir, t, completed, {r.x_unit.empty() ? "" : r.x, r.y_unit.empty() ? "" : r.y});
+  const auto known_unit = [&](const std::string& column) {
+    return units.value(column, std::string());
+  };
   std::vector<Figure> figures;
   nlohmann::json fits = nlohmann::json::array();
   const bool power = *model == FitModel::kPower;
@@ -442,6 +464,7 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
       std::cerr << "fragdem plot: cannot plot against `" << x << "`: its values are not numbers\n";
       continue;
     }
+    if (ax.unit.empty() && !r.x_unit.empty()) ax.unit = known_unit(x);
     if (!convert(ax.values, ax.unit, x, r.x_unit, "--x-unit")) return kBadArguments;
     for (const auto& y : ys) {
       if (y == x) continue;
@@ -450,7 +473,7 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
         std::cerr << "fragdem plot: cannot plot `" << y << "`: its values are not numbers\n";
         continue;
       }
-      if (ay.unit.empty()) ay.unit = y == "wall_seconds" ? "s" : units.value(y, std::string());
+      if (ay.unit.empty() && !r.y_unit.empty()) ay.unit = known_unit(y);
       if (!convert(ay.values, ay.unit, y, r.y_unit, "--y-unit")) return kBadArguments;
       std::vector<double> px, py;
       std::size_t dropped = 0;

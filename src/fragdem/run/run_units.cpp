@@ -32,11 +32,13 @@ std::string unit_of(const std::string& raw) {
     if (f[0] == 'w') return "rad/s";
     if (f[0] == 'f') return "N";
   }
+  // bonds_broken_<bond type>: the type's name is the user's too.
+  if (starts_with(c, "bonds_broken_")) return "1";
   if (c == "time" || c == "dt" || ends_with(c, "_time")) return "s";
   if (contains(c, "energy") || ends_with(c, "_dissipated") || ends_with(c, "_work") ||
       starts_with(c, "kinetic_"))
     return "J";
-  if (contains(c, "stress") || contains(c, "strength") || contains(c, "modulus")) return "Pa";
+  if (contains(c, "stress") || contains(c, "strength") || ends_with(c, "_modulus")) return "Pa";
   if (c == "platen_force" || ends_with(c, "_force")) return "N";
   if (contains(c, "displacement") || c == "grain_diameter" || c == "sample_height" ||
       contains(c, "radius_m"))
@@ -47,15 +49,17 @@ std::string unit_of(const std::string& raw) {
     return "m";
   if (c == "surface_created") return "m^2";
   if (c == "grain_mass_lost") return "kg";
+  // Shape histograms and Marsal's B_g are in percent (measure/particle_shape.hpp,
+  // measure/breakage_indices.hpp).
+  if (contains(c, "_percent_") || c == "marsal_breakage") return "%";
   // Counts, ratios, fractions, flags and indices.
   for (const char* name :
        {"step", "particles", "contacts", "unbalanced_force_ratio", "scaled_mass_ratio", "failed",
         "fragmented", "fragmentation_trigger", "kappa", "lade_b10", "coordination", "strain",
         "grains_broken", "shielding_walls", "porosity", "itz_contact_ratio"})
     if (c == name) return "1";
-  for (const char* part :
-       {"bonds", "cracks_", "_count", "_points", "_fraction", "_ratio", "_breakage", "_percent_",
-        "_strain", "strain_", "fragments_", "shape_particles"})
+  for (const char* part : {"bonds", "cracks_", "_count", "_points", "_fraction", "_ratio",
+                           "_breakage", "_strain", "strain_", "fragments_", "shape_particles"})
     if (contains(c, part)) return "1";
   return "";
 }
