@@ -304,6 +304,14 @@ TEST(Plot, LabRunGivesForceDisplacementAndBrokenBonds) {
   ASSERT_EQ(u_rows.size(), 101u);
   EXPECT_NEAR(u_rows[60].first, 60.0, 1e-9);
   EXPECT_NEAR(u_rows[60].second, 6e-4, 1e-15);
+  // A Brazilian or uniaxial test reports its peak as peak_force: marked the same way.
+  {
+    std::ofstream(d / "run.json") << R"({"status": "completed", "name": "uct",
+      "results": {"peak_force": 0.6, "displacement_at_peak": 6e-05, "strength": 1e6}})";
+    const auto c = run_cli("plot " + d.string() + " --y-unit kN", d, recording_gnuplot(d));
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_NE(slurp(d / "script.gp").find("'peak: 0.0006 kN at 0.06 mm'"), std::string::npos);
+  }
   // A unit of the wrong dimension is refused on the default figures too.
   const auto w = run_cli("plot " + d.string() + " --y-unit MPa", d);
   EXPECT_EQ(w.code, 2);

@@ -237,14 +237,17 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     std::vector<double> xv = column_values(t, disp), yv = column_values(t, force);
     std::string xu = unit("lab.platen_displacement"), yu = unit("lab.platen_force");
     // The peak marker goes through the same conversion as its curve (run.json is in SI).
+    // A crush test reports its first peak (seed ch. 3), a Brazilian or uniaxial test its peak.
     std::vector<double> peak_x, peak_y;
+    std::string peak_name;
     if (run_json && run_json->is_object() && run_json->contains("results")) {
       const auto& res = (*run_json)["results"];
-      if (res.is_object() && res.contains("first_peak_force") &&
-          res.contains("displacement_at_peak") && res["first_peak_force"].is_number() &&
-          res["displacement_at_peak"].is_number()) {
+      const std::string key = res.contains("first_peak_force") ? "first_peak_force" : "peak_force";
+      if (res.is_object() && res.contains(key) && res.contains("displacement_at_peak") &&
+          res[key].is_number() && res["displacement_at_peak"].is_number()) {
         peak_x = {res["displacement_at_peak"].get<double>()};
-        peak_y = {res["first_peak_force"].get<double>()};
+        peak_y = {res[key].get<double>()};
+        peak_name = key == "peak_force" ? "peak" : "first peak";
       }
     }
     std::string pxu = xu, pyu = yu;
@@ -262,8 +265,8 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     if (!peak_x.empty()) {
       f.body += gnuplot_datablock("peak", {peak_x, peak_y});
       plot += fmt::format(", $peak using 1:2 with points pt 7 ps 2 lc rgb 'red' title {}",
-                          gnuplot_quote(fmt::format("first peak: {:.4g} {} at {:.4g} {}", peak_y[0],
-                                                    yu, peak_x[0], xu)));
+                          gnuplot_quote(fmt::format("{}: {:.4g} {} at {:.4g} {}", peak_name,
+                                                    peak_y[0], yu, peak_x[0], xu)));
     }
     f.body += plot + "\n";
     figures.push_back(std::move(f));
