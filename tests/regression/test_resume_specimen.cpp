@@ -3,9 +3,11 @@
 // log, crack maps and lab results, bit for bit, as the same run left alone.  The resume takes
 // the specimen from the checkpoint and does not redo its genesis: the genesis report in
 // run.json, its own wall time included, is the one the interrupted run wrote (a second genesis
-// would have measured a time of its own).
+// would have measured a time of its own).  The interrupted run itself has written its break log,
+// results and crack maps so far.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -37,6 +39,18 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
   ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}), run::kExitInterrupted);
   const auto interrupted = nlohmann::json::parse(slurp(base / "split" / "run.json"));
   ASSERT_LT(interrupted["final"]["bonds_broken"].get<double>(), broken);
+  // The stopped run shows what it has so far: its peak (past, so the whole run's), the crack
+  // maps up to the peak as the whole run wrote them, and a break log and `end` map of every
+  // bond broken by the stop.
+  {
+    const double so_far = interrupted["final"]["bonds_broken"].get<double>();
+    EXPECT_EQ(interrupted["results"]["strength"], whole["results"]["strength"]);
+    EXPECT_EQ(interrupted["results"]["cracks_end_count"].get<double>(), so_far);
+    const std::string log = slurp(base / "split" / "bond_breaks.csv");
+    EXPECT_EQ(static_cast<double>(std::count(log.begin(), log.end(), '\n')) - 1.0, so_far);
+    for (const char* map : {"cracks_50.vtk", "cracks_90.vtk", "cracks_100.vtk"})
+      EXPECT_EQ(slurp(base / "whole" / "cracks" / map), slurp(base / "split" / "cracks" / map)) << map;
+  }
   run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
 

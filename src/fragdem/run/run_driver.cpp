@@ -207,8 +207,8 @@ void write_oedometer_report(Session& s) {
 }
 
 // Strength, modulus and crack maps at the end of a Brazilian or uniaxial test (seed sec. 6.4),
-// from the loading curve of history.csv and the break log.
-void write_concrete_report(Session& s) {
+// from the loading curve of history.csv and the break log; `m` is the loading's monitor.
+void write_concrete_report(Session& s, const lab::FragmentationMonitor& m) {
   s.history->flush();
   const auto table = run::read_csv((fs::path(s.out) / "history.csv").string());
   const int t = table.column("time"), e = table.column("lab.strain"), st = table.column("lab.stress"),
@@ -223,7 +223,16 @@ void write_concrete_report(Session& s) {
         // a partial last line of a killed run: skip it
       }
     }
-  s.final_report = lab::concrete_results(s.scenario, s.world(), s.d.crush, curve, s.out).values;
+  s.final_report = lab::concrete_results(s.scenario, s.world(), m, curve, s.out).values;
+}
+
+// What a run stopped early (interrupted, --max-steps) has to show so far: the break log and,
+// for a Brazilian or uniaxial test stopped in its loading, the results and crack maps up to
+// now (the peak so far; the `end` map is the state at the stop).  The checkpoint is written
+// before, and a resumed run rewrites them all when it completes.
+void write_reports_so_far(Session& s, bool in_loading) {
+  if (has_bonds(s)) write_bond_breaks(s);
+  if (lab::is_concrete_test(s.scenario) && in_loading) write_concrete_report(s, s.d.origin.monitor);
 }
 
 bool snapshot_due(Session& s) {
@@ -366,6 +375,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
         progress.end_stage();
         if (world.step % out_cfg.history_every != 0) write_history_row(s);
         s.history->flush();
+        write_reports_so_far(s, stage.until.kind == io::StopKind::kFragmentation);
         write_run_json(s, "stopped", "stopped at --max-steps " + std::to_string(s.max_steps) + " in stage " + stage.name);
         return kExitCompleted;
       }
@@ -373,6 +383,8 @@ int drive(Session& s, bool mid_stage, bool quiet) {
         s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
         progress.end_stage();
         checkpoint(s);
+        s.history->flush();
+        write_reports_so_far(s, stage.until.kind == io::StopKind::kFragmentation);
         write_run_json(s, "interrupted", "interrupted at step " + std::to_string(world.step) +
                                              "; continue with: fragdem resume " + s.out);
         std::cerr << "fragdem: interrupted at step " << world.step << "; checkpoint written, resume with `fragdem resume "
@@ -407,7 +419,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
     io::write_file_atomic((fs::path(s.out) / "grain_breaks.csv").string(), lab::grain_breaks_csv(s.breakage->events()));
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
   if (lab::is_oedometer(s.scenario)) write_oedometer_report(s);
-  if (lab::is_concrete_test(s.scenario)) write_concrete_report(s);
+  if (lab::is_concrete_test(s.scenario)) write_concrete_report(s, s.d.crush);
   s.history->flush();
   write_run_json(s, "completed");
   return kExitCompleted;
