@@ -33,7 +33,7 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
   ASSERT_GT(broken, 20.0);
 
   // Interrupt past the peak, in the last 5 % of the steps, while bonds still break (the
-  // crack maps at 50, 90 and 100 % are written, the one after the peak is not).
+  // crack maps at 50, 90 and 100 % are final; the `end` map changes after the interrupt).
   const long long steps = whole["steps"].get<long long>();
   run::request_interrupt_at_step(steps - steps / 20);
   ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}), run::kExitInterrupted);

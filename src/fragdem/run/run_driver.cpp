@@ -228,11 +228,17 @@ void write_concrete_report(Session& s, const lab::FragmentationMonitor& m) {
 
 // What a run stopped early (interrupted, --max-steps) has to show so far: the break log and,
 // for a Brazilian or uniaxial test stopped in its loading, the results and crack maps up to
-// now (the peak so far; the `end` map is the state at the stop).  The checkpoint is written
-// before, and a resumed run rewrites them all when it completes.
+// now (the peak so far; the `end` map is the state at the stop).  An interrupt writes its
+// checkpoint first, and the resumed run rewrites them all when it completes.  A failure here
+// is only a warning: the stop, and the checkpoint a resume needs, must not turn into a
+// failed run.
 void write_reports_so_far(Session& s, bool in_loading) {
-  if (has_bonds(s)) write_bond_breaks(s);
-  if (lab::is_concrete_test(s.scenario) && in_loading) write_concrete_report(s, s.d.origin.monitor);
+  try {
+    if (has_bonds(s)) write_bond_breaks(s);
+    if (lab::is_concrete_test(s.scenario) && in_loading) write_concrete_report(s, s.d.origin.monitor);
+  } catch (const std::exception& e) {
+    std::cerr << "fragdem: warning: could not write the reports so far: " << e.what() << "\n";
+  }
 }
 
 bool snapshot_due(Session& s) {
@@ -383,7 +389,6 @@ int drive(Session& s, bool mid_stage, bool quiet) {
         s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
         progress.end_stage();
         checkpoint(s);
-        s.history->flush();
         write_reports_so_far(s, stage.until.kind == io::StopKind::kFragmentation);
         write_run_json(s, "interrupted", "interrupted at step " + std::to_string(world.step) +
                                              "; continue with: fragdem resume " + s.out);
@@ -427,8 +432,10 @@ int drive(Session& s, bool mid_stage, bool quiet) {
 
 // Removes outputs of an earlier run in the same directory, so nothing stale looks current.
 void clear_outputs(const std::string& out) {
-  for (const char* name : {"run.json", "history.csv", "snapshots.pvd", "fragments.csv", "bond_breaks.csv", "grain_breaks.csv"})
+  for (const char* name : {"run.json", "history.csv", "snapshots.pvd", "fragments.csv", "bond_breaks.csv", "grain_breaks.csv",
+                           "shape.csv"})
     fs::remove(fs::path(out) / name);
+  fs::remove_all(fs::path(out) / "cracks");
   fs::remove_all(fs::path(out) / "snapshots");
   fs::remove_all(fs::path(out) / "fragments");
   fs::remove_all(fs::path(out) / "psd");
