@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "support/cli.hpp"
+#include "support/glass_material.hpp"
 
 namespace fs = std::filesystem;
 using fragdem::test_support::run_cli;
@@ -18,12 +19,7 @@ TEST(ClearOutputs, ANewRunRemovesAnEarlierRunsCrackMapsAndShapes) {
   std::ofstream(d / "out" / "cracks" / "cracks_end.vtk") << "stale\n";
   std::ofstream(d / "out" / "shape.csv") << "stale\n";
   std::ofstream(d / "out" / "bond_breaks.csv") << "stale\n";
-  std::ofstream(d / "two.toml") << R"([[material]]
-name = "glass"
-density = "2500 kg/m^3"
-young = "48 GPa"
-poisson = 0.2
-[[particle]]
+  std::ofstream(d / "one.toml") << fragdem::test_support::kGlassMaterial << R"([[particle]]
 material = "glass"
 radius = "1 cm"
 position = [0, 0, 0]
@@ -31,7 +27,7 @@ position = [0, 0, 0]
 name = "go"
 until = { steps = 10 }
 )";
-  const auto r = run_cli("run " + (d / "two.toml").string() + " --out " + (d / "out").string() +
+  const auto r = run_cli("run " + (d / "one.toml").string() + " --out " + (d / "out").string() +
                              " --quiet --threads 1",
                          d);
   ASSERT_EQ(r.code, 0) << r.err;

@@ -14,6 +14,7 @@
 #include "fragdem/run/plot_fit.hpp"
 #include "fragdem/run/plot_gnuplot.hpp"
 #include "support/cli.hpp"
+#include "support/glass_material.hpp"
 #include "support/read_csv.hpp"
 #include "support/slurp.hpp"
 
@@ -181,14 +182,8 @@ TEST(PlotFit, EquationText) {
 TEST(Plot, RunDirectoryGivesEnergyPng) {
   SKIP_WITHOUT_GNUPLOT();
   const fs::path d = plot_dir("run");
-  std::ofstream(d / "two.toml") << R"([run]
-name = "two"
-[[material]]
-name = "glass"
-density = "2500 kg/m^3"
-young = "48 GPa"
-poisson = 0.2
-[[particle]]
+  std::ofstream(d / "two.toml") << "[run]\nname = \"two\"\n"
+                                << fragdem::test_support::kGlassMaterial << R"([[particle]]
 material = "glass"
 radius = "1 cm"
 position = [0, 0, 0]
