@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "support/cli.hpp"
+#include "support/glass_material.hpp"
 
 namespace fs = std::filesystem;
 using fragdem::test_support::run_cli;
@@ -23,15 +24,11 @@ fs::path cli_dir(const std::string& name) {
   return d;
 }
 
-const char* kTwoBalls = R"([run]
+// Two glass spheres, the lower one moving up at VEL; DT and VEL are replaced by two_balls().
+const std::string kTwoBalls = std::string(R"([run]
 name = "two"
 dt = "DT"
-[[material]]
-name = "glass"
-density = "2500 kg/m^3"
-young = "48 GPa"
-poisson = 0.2
-[[particle]]
+)") + fragdem::test_support::kGlassMaterial + R"([[particle]]
 material = "glass"
 radius = "1 cm"
 position = [0, 0, 0]
