@@ -105,6 +105,31 @@ TEST(SofteningBond, EquationSixNineMakesTheAreaTheFractureEnergy) {
   EXPECT_NEAR(env.force(env.u_peak()), m.fmax(), 1e-9 * m.fmax());
 }
 
+// D(u) is defined by (1 - D) k u = force(u).  The bond pass skips the division below half the
+// peak (softening_bond.hpp); the shortcut must give the definition's value everywhere: zero
+// below the peak opening, the secant's deficit past it, one past u_f, zero in compression.
+TEST(SofteningBond, DamageIsTheSecantsDeficitOnBothSidesOfTheShortcut) {
+  const Mortar m;
+  const bond::SofteningEnvelope normal{m.kn(), m.fmax(), m.kn_soft()};
+  const bond::SofteningEnvelope shear{m.kn() / m.ratio_k, m.ratio_s * m.fmax(),
+                                      m.kn_soft() / m.ratio_k};
+  for (const auto& env : {normal, shear}) {
+    const double up = env.u_peak(), uf = env.u_final();
+    int past_peak = 0;
+    for (double u : {-up, 0.0, 0.25 * up, 0.4999 * up, 0.5 * up, 0.5001 * up, 0.9 * up, up,
+                     1.0001 * up, 2 * up, 0.5 * uf, 0.99 * uf, uf, 1.5 * uf}) {
+      const double expected = u > 0 ? 1.0 - env.force(u) / (env.k_load * u) : 0.0;
+      EXPECT_NEAR(env.damage(u), expected, 1e-12) << "u / u_peak = " << u / up;
+      if (u < up) {
+        EXPECT_EQ(env.damage(u), 0.0) << "u / u_peak = " << u / up;
+      }
+      if (u > up) past_peak += env.damage(u) > 0.0;
+    }
+    EXPECT_EQ(past_peak, 6);               // every opening past the peak is damaged
+    EXPECT_EQ(env.damage(1.5 * uf), 1.0);  // what breaks the bond
+  }
+}
+
 TEST(SofteningBond, TooLittleFractureEnergyHasNoSofteningBranch) {
   const Mortar m;
   const double elastic = m.fmax() * m.fmax() / (2 * m.kn());  // the loading triangle's energy

@@ -59,12 +59,15 @@ struct SofteningEnvelope {
   [[nodiscard]] double force(double u) const {
     return std::max(0.0, std::min(k_load * u, f_max - k_soft * (u - u_peak())));
   }
-  // D(u): (1 - D) k_load u = force(u); zero for u <= u_peak, one from u_final on.  Branch-free.
+  // D(u): (1 - D) k_load u = force(u); zero for u <= u_peak, one from u_final on.
   [[gnu::always_inline]] [[nodiscard]] double damage(double u) const {
-    const double up = f_max / k_load;
-    const double env = std::max(0.0, std::min(k_load * u, f_max - k_soft * (u - up)));
     const double secant = k_load * u;
-    return secant > 0.0 ? 1.0 - env / secant : 0.0;
+    // Below half the peak the envelope is the secant and D is exactly zero: the common case
+    // of a bond pass, spared its two divisions (the full expression gives the same zero).
+    if (secant < 0.5 * f_max) return 0.0;
+    const double up = f_max / k_load;
+    const double env = std::max(0.0, std::min(secant, f_max - k_soft * (u - up)));
+    return env < secant ? 1.0 - env / secant : 0.0;  // env <= secant always; equal: D = 0
   }
 };
 
@@ -128,17 +131,20 @@ struct SofteningBondLaneOut {
   const V3 us = us0 + dus;
   const double un = dist - (in.ra + in.rb);
   const double u1 = std::max(un, 0.0), u0 = std::max(in.un0, 0.0);
-  const double s1 = std::sqrt(dot(us, us));
+  const double us2 = dot(us, us);
 
   const SofteningEnvelope normal{in.kn, in.fn_max, in.kn_soft};
   const SofteningEnvelope shear{in.ks, in.fs_max, in.ks_soft};
   const double dn = std::max(in.damage, normal.damage(u1));
-  const double ds = std::max(in.shear_damage, shear.damage(s1));
+  // |u_s| (a square root) only where the shear force may be past half its peak: below it the
+  // envelope's damage is zero (SofteningEnvelope::damage), the same as computing it.
+  const bool shear_low = in.ks * in.ks * us2 < 0.25 * in.fs_max * in.fs_max;
+  const double ds = shear_low ? in.shear_damage : std::max(in.shear_damage, shear.damage(std::sqrt(us2)));
   out.broken = dn >= 1.0 || ds >= 1.0;
   out.tensile = dn >= 1.0;
   // A failed bond carries nothing in either mode.
   const double keep_n = out.broken ? 0.0 : 1.0 - dn, keep_s = out.broken ? 0.0 : 1.0 - ds;
-  const double wn1 = in.kn * u1 * u1, ws1 = in.ks * dot(us, us);
+  const double wn1 = in.kn * u1 * u1, ws1 = in.ks * us2;
   out.stored = 0.5 * (keep_n * wn1 + keep_s * ws1);
   out.dissipated = 0.5 * ((dn - in.damage) * in.kn * u0 * u1 + (ds - in.shear_damage) * in.ks * dot(us0, us));
   out.released = 0.25 * ((1.0 - in.damage) * (in.kn * u0 * u0 + wn1) +

@@ -4,7 +4,9 @@
 // queued for removal when a damage reaches one (bond_forces.cpp applies the removals).
 //
 // One bond at a time: the update is about 120 floating-point operations with two square
-// roots, and the gather/scatter of the parallel-bond pass pays off only for its 250.
+// roots and four divisions (a third root and four more divisions only for a bond past half a
+// peak, bond/softening_bond.hpp), and the gather/scatter of the parallel-bond pass pays off
+// only for its 250.
 #include <algorithm>
 #include <numbers>
 
