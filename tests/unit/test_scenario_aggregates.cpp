@@ -23,7 +23,8 @@ const std::string kGood = "sieve = [\"4.75 mm\", \"6.3 mm\", 9.5e-3]\npercent_pa
 
 
 TEST(ScenarioAggregates, ReadsTheGradingInSIAndTheDefaults) {
-  const auto s = io::read_scenario_string(base(kGood + "itz_contact_ratio = 0.6\nseed = 7\n"), kScenarioFile);
+  const auto s = io::read_scenario_string(
+      base(kGood + "itz_contact_ratio = 0.6\nseed = 7\nvoid_clearance = \"4.5 mm\"\n"), kScenarioFile);
   const auto& g = std::get<io::BondedSpecimenGenerator>(s.generators.at(0));
   ASSERT_TRUE(g.aggregates.has_value());
   const auto& a = *g.aggregates;
@@ -35,6 +36,7 @@ TEST(ScenarioAggregates, ReadsTheGradingInSIAndTheDefaults) {
   EXPECT_DOUBLE_EQ(a.itz_contact_ratio, 0.6);
   EXPECT_DOUBLE_EQ(a.fraction, 0.45);   // seed sec. 6.5.2
   EXPECT_DOUBLE_EQ(a.void_ratio, 0.04);  // seed step 6
+  EXPECT_DOUBLE_EQ(a.void_clearance, 4.5e-3);
   EXPECT_EQ(a.bond, "granite");
   EXPECT_TRUE(a.interface_bond.empty());
   EXPECT_EQ(a.seed, 7u);
@@ -72,6 +74,10 @@ TEST(ScenarioAggregates, EachMistakeIsReportedAtItsLineAndKey) {
   {
     const std::string t = base(kGood + "itz_contact_ratio = 1.2\n");
     expect_issue(issues_of(t), at(t, "1.2"), p + "itz_contact_ratio", "[0, 1]");
+  }
+  {
+    const std::string t = base(kGood + "void_clearance = \"-2 mm\"\n");
+    expect_issue(issues_of(t), at(t, "\"-2 mm\""), p + "void_clearance", ">= 0");
   }
   {
     const std::string t = base("percent_passing = [0, 100]\nbond = \"granite\"\n");

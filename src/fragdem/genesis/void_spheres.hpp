@@ -6,6 +6,9 @@
 // V_ref is the specimen volume by default (a void ratio is a share of the concrete's volume),
 // or the total sphere volume (VoidBasis::kSphereVolume: a share of the modelled solid, for
 // packings whose porosity is to be read as material).
+// Spheres flagged in `spared` are never deleted (a void clearance, concrete_specimen.hpp: the
+// seed spares none); the draws then run over the others only.  No flag at all, or an empty
+// span, draws exactly as before the clearance existed.
 // A deleted sphere takes its bonds with it; the caller removes them (see concrete_specimen.hpp).
 // Draws: random_stream(seed, "voids").
 #pragma once
@@ -24,10 +27,11 @@ struct VoidSpheres {
   double deleted_volume = 0;             // [m^3]
 };
 
-// Deletes mortar spheres (labels[i] < 0) up to target_volume [m^3] >= 0.
+// Deletes mortar spheres (labels[i] < 0, spared[i] == 0) up to target_volume [m^3] >= 0.
 // Throws std::invalid_argument for unequal lengths or a bad target, and std::runtime_error when
-// the mortar holds less volume than the target.
+// the eligible mortar holds less volume than the target.
 VoidSpheres void_spheres(std::span<const double> radii, std::span<const std::int32_t> labels,
-                         double target_volume, std::uint64_t seed);
+                         double target_volume, std::uint64_t seed,
+                         std::span<const std::uint8_t> spared = {});
 
 }  // namespace fragdem::genesis

@@ -51,6 +51,7 @@ AggregatesConfig read_aggregates(const TableReader& a, ReadContext& c) {
   if (auto v = a.quantity("tolerance")) out.tolerance = *v;
   if (auto v = a.quantity("itz_contact_ratio")) out.itz_contact_ratio = *v;
   if (auto v = a.quantity("void_ratio")) out.void_ratio = *v;
+  if (auto v = a.quantity("void_clearance")) out.void_clearance = *v;
   if (auto v = a.choice("void_basis"))
     out.void_basis = *v == "specimen" ? genesis::VoidBasis::kSpecimenVolume : genesis::VoidBasis::kSphereVolume;
   if (auto v = a.string("material")) {

@@ -140,6 +140,7 @@ struct AggregatesConfig {
   double itz_contact_ratio = 0.8;       // alpha (seed: 0.8)
   double void_ratio = 0.04;             // share of void_basis (seed: 4 %)
   genesis::VoidBasis void_basis = genesis::VoidBasis::kSpecimenVolume;  // or the balls' volume
+  double void_clearance = 0;            // [m] no void centre nearer the surface (seed: 0)
   std::string material;                 // the aggregates' balls; empty: the specimen's
   std::string bond;                     // [[bond_type]] inside an aggregate
   std::string interface_bond;           // [[bond_type]] across an interface; empty: the specimen's

@@ -118,6 +118,7 @@ json aggregates_json(const AggregatesConfig& a) {
             {"itz_contact_ratio", a.itz_contact_ratio},
             {"void_ratio", a.void_ratio},
             {"void_basis", a.void_basis == genesis::VoidBasis::kSpecimenVolume ? "specimen" : "balls"},
+            {"void_clearance", a.void_clearance},
             {"material", a.material},
             {"bond", a.bond},
             {"interface_bond", a.interface_bond},

@@ -280,6 +280,9 @@ std::vector<KeySpec> build_keys() {
   k.push_back(choice("generate[].aggregates.void_basis", false, "\"specimen\"", {"specimen", "balls"},
                      "What void_ratio is a share of: the specimen's volume (air content of the concrete), or the "
                      "balls' volume (of the modelled solid, 61 % of it)."));
+  k.push_back(quantity("generate[].aggregates.void_clearance", kLength, kNonNegative, false, "0",
+                       "No void ball whose centre lies nearer the specimen's surface than this: the voids "
+                       "kept off the skin and the loaded rim (an experiment; the seed: 0)."));
   k.push_back(text("generate[].aggregates.material", false, "the specimen's",
                    "Material of the balls inside an aggregate."));
   k.push_back(text("generate[].aggregates.bond", true, "",

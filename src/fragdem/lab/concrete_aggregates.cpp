@@ -32,6 +32,7 @@ ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::Bonded
   o.itz_contact_ratio = a.itz_contact_ratio;
   o.void_ratio = a.void_ratio;
   o.void_basis = a.void_basis;
+  o.void_clearance = a.void_clearance;
   std::vector<Vec3> centres;
   centres.reserve(specimen.centres.size());
   for (const auto& x : specimen.centres) centres.push_back(to_region_frame(g, x));
@@ -62,6 +63,8 @@ ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::Bonded
   add("void_balls", static_cast<double>(c.voids.deleted.size()));
   add("void_ratio", c.voids.deleted_volume / volume);
   add("void_ratio_of_balls", c.voids.deleted_volume / labels.sphere_volume);
+  add("void_clearance", a.void_clearance);
+  add("void_spared_balls", static_cast<double>(c.void_spared));
   double solid = 0;
   for (std::size_t i = 0; i < specimen.radii.size(); ++i)
     if (!c.voids.is_deleted[i]) solid += 4.0 / 3.0 * std::numbers::pi * std::pow(specimen.radii[i], 3);
