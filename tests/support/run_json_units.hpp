@@ -21,8 +21,9 @@ inline void expect_unit_listed(const nlohmann::json& units, const char* list,
   ASSERT_TRUE(units.contains(name)) << list << " lacks " << name;
   const std::string unit = units.at(name).get<std::string>();
   EXPECT_FALSE(unit.empty()) << list << ": no unit known for " << name;
-  if (!unit.empty() && unit != "1")
+  if (!unit.empty() && unit != "1") {
     EXPECT_TRUE(static_cast<bool>(parse_unit(unit))) << name << ": " << unit;
+  }
 }
 
 // results_units covers run.json's results, and history_units every column of DIR/history.csv.

@@ -7,7 +7,6 @@
 
 #include "fragdem/core/random.hpp"
 #include "fragdem/genesis/itz_bonds.hpp"
-#include "fragdem/genesis/random_fill.hpp"
 #include "fragdem/genesis/void_spheres.hpp"
 
 namespace fragdem::genesis {
@@ -112,7 +111,7 @@ TEST(AggregateItz, VoidsDeleteTheTargetVolumeOfMortar) {
   EXPECT_THROW(void_spheres(s.r, s.label, total, 23), std::runtime_error);
 }
 
-// A void clearance (concrete_specimen.hpp) spares the flagged spheres: the target is met from
+// A void clearance (lab/concrete_aggregates.cpp) spares the flagged spheres: the target is met from
 // the others alone, to half a sphere as without it.
 TEST(AggregateItz, VoidsSpareTheFlaggedSpheres) {
   const Sample s = sample();
@@ -143,21 +142,6 @@ TEST(AggregateItz, VoidsSpareTheFlaggedSpheres) {
   EXPECT_THROW(void_spheres(s.r, s.label, target, 23, all_mortar), std::runtime_error);
   EXPECT_THROW(void_spheres(s.r, s.label, target, 23, std::vector<std::uint8_t>(3, 0)),
                std::invalid_argument);
-}
-
-// The clearance's distance: a point's nearest face of a cylinder (side or end) or a box.
-TEST(AggregateItz, DistanceToTheRegionsSurface) {
-  const FillCylinder c{Vec3(0, 0, -0.1), 0.05, 0.2};
-  EXPECT_NEAR(distance_to_surface(c, Vec3(0, 0, 0)), 0.05, 1e-15);           // the side
-  EXPECT_NEAR(distance_to_surface(c, Vec3(0.03, 0.04, 0)), 0.0, 1e-15);      // on the side
-  EXPECT_NEAR(distance_to_surface(c, Vec3(0.01, 0, 0.09)), 0.01, 1e-15);     // the top end
-  EXPECT_NEAR(distance_to_surface(c, Vec3(0, 0.02, -0.095)), 0.005, 1e-15);  // the bottom end
-  EXPECT_LT(distance_to_surface(c, Vec3(0.06, 0, 0)), 0.0);
-  EXPECT_LT(distance_to_surface(c, Vec3(0, 0, 0.11)), 0.0);
-  const FillBox b{Vec3(0, 0, 0), Vec3(1, 2, 3)};
-  EXPECT_NEAR(distance_to_surface(b, Vec3(0.5, 1, 1.5)), 0.5, 1e-15);
-  EXPECT_NEAR(distance_to_surface(b, Vec3(0.5, 1.9, 1.5)), 0.1, 1e-12);
-  EXPECT_LT(distance_to_surface(b, Vec3(0.5, 1, 3.2)), 0.0);
 }
 
 }  // namespace fragdem::genesis

@@ -72,6 +72,41 @@ TEST(SpecimenShape, FlatsEndTheDiscAMeanRadiusBeyondTheChordOfHalfWidthRSinAlpha
   EXPECT_TRUE(lab::inside_specimen(disc(0), Vec3(0, 0, 0.999 * r)));
 }
 
+// The void clearance's depth (lab::surface_distance): the nearest of the surfaces that
+// inside_specimen tests, flats included; its sign agrees with inside_specimen everywhere.
+TEST(SpecimenShape, SurfaceDistanceIsTheNearestFacesAndAgreesWithTheInsideTest) {
+  const double r = 0.02, t = 0.02;
+  const auto d = disc(0);
+  EXPECT_NEAR(lab::surface_distance(d, Vec3(0, 0, 0)), 0.5 * t, 1e-15);          // the faces, |y| <= t/2
+  EXPECT_NEAR(lab::surface_distance(d, Vec3(0.012, 0, 0.016)), 0.0, 1e-15);      // on the round face
+  EXPECT_NEAR(lab::surface_distance(d, Vec3(0, 0.001, 0.017)), r - 0.017, 1e-15);  // under a platen
+  auto c = d;
+  c.shape = io::SpecimenShape::kCylinder;
+  c.length = 0.08;
+  EXPECT_NEAR(lab::surface_distance(c, Vec3(0, 0, 0)), r, 1e-15);
+  EXPECT_NEAR(lab::surface_distance(c, Vec3(0.005, 0, 0.037)), 0.003, 1e-15);  // an end
+  auto wide = disc(60 * std::numbers::pi / 180);
+  wide.min_radius = 1e-3;
+  wide.radius_ratio = 1.66;
+  const double plane = lab::flat_distance(wide);
+  ASSERT_LT(plane, r);
+  EXPECT_NEAR(lab::surface_distance(wide, Vec3(0, 0, plane - 0.001)), 0.001, 1e-15);  // a flat
+  // The sign is the inside test's, at random points of the box around each shape.
+  std::uint64_t state = 7;
+  auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (const auto& g : {d, c, wide}) {
+    for (int k = 0; k < 20000; ++k) {
+      const Vec3 x(uniform(-0.025, 0.025), uniform(-0.045, 0.045), uniform(-0.045, 0.045));
+      const double s = lab::surface_distance(g, x);
+      if (std::abs(s) < 1e-12) continue;
+      ASSERT_EQ(s > 0, lab::inside_specimen(g, x)) << x.transpose();
+    }
+  }
+}
+
 TEST(SpecimenShape, FlatsAreForDiscsOnly) {
   const std::string text = test_support::mortar_cylinder_text("shape = \"cylinder\"\nflat_angle = \"12 deg\"\n");
   test_support::expect_issue(test_support::issues_of(text), test_support::at(text, "\"12 deg\""),

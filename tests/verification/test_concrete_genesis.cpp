@@ -210,4 +210,41 @@ TEST(ConcreteGenesis, AggregatesItzAndVoidsOnABondedCylinder) {
   EXPECT_GT(renamed, 100u);  // the re-typed bonds were there to compare
 }
 
+// void_clearance (lab/concrete_aggregates.cpp): no ball whose centre lies within the clearance
+// of the cylinder's surface is deleted, checked against the mortar world: every ball of it that
+// the concrete world lacks lies at least that deep, by the distance to the side and the ends
+// recomputed here; and the void ratio is still met to half a ball.
+TEST(ConcreteGenesis, VoidClearanceKeepsTheVoidsOffTheSurface) {
+  constexpr double kClearance = 2e-3;
+  const lab::BuiltWorld mortar = build("");
+  const lab::BuiltWorld concrete =
+      build(aggregates_table("aggregate", "itz", kAlpha, kVoid, "granite") + "void_clearance = \"2 mm\"\n");
+  const auto& m = mortar.world;
+  const auto& c = concrete.world;
+  std::map<std::array<double, 3>, int> in_concrete;
+  for (std::size_t i = 0; i < c.particles.size(); ++i)
+    in_concrete[{c.particles.x[i].x(), c.particles.x[i].y(), c.particles.x[i].z()}] = 1;
+  double all = 0, missing = 0, shallowest = 1;
+  std::size_t deleted = 0, skin = 0;
+  for (std::size_t i = 0; i < m.particles.size(); ++i) {
+    const Vec3& x = m.particles.x[i];
+    const double v = ball_volume(m.particles.radius[i]);
+    const double depth = std::min(0.5 * kDiameter - std::hypot(x.x(), x.y()), 0.5 * kLength - std::abs(x.z()));
+    all += v;
+    skin += depth < kClearance;
+    if (in_concrete.count({x.x(), x.y(), x.z()})) continue;
+    ++deleted;
+    missing += v;
+    shallowest = std::min(shallowest, depth);
+  }
+  ASSERT_GT(deleted, 10u);
+  ASSERT_GT(skin, 100u);  // a skin of balls to be spared
+  EXPECT_GE(shallowest, kClearance);
+  const double specimen = std::numbers::pi / 4 * kDiameter * kDiameter * kLength;
+  EXPECT_NEAR(missing / specimen, kVoid, 0.5 * ball_volume(kRatio * kMinRadius) / specimen);
+  EXPECT_GT(value(concrete, "void_spared_balls"), 0.0);
+  EXPECT_LE(value(concrete, "void_spared_balls"), static_cast<double>(skin));
+  EXPECT_DOUBLE_EQ(value(concrete, "void_clearance"), kClearance);
+}
+
 }  // namespace concrete_genesis_test

@@ -3,10 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <stdexcept>
 
 #include "fragdem/core/random.hpp"
-#include "fragdem/genesis/random_fill.hpp"
 
 namespace fragdem::genesis {
 
@@ -65,17 +63,10 @@ ConcreteSpecimen make_concrete(std::span<const Vec3> centres, std::span<const do
   const double ref = options.void_basis == VoidBasis::kSpecimenVolume
                          ? region_volume(options.region)
                          : c.fit.labels.sphere_volume;
-  if (!(options.void_clearance >= 0) || !std::isfinite(options.void_clearance))
-    throw std::invalid_argument("voids: the clearance must be finite and >= 0");
-  std::vector<std::uint8_t> spared;
-  if (options.void_clearance > 0) {
-    spared.assign(radii.size(), 0);
-    for (std::size_t i = 0; i < radii.size(); ++i) {
-      spared[i] = distance_to_surface(options.region, centres[i]) < options.void_clearance;
-      c.void_spared += spared[i] && c.fit.labels.label[i] < 0;
-    }
-  }
-  c.voids = void_spheres(radii, c.fit.labels.label, options.void_ratio * ref, seed, spared);
+  for (std::size_t i = 0; i < options.void_spared.size() && i < radii.size(); ++i)
+    c.void_spared += options.void_spared[i] && c.fit.labels.label[i] < 0;
+  c.voids =
+      void_spheres(radii, c.fit.labels.label, options.void_ratio * ref, seed, options.void_spared);
   c.bond_keep = c.itz.keep;
   for (std::size_t j = 0; j < bond_a.size(); ++j) {
     if (c.voids.is_deleted[bond_a[j]] || c.voids.is_deleted[bond_b[j]]) c.bond_keep[j] = 0;

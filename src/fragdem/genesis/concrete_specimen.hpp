@@ -34,10 +34,10 @@ struct ConcreteOptions {
   double itz_contact_ratio = 0.8;  // alpha (seed sec. 6.4.2, 6.5.1)
   double void_ratio = 0.04;        // (seed step 6)
   VoidBasis void_basis = VoidBasis::kSpecimenVolume;
-  // No void whose centre lies nearer the region's surface than this [m] (the seed: 0): the
-  // whole void ratio then sits deeper inside.  An experiment on where the voids are (a disc
-  // whose voided rim crushes under the platens), not a part of the seed's model.
-  double void_clearance = 0;
+  // Spheres no void may take, one flag per sphere (empty: none, the seed's model): those of a
+  // void clearance near the specimen's surface (lab/concrete_aggregates.cpp), so that the
+  // whole void ratio sits deeper inside.
+  std::vector<std::uint8_t> void_spared;
 };
 
 struct EtaStep {
@@ -58,7 +58,7 @@ struct ConcreteSpecimen {
   AggregateFit fit;
   ItzBonds itz;
   VoidSpheres voids;
-  std::size_t void_spared = 0;          // mortar spheres inside the void clearance
+  std::size_t void_spared = 0;          // mortar spheres flagged in void_spared
   std::vector<std::uint8_t> bond_keep;  // itz.keep and neither sphere deleted
 };
 

@@ -254,16 +254,6 @@ double region_volume(const FillRegion& region) {
   return (b.hi - b.lo).prod();
 }
 
-double distance_to_surface(const FillRegion& region, const Vec3& x) {
-  if (const auto* c = std::get_if<FillCylinder>(&region)) {
-    const Vec3 d = x - c->base_centre;
-    const double side = c->radius - std::hypot(d.x(), d.y());
-    return std::min({side, d.z(), c->height - d.z()});
-  }
-  const auto& b = std::get<FillBox>(region);
-  return std::min((x - b.lo).minCoeff(), (b.hi - x).minCoeff());
-}
-
 RandomFillResult random_fill(const FillRegion& region, std::span<const double> diameters,
                              const FillOptions& options, std::uint64_t seed) {
   validate_region(region);

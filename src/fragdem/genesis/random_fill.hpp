@@ -70,11 +70,6 @@ struct RandomFillResult {
 // Volume of the region [m^3]: pi R^2 H, or the box's product of edge lengths.
 double region_volume(const FillRegion& region);
 
-// Distance [m] from x to the region's surface, positive inside, negative outside (for an
-// outside point: minus the largest of its distances past the faces, which is no more than
-// the true distance; only the sign and the inside values are relied on).
-double distance_to_surface(const FillRegion& region, const Vec3& x);
-
 // Places the given diameters [m] (any order; each finite and > 0).
 // Throws std::invalid_argument for an invalid region, diameter or option, or more than
 // 2^32 - 1 spheres.

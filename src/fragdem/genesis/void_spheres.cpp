@@ -32,9 +32,10 @@ VoidSpheres void_spheres(std::span<const double> radii, std::span<const std::int
     mortar_volume += volume(i);
   }
   if (mortar_volume < target_volume)
-    throw std::runtime_error("voids: the mortar spheres that may be deleted hold " +
-                             std::to_string(mortar_volume) + " m^3, less than the void target " +
-                             std::to_string(target_volume) + " m^3");
+    throw std::runtime_error(
+        "voids: the mortar spheres that may be deleted (not spared by a void clearance) hold " +
+        std::to_string(mortar_volume) + " m^3, less than the void target " +
+        std::to_string(target_volume) + " m^3");
   auto rng = random_stream(seed, "voids");
   const std::size_t n = mortar.size();
   for (std::size_t i = 0; i < n && out.deleted_volume < target_volume; ++i) {

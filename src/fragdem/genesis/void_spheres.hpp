@@ -6,8 +6,8 @@
 // V_ref is the specimen volume by default (a void ratio is a share of the concrete's volume),
 // or the total sphere volume (VoidBasis::kSphereVolume: a share of the modelled solid, for
 // packings whose porosity is to be read as material).
-// Spheres flagged in `spared` are never deleted (a void clearance, concrete_specimen.hpp: the
-// seed spares none); the draws then run over the others only.  No flag at all, or an empty
+// Spheres flagged in `spared` are never deleted (a void clearance, lab/concrete_aggregates.cpp:
+// the seed spares none); the draws then run over the others only.  No flag at all, or an empty
 // span, draws exactly as before the clearance existed.
 // A deleted sphere takes its bonds with it; the caller removes them (see concrete_specimen.hpp).
 // Draws: random_stream(seed, "voids").

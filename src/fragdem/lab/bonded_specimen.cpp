@@ -81,6 +81,15 @@ bool inside_specimen(const io::BondedSpecimenGenerator& g, const Vec3& d) {
   return d.x() * d.x() + d.y() * d.y() <= r * r && std::abs(d.z()) <= h;
 }
 
+double surface_distance(const io::BondedSpecimenGenerator& g, const Vec3& d) {
+  const double r = 0.5 * g.diameter, h = 0.5 * g.length;
+  if (g.shape == io::SpecimenShape::kDisc) {
+    const double round_and_ends = std::min(r - std::hypot(d.x(), d.z()), h - std::abs(d.y()));
+    return g.flat_angle > 0 ? std::min(round_and_ends, flat_distance(g) - std::abs(d.z())) : round_and_ends;
+  }
+  return std::min(r - std::hypot(d.x(), d.y()), h - std::abs(d.z()));
+}
+
 BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const world::Material& material,
                                     const std::function<world::BondParams(double, double)>& make_bond,
                                     std::uint64_t seed, int threads, const std::string& cache_dir) {

@@ -64,4 +64,9 @@ double flat_distance(const io::BondedSpecimenGenerator& g);
 // True when a point, relative to the specimen centre, lies inside its disc or cylinder.
 bool inside_specimen(const io::BondedSpecimenGenerator& g, const Vec3& relative);
 
+// Distance from a point, relative to the specimen centre, to the nearest of the surfaces that
+// inside_specimen tests (the round face, the two ends, a flat's plane): positive inside,
+// negative outside.  Used for the void clearance (concrete_aggregates.cpp).
+double surface_distance(const io::BondedSpecimenGenerator& g, const Vec3& relative);
+
 }  // namespace fragdem::lab

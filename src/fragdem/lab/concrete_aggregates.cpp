@@ -32,7 +32,11 @@ ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::Bonded
   o.itz_contact_ratio = a.itz_contact_ratio;
   o.void_ratio = a.void_ratio;
   o.void_basis = a.void_basis;
-  o.void_clearance = a.void_clearance;
+  if (a.void_clearance > 0) {
+    o.void_spared.resize(specimen.centres.size());
+    for (std::size_t i = 0; i < specimen.centres.size(); ++i)
+      o.void_spared[i] = surface_distance(g, specimen.centres[i] - g.center) < a.void_clearance;
+  }
   std::vector<Vec3> centres;
   centres.reserve(specimen.centres.size());
   for (const auto& x : specimen.centres) centres.push_back(to_region_frame(g, x));
