@@ -64,7 +64,7 @@ ConcreteSpecimen make_concrete(std::span<const Vec3> centres, std::span<const do
                          ? region_volume(options.region)
                          : c.fit.labels.sphere_volume;
   for (std::size_t i = 0; i < options.void_spared.size() && i < radii.size(); ++i)
-    c.void_spared += options.void_spared[i] && c.fit.labels.label[i] < 0;
+    c.spared_mortar += options.void_spared[i] && c.fit.labels.label[i] < 0;
   c.voids =
       void_spheres(radii, c.fit.labels.label, options.void_ratio * ref, seed, options.void_spared);
   c.bond_keep = c.itz.keep;

@@ -58,7 +58,7 @@ struct ConcreteSpecimen {
   AggregateFit fit;
   ItzBonds itz;
   VoidSpheres voids;
-  std::size_t void_spared = 0;          // mortar spheres flagged in void_spared
+  std::size_t spared_mortar = 0;        // mortar spheres flagged in ConcreteOptions::void_spared
   std::vector<std::uint8_t> bond_keep;  // itz.keep and neither sphere deleted
 };
 

@@ -68,7 +68,7 @@ ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::Bonded
   add("void_ratio", c.voids.deleted_volume / volume);
   add("void_ratio_of_balls", c.voids.deleted_volume / labels.sphere_volume);
   add("void_clearance", a.void_clearance);
-  add("void_spared_balls", static_cast<double>(c.void_spared));
+  add("void_spared_balls", static_cast<double>(c.spared_mortar));
   double solid = 0;
   for (std::size_t i = 0; i < specimen.radii.size(); ++i)
     if (!c.voids.is_deleted[i]) solid += 4.0 / 3.0 * std::numbers::pi * std::pow(specimen.radii[i], 3);
