@@ -12,8 +12,9 @@
 #   tau75_gf67:  tau/sigma_t = 7.5 with G_f = 67 N/m (not run by default: the candidate solved
 #                from UCS ~ tau^0.65 G_f^0.20 and BTS ~ tau^0.18 G_f^0.81, predicted 61.0 / 4.69 MPa;
 #                twelfth session: 60.02 / 4.37 MPa);
-#   tau76_gf73:  tau/sigma_t = 7.6 with G_f = 73 N/m (not run by default, not yet run: the next step
-#                from the exponents measured at tau75_gf67, predicted 61.4 / 4.71 MPa);
+#   tau76_gf73:  tau/sigma_t = 7.6 with G_f = 73 N/m (not run by default: the next step from the
+#                exponents measured at tau75_gf67, predicted 61.4 / 4.71 MPa; nineteenth session,
+#                on two threads each: 61.46 / 4.56 MPa);
 #   concrete_tau75_gf67: the full-size concrete UCT and round disc (examples/chapter6/full/*_concrete)
 #                with that set: the mortar and ITZ bonds tau/sigma_t = 7.5 and G_f = 67 N/m, the
 #                aggregate bonds tau/sigma_t = 7.5 and the mortar's u_f = 2 G_f / sigma_t, so that
