@@ -103,9 +103,11 @@ void run_whole_and_interrupted(const fs::path& base, long long step) {
   fs::remove_all(base);
   const fs::path file = write_scenario(base);
   run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "whole").string(), 1, true}), run::kExitCompleted);
+  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "whole").string(), 1, true}),
+            run::kExitCompleted);
   run::request_interrupt_at_step(step);
-  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "split").string(), 1, true}), run::kExitInterrupted);
+  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "split").string(), 1, true}),
+            run::kExitInterrupted);
 }
 
 }  // namespace
@@ -135,12 +137,14 @@ TEST(Resume, InterruptedAndResumedEqualsUninterrupted) {
 TEST(Resume, ResumedWithAnotherThreadCountTakesItAndKeepsTheResult) {
   const fs::path base = fs::temp_directory_path() / "fragdem_test_resume_threads";
   ASSERT_NO_FATAL_FAILURE(run_whole_and_interrupted(base, 1200));
-  EXPECT_EQ(nlohmann::json::parse(slurp(base / "split" / "checkpoint" / "meta.json"))["threads"], 1);
+  EXPECT_EQ(nlohmann::json::parse(slurp(base / "split" / "checkpoint" / "meta.json"))["threads"],
+            1);
 
   // Interrupted again after the resume on 2 threads: the new checkpoint records 2.
   run::request_interrupt_at_step(2400);
   ASSERT_EQ(run::resume_run((base / "split").string(), true, 2), run::kExitInterrupted);
-  EXPECT_EQ(nlohmann::json::parse(slurp(base / "split" / "checkpoint" / "meta.json"))["threads"], 2);
+  EXPECT_EQ(nlohmann::json::parse(slurp(base / "split" / "checkpoint" / "meta.json"))["threads"],
+            2);
   run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
 

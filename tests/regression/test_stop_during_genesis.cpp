@@ -19,9 +19,11 @@ TEST(StopDuringGenesis, InterruptedCompactionExitsWithNothingWritten) {
   const fs::path base = fs::temp_directory_path() / "fragdem_test_stop_during_genesis";
   fs::remove_all(base);
   fs::create_directories(base / "cache");
-  const std::string file = std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter6/uniaxial_mortar.toml";
+  const std::string file =
+      std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter6/uniaxial_mortar.toml";
   // The reduced 30 x 60 mm cylinder: a box of ~7,000 balls, tens of seconds of compaction.
-  const std::vector<std::string> set = {"generate[0].genesis_cache=\"" + (base / "cache").string() + "\""};
+  const std::vector<std::string> set = {"generate[0].genesis_cache=\"" + (base / "cache").string() +
+                                        "\""};
   run::request_interrupt_at_step(-1);
   // As the signal handler would, a moment into the genesis.
   std::thread signal([] {
@@ -35,6 +37,7 @@ TEST(StopDuringGenesis, InterruptedCompactionExitsWithNothingWritten) {
   EXPECT_FALSE(fs::exists(base / "out")) << "an interrupted genesis writes no output";
   // The cache holds the box's lock file (lab/compaction_cache.hpp) but no stored compaction.
   for (const auto& entry : fs::directory_iterator(base / "cache"))
-    EXPECT_NE(entry.path().extension(), ".txt") << entry.path() << ": the compaction ran to its end";
+    EXPECT_NE(entry.path().extension(), ".txt")
+        << entry.path() << ": the compaction ran to its end";
   fs::remove_all(base);
 }

@@ -1,19 +1,19 @@
 // The parsed, validated scenario: every quantity in SI.  Produced by io/scenario_reader,
 // consumed by engine/world_builder.  Field names follow the TOML keys of SCENARIO.md.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
-#include <array>
 #include <variant>
 #include <vector>
 
 #include "fragdem/core/error.hpp"
 #include "fragdem/core/vec3.hpp"
 #include "fragdem/genesis/aggregate_placement.hpp"
-#include "fragdem/genesis/void_spheres.hpp"
 #include "fragdem/genesis/random_fill.hpp"
 #include "fragdem/genesis/size_distribution.hpp"
+#include "fragdem/genesis/void_spheres.hpp"
 #include "fragdem/world/bond_store.hpp"
 #include "fragdem/world/material.hpp"
 #include "fragdem/world/wall.hpp"
@@ -26,28 +26,29 @@ using world::WallShape;
 struct RunConfig {
   std::string name = "fragdem";
   std::uint64_t seed = 1;
-  Vec3 gravity = Vec3::Zero();    // [m/s^2]
-  std::optional<double> dt;       // [s]; empty = "auto"
-  double dt_safety = 0.2;         // fraction of the critical step, (0, 1]
-  int threads = 0;                // 0 = all cores
-  bool density_scaling = false;   // seed ch. 3 fictitious inertia
-  bool exact_dissipation = true;  // energy ledger: dashpots booked exactly (engine.hpp)
-  double max_overlap_ratio = 0.5; // overlap / smaller radius that stops the run as unstable
-  double overlap_tolerance = 0.01; // initial overlap of explicit particles accepted, / smaller radius
+  Vec3 gravity = Vec3::Zero();     // [m/s^2]
+  std::optional<double> dt;        // [s]; empty = "auto"
+  double dt_safety = 0.2;          // fraction of the critical step, (0, 1]
+  int threads = 0;                 // 0 = all cores
+  bool density_scaling = false;    // seed ch. 3 fictitious inertia
+  bool exact_dissipation = true;   // energy ledger: dashpots booked exactly (engine.hpp)
+  double max_overlap_ratio = 0.5;  // overlap / smaller radius that stops the run as unstable
+  double overlap_tolerance =
+      0.01;  // initial overlap of explicit particles accepted, / smaller radius
 };
 
 struct MaterialConfig {
   std::string name;
-  double density = 0;                  // [kg/m^3]
+  double density = 0;  // [kg/m^3]
   LawKind law = LawKind::kHertzMindlin;
-  std::optional<double> young;         // E [Pa]
-  std::optional<double> shear_modulus; // G [Pa]
-  double poisson = 0.25;               // nu [-], in (-1, 0.5)
-  std::optional<double> kn;            // linear law normal stiffness [N/m]
-  std::optional<double> ks;            // linear law tangential stiffness [N/m]
-  double friction = 0.5;               // Coulomb mu [-]
-  double restitution = 1.0;            // normal e [-], (0, 1]
-  double local_damping = 0.0;          // PFC alpha [-], [0, 1)
+  std::optional<double> young;          // E [Pa]
+  std::optional<double> shear_modulus;  // G [Pa]
+  double poisson = 0.25;                // nu [-], in (-1, 0.5)
+  std::optional<double> kn;             // linear law normal stiffness [N/m]
+  std::optional<double> ks;             // linear law tangential stiffness [N/m]
+  double friction = 0.5;                // Coulomb mu [-]
+  double restitution = 1.0;             // normal e [-], (0, 1]
+  double local_damping = 0.0;           // PFC alpha [-], [0, 1)
   SourcePosition where;
 };
 
@@ -55,34 +56,34 @@ struct InteractionConfig {
   std::string material_a, material_b;
   std::optional<double> friction;
   std::optional<double> restitution;
-  std::optional<double> kn, ks;        // linear law override [N/m]
+  std::optional<double> kn, ks;  // linear law override [N/m]
   SourcePosition where;
 };
 
 struct ParticleConfig {
   std::string material;
-  double radius = 0;                   // [m]
-  Vec3 position = Vec3::Zero();        // [m]
-  Vec3 velocity = Vec3::Zero();        // [m/s]
-  Vec3 angular_velocity = Vec3::Zero();// [rad/s]
+  double radius = 0;                     // [m]
+  Vec3 position = Vec3::Zero();          // [m]
+  Vec3 velocity = Vec3::Zero();          // [m/s]
+  Vec3 angular_velocity = Vec3::Zero();  // [rad/s]
   bool fixed = false;
   SourcePosition where;
 };
 
-struct LatticeGenerator {               // [[generate]] kind = "lattice"
+struct LatticeGenerator {  // [[generate]] kind = "lattice"
   std::string material;
-  double radius = 0;                    // [m]
-  double spacing = 0;                   // centre-to-centre [m]
+  double radius = 0;   // [m]
+  double spacing = 0;  // centre-to-centre [m]
   std::array<int, 3> count{1, 1, 1};
   Vec3 origin = Vec3::Zero();
-  double jitter = 0;                    // fraction of spacing
+  double jitter = 0;  // fraction of spacing
   Vec3 velocity = Vec3::Zero();
   SourcePosition where;
 };
 
-struct XyzrFileGenerator {              // [[generate]] kind = "file": "id x y z r" rows (SI)
+struct XyzrFileGenerator {  // [[generate]] kind = "file": "id x y z r" rows (SI)
   std::string material;
-  std::string path;                     // as written, resolved against the scenario file's folder
+  std::string path;  // as written, resolved against the scenario file's folder
   Vec3 velocity = Vec3::Zero();
   SourcePosition where;
 };
@@ -91,16 +92,16 @@ struct XyzrFileGenerator {              // [[generate]] kind = "file": "id x y z
 // packing inside a sphere (seed sec. 3.2.2), optionally flattened, flawed and bonded.
 struct HcpClusterGenerator {
   std::string material;
-  double radius = 0;                    // ball radius [m]
-  double diameter = 0;                  // grain diameter D [m]
+  double radius = 0;    // ball radius [m]
+  double diameter = 0;  // grain diameter D [m]
   Vec3 center = Vec3::Zero();
-  double layer_angle = 0;               // HCP layers' tilt from the horizontal [rad]
-  double flatten = 0;                   // fraction of D trimmed off in z, in total
-  double porosity = 0;                  // fraction of balls removed at random
-  int flaw_count = 0;                   // or: this many flaws ...
-  int flaw_size = 1;                    // ... of this many balls each
-  std::string bond;                     // [[bond_type]] joining touching balls; empty = none
-  double bond_gap = 0;                  // surfaces closer than this count as touching [m]
+  double layer_angle = 0;  // HCP layers' tilt from the horizontal [rad]
+  double flatten = 0;      // fraction of D trimmed off in z, in total
+  double porosity = 0;     // fraction of balls removed at random
+  int flaw_count = 0;      // or: this many flaws ...
+  int flaw_size = 1;       // ... of this many balls each
+  std::string bond;        // [[bond_type]] joining touching balls; empty = none
+  double bond_gap = 0;     // surfaces closer than this count as touching [m]
   Vec3 velocity = Vec3::Zero();
   SourcePosition where;
 };
@@ -110,14 +111,14 @@ struct HcpClusterGenerator {
 // gravity.  The placement runs when the world is built (lab/random_fill_generator.hpp).
 struct RandomFillGenerator {
   std::string material;
-  genesis::FillRegion region;           // cylinder (base centre, R, H; axis +z) or box
-  genesis::SizeDistribution sizes;      // diameters by number: normal, uniform, or a table by mass
-  std::optional<double> uniformity;     // Cu, when the normal was given as Cu and D50 ...
-  std::optional<double> d50;            // ... D50 by mass [m] (echoed in run.json)
-  std::string psd_file;                 // sizes = "table": the CSV, resolved against the scenario
-  genesis::FillTarget target;           // count, or solid fraction of the region volume
-  genesis::FillOptions options;         // min_gap [m], max_attempts
-  Vec3 velocity = Vec3::Zero();         // [m/s]
+  genesis::FillRegion region;        // cylinder (base centre, R, H; axis +z) or box
+  genesis::SizeDistribution sizes;   // diameters by number: normal, uniform, or a table by mass
+  std::optional<double> uniformity;  // Cu, when the normal was given as Cu and D50 ...
+  std::optional<double> d50;         // ... D50 by mass [m] (echoed in run.json)
+  std::string psd_file;              // sizes = "table": the CSV, resolved against the scenario
+  genesis::FillTarget target;        // count, or solid fraction of the region volume
+  genesis::FillOptions options;      // min_gap [m], max_attempts
+  Vec3 velocity = Vec3::Zero();      // [m/s]
   SourcePosition where;
 };
 
@@ -133,12 +134,12 @@ enum class SpecimenShape { kDisc, kCylinder };
 // inside `bond`; interface bonds are `interface_bond`, kept with probability
 // itz_contact_ratio; mortar balls deleted to the void ratio (lab/concrete_aggregates.hpp).
 struct AggregatesConfig {
-  std::string templates;                // folder of .xyz/.ply/.stl shapes, relative to the scenario
-  genesis::GradingCurve grading;        // coarse aggregates, by mass
-  double fraction = 0.45;               // target volume fraction phi* (seed: about 45 %)
-  double tolerance = 0.01;              // relative (seed: 1 %)
-  double itz_contact_ratio = 0.8;       // alpha (seed: 0.8)
-  double void_ratio = 0.04;             // share of void_basis (seed: 4 %)
+  std::string templates;           // folder of .xyz/.ply/.stl shapes, relative to the scenario
+  genesis::GradingCurve grading;   // coarse aggregates, by mass
+  double fraction = 0.45;          // target volume fraction phi* (seed: about 45 %)
+  double tolerance = 0.01;         // relative (seed: 1 %)
+  double itz_contact_ratio = 0.8;  // alpha (seed: 0.8)
+  double void_ratio = 0.04;        // share of void_basis (seed: 4 %)
   genesis::VoidBasis void_basis = genesis::VoidBasis::kSpecimenVolume;  // or the balls' volume
   double void_clearance = 0;            // [m] no void centre nearer the surface (seed: 0)
   std::string material;                 // the aggregates' balls; empty: the specimen's
@@ -152,26 +153,26 @@ struct AggregatesConfig {
 struct BondedSpecimenGenerator {
   std::string material;
   SpecimenShape shape = SpecimenShape::kCylinder;
-  double diameter = 0;                  // D [m]
-  double length = 0;                    // disc thickness t or cylinder height L [m]
-  double flat_angle = 0;                // disc: arc 2 alpha cut flat where each platen bears [rad]
-  Vec3 center = Vec3::Zero();           // [m]
-  double min_radius = 0;                // R_min [m] (seed: 1 mm)
-  double radius_ratio = 1.66;           // R_max / R_min (seed)
-  double porosity = 0.35;               // of the initial cloud (seed: about 35 %)
-  double genesis_stress = 0;            // isotropic stress of the compaction [Pa] (seed: 1 % of UCS)
+  double diameter = 0;         // D [m]
+  double length = 0;           // disc thickness t or cylinder height L [m]
+  double flat_angle = 0;       // disc: arc 2 alpha cut flat where each platen bears [rad]
+  Vec3 center = Vec3::Zero();  // [m]
+  double min_radius = 0;       // R_min [m] (seed: 1 mm)
+  double radius_ratio = 1.66;  // R_max / R_min (seed)
+  double porosity = 0.35;      // of the initial cloud (seed: about 35 %)
+  double genesis_stress = 0;   // isotropic stress of the compaction [Pa] (seed: 1 % of UCS)
   std::optional<double> material_density;  // rho_mat: balls get (1 + n) rho_mat (seed eq. 6.8)
-  std::string bond;                     // [[bond_type]] installed on every contact
-  double bond_gap = 0;                  // surfaces closer than this are bonded [m]
-  double relax_ratio = 1e-3;            // relaxation ends below this unbalanced-force ratio
-  std::string genesis_cache;            // folder of cached compactions, relative to the scenario; empty: none
-  int genesis_threads = 0;              // threads of the compaction (part of its cache key); 0: the run's
+  std::string bond;                        // [[bond_type]] installed on every contact
+  double bond_gap = 0;                     // surfaces closer than this are bonded [m]
+  double relax_ratio = 1e-3;               // relaxation ends below this unbalanced-force ratio
+  std::string genesis_cache;  // folder of cached compactions, relative to the scenario; empty: none
+  int genesis_threads = 0;    // threads of the compaction (part of its cache key); 0: the run's
   std::optional<AggregatesConfig> aggregates;  // concrete; none: mortar
   SourcePosition where;
 };
 
-using GeneratorConfig = std::variant<LatticeGenerator, XyzrFileGenerator, HcpClusterGenerator, RandomFillGenerator,
-                                     BondedSpecimenGenerator>;
+using GeneratorConfig = std::variant<LatticeGenerator, XyzrFileGenerator, HcpClusterGenerator,
+                                     RandomFillGenerator, BondedSpecimenGenerator>;
 
 enum class StrengthDistribution { kConstant, kNormal, kWeibull };
 
@@ -187,27 +188,27 @@ enum class ShearSoftening {
 struct BondTypeConfig {
   std::string name;
   world::BondModel model = world::BondModel::kParallel;
-  double radius_multiplier = 1.0;       // bond radius / smaller ball radius
-  std::optional<double> kn, ks;         // stiffness per unit area [N/m^3]
-  std::optional<double> young;          // or from moduli: kn = E / (R_a + R_b) ...
-  std::optional<double> shear_modulus;  // ... ks = G / (R_a + R_b)   (seed ch. 4)
-  double tensile_strength = 0;          // sigma_c [Pa]
-  std::optional<double> shear_strength; // tau_c [Pa]; default = tensile
-  std::optional<double> strength_ratio; // softening: tau / sigma_t [-]
-  double stiffness_ratio = 1.0;         // softening: k_nl / k_sl [-]
+  double radius_multiplier = 1.0;          // bond radius / smaller ball radius
+  std::optional<double> kn, ks;            // stiffness per unit area [N/m^3]
+  std::optional<double> young;             // or from moduli: kn = E / (R_a + R_b) ...
+  std::optional<double> shear_modulus;     // ... ks = G / (R_a + R_b)   (seed ch. 4)
+  double tensile_strength = 0;             // sigma_c [Pa]
+  std::optional<double> shear_strength;    // tau_c [Pa]; default = tensile
+  std::optional<double> strength_ratio;    // softening: tau / sigma_t [-]
+  double stiffness_ratio = 1.0;            // softening: k_nl / k_sl [-]
   std::optional<double> fracture_energy;   // softening: G_f [N/m]
   std::optional<double> ultimate_opening;  // softening: u_f [m], or G_f = sigma_t u_f / 2
   ShearSoftening shear_softening = ShearSoftening::kShape;  // softening: the shear branch
   bool contact_shear = true;  // softening: the contact's tangential force acts while bonded
   StrengthDistribution distribution = StrengthDistribution::kConstant;
-  double strength_cv = 0;               // normal: standard deviation / mean
-  double weibull_modulus = 0;           // weibull: shape m (scale gives the stated mean)
+  double strength_cv = 0;      // normal: standard deviation / mean
+  double weibull_modulus = 0;  // weibull: shape m (scale gives the stated mean)
   SourcePosition where;
 };
 
 // [[bond]]: one explicit bond between two scenario particles.
 struct BondConfig {
-  int a = 0, b = 0;                     // particle indices
+  int a = 0, b = 0;  // particle indices
   std::string type;
   SourcePosition where;
 };
@@ -217,34 +218,34 @@ enum class LabTest { kNone, kSingleGrainCrush, kShielding, kOedometer, kBrazilia
 // [lab]: a laboratory preset that adds walls, stages and results (seed ch. 3).
 struct LabConfig {
   LabTest test = LabTest::kNone;
-  std::string platen_material;          // default: the grain's material
-  double platen_velocity = 0;           // approach speed of each moving platen [m/s]
-  bool bottom_fixed = false;            // true: only the top platen moves
-  double force_drop = 0.3;              // first fragmentation: force below (1 - drop) x peak
-  double split_fraction = 0.1;          // ... or the largest piece lost this fraction of the mass
+  std::string platen_material;  // default: the grain's material
+  double platen_velocity = 0;   // approach speed of each moving platen [m/s]
+  bool bottom_fixed = false;    // true: only the top platen moves
+  double force_drop = 0.3;      // first fragmentation: force below (1 - drop) x peak
+  double split_fraction = 0.1;  // ... or the largest piece lost this fraction of the mass
   std::optional<double> post_peak_displacement;  // [m]; default 2 % of D
   std::optional<double> max_displacement;        // [m]; default 30 % of D
-  double kappa = 0.9;                   // sigma = kappa F / d^2 (seed eq. 3.1)
-  int settle_steps = 0;                 // steps under gravity before loading
+  double kappa = 0.9;                            // sigma = kappa F / d^2 (seed eq. 3.1)
+  int settle_steps = 0;                          // steps under gravity before loading
   // shielding
-  std::string shield_layout;            // "N1xN2" of seed table 3.2, or "random"
-  int shield_count = 0;                 // walls (N1 x N2 for symmetric layouts)
-  int shield_n1 = 0, shield_n2 = 0;     // symmetric layouts: walls per circle, circles
-  double shield_radius = 0.05e-3;       // [m]
-  std::string shield_material;          // default: platen material
-  std::optional<double> shield_velocity;// [m/s]; default: platen velocity
+  std::string shield_layout;                // "N1xN2" of seed table 3.2, or "random"
+  int shield_count = 0;                     // walls (N1 x N2 for symmetric layouts)
+  int shield_n1 = 0, shield_n2 = 0;         // symmetric layouts: walls per circle, circles
+  double shield_radius = 0.05e-3;           // [m]
+  std::string shield_material;              // default: platen material
+  std::optional<double> shield_velocity;    // [m/s]; default: platen velocity
   std::optional<double> shield_max_travel;  // [m]; default: half a ball radius
   // oedometer (seed sec. 4.5.1; lab/oedometer_lab.hpp)
-  double cell_diameter = 0;             // [m] (seed: 15 mm)
-  double cell_height = 0;               // [m] (seed: the 30 mm fill region)
-  std::string cell_material;            // walls of the cell and the platens; default platen_material
-  double axial_strain = 0.1548;         // compress to this strain (seed: 15.48 %)
-  std::optional<double> sample_height;  // trim the deposit to this height [m] (seed: 12.25 mm)
-  double deposit_ratio = 1e-3;          // deposition ends below this unbalanced-force ratio
-  std::optional<double> compress_dt;    // [s] time step of the compression stage (default: kept)
+  double cell_diameter = 0;      // [m] (seed: 15 mm)
+  double cell_height = 0;        // [m] (seed: the 30 mm fill region)
+  std::string cell_material;     // walls of the cell and the platens; default platen_material
+  double axial_strain = 0.1548;  // compress to this strain (seed: 15.48 %)
+  std::optional<double> sample_height;     // trim the deposit to this height [m] (seed: 12.25 mm)
+  double deposit_ratio = 1e-3;             // deposition ends below this unbalanced-force ratio
+  std::optional<double> compress_dt;       // [s] time step of the compression stage (default: kept)
   std::optional<double> deposit_friction;  // grain friction while depositing (default: kept)
-  std::optional<double> wall_friction;  // grain-cell friction (default: the mixing rule)
-  std::vector<double> psd_strains;      // PSD snapshots at these axial strains
+  std::optional<double> wall_friction;     // grain-cell friction (default: the mixing rule)
+  std::vector<double> psd_strains;         // PSD snapshots at these axial strains
   SourcePosition where;
 };
 
@@ -254,19 +255,20 @@ struct LabConfig {
 struct BreakageConfig {
   bool enabled = false;
   std::string criterion = "max_contact_force";
-  std::string strength = "weibull";     // "weibull" | "constant"
-  double sigma0 = 0;                    // [Pa] characteristic strength at d0 (seed: 12 MPa)
-  double weibull_modulus = 3.0;         // m (seed table 4.2)
-  std::optional<double> reference_diameter;  // d0 [m]; default: mean initial diameter of the breakable grains
-  int check_every = 10;                 // steps (seed: 10)
-  double min_diameter = 0;              // [m] (seed: 0.2 mm)
-  int max_generations = 4;              // particle generations, originals included (seed: 4)
+  std::string strength = "weibull";  // "weibull" | "constant"
+  double sigma0 = 0;                 // [Pa] characteristic strength at d0 (seed: 12 MPa)
+  double weibull_modulus = 3.0;      // m (seed table 4.2)
+  std::optional<double>
+      reference_diameter;   // d0 [m]; default: mean initial diameter of the breakable grains
+  int check_every = 10;     // steps (seed: 10)
+  double min_diameter = 0;  // [m] (seed: 0.2 mm)
+  int max_generations = 4;  // particle generations, originals included (seed: 4)
   std::string plane = "seed";
   std::string fragments = "hybrid17";
-  std::string mass = "lose";            // "lose" | "conserve"
-  double surface_energy = 0.5;          // Gamma [J/m^2] (seed sec. 5.3.4)
-  std::string fragment_bond;            // [[bond_type]] of the fragment bonds (bonded templates)
-  std::vector<std::string> materials;   // breakable materials; empty: all
+  std::string mass = "lose";           // "lose" | "conserve"
+  double surface_energy = 0.5;         // Gamma [J/m^2] (seed sec. 5.3.4)
+  std::string fragment_bond;           // [[bond_type]] of the fragment bonds (bonded templates)
+  std::vector<std::string> materials;  // breakable materials; empty: all
   SourcePosition where;
 };
 
@@ -282,42 +284,46 @@ struct ServoConfig {
 struct WallConfig {
   std::string name;
   WallShape shape = WallShape::kPlane;
-  Vec3 point = Vec3::Zero();            // plane point / disk centre / cylinder base centre [m]
-  Vec3 normal{0, 0, 1};                 // plane and disk normal; cylinder axis (unit)
-  double radius = 0;                    // disk and cylinder [m]
-  double height = 0;                    // cylinder [m]
+  Vec3 point = Vec3::Zero();  // plane point / disk centre / cylinder base centre [m]
+  Vec3 normal{0, 0, 1};       // plane and disk normal; cylinder axis (unit)
+  double radius = 0;          // disk and cylinder [m]
+  double height = 0;          // cylinder [m]
   std::string material;
-  Vec3 velocity = Vec3::Zero();         // imposed [m/s]
+  Vec3 velocity = Vec3::Zero();  // imposed [m/s]
   std::optional<ServoConfig> servo;
   SourcePosition where;
 };
 
 enum class StopKind {
-  kTime, kSteps, kWallDisplacement, kAxialStrain, kEquilibrium,
+  kTime,
+  kSteps,
+  kWallDisplacement,
+  kAxialStrain,
+  kEquilibrium,
   kBondsBroken,    // this many bonds failed since the stage start
   kFragmentation,  // a loading force dropped below (1 - drop) x its peak, then `then` more approach
 };
 
 struct StopRule {
   StopKind kind = StopKind::kSteps;
-  double value = 0;                     // time [s], steps, displacement [m], strain [-], ratio [-]
-  std::string wall;                     // wall_displacement / axial_strain: the moving wall
-  std::string base_wall;                // axial_strain: the opposite wall (gap = sample height)
+  double value = 0;       // time [s], steps, displacement [m], strain [-], ratio [-]
+  std::string wall;       // wall_displacement / axial_strain: the moving wall
+  std::string base_wall;  // axial_strain: the opposite wall (gap = sample height)
   // fragmentation: the force is the mean compressive force on wall and base_wall, the
   // displacement their approach since the stage start.
-  double drop = 0.3;                    // fraction of the peak force lost
-  double split = 0.1;                   // or: a bonded piece of this mass fraction broke off
-  long long min_breaks = 0;             // a drop counts once this many bonds broke (a drop
-                                        // before is seating, or the specimen shifting)
-  double then = 0;                      // further approach after the drop [m]
-  double max_displacement = 0;          // give up (status still completed) [m]; 0 = never
-                                        // bonds_broken: also stop once `wall` moved this far
+  double drop = 0.3;            // fraction of the peak force lost
+  double split = 0.1;           // or: a bonded piece of this mass fraction broke off
+  long long min_breaks = 0;     // a drop counts once this many bonds broke (a drop
+                                // before is seating, or the specimen shifting)
+  double then = 0;              // further approach after the drop [m]
+  double max_displacement = 0;  // give up (status still completed) [m]; 0 = never
+                                // bonds_broken: also stop once `wall` moved this far
 };
 
 // A value assigned by a stage's `set` table, typed by the key it targets.
 using SetValue = std::variant<double, Vec3, bool>;
 struct SetAction {
-  std::string key;                      // e.g. "wall.top.velocity", "run.gravity"
+  std::string key;  // e.g. "wall.top.velocity", "run.gravity"
   SetValue value;
   SourcePosition where;
 };
@@ -330,8 +336,8 @@ struct StageConfig {
 };
 
 struct OutputConfig {
-  int history_every = 10;               // steps
-  std::vector<int> probes;              // particle indices
+  int history_every = 10;   // steps
+  std::vector<int> probes;  // particle indices
   std::optional<int> snapshot_every_steps;
   std::optional<double> snapshot_every_time;  // [s]
   std::optional<int> checkpoint_every_steps;  // periodic checkpoints (besides on interrupt)
@@ -339,8 +345,8 @@ struct OutputConfig {
 };
 
 struct Scenario {
-  std::string file;                     // path as given
-  std::string source_text;              // the TOML text (echoed into the checkpoint)
+  std::string file;         // path as given
+  std::string source_text;  // the TOML text (echoed into the checkpoint)
   RunConfig run;
   std::vector<MaterialConfig> materials;
   std::vector<InteractionConfig> interactions;

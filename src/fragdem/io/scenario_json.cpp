@@ -72,7 +72,9 @@ json particle_json(const ParticleConfig& p) {
 
 json region_json(const genesis::FillRegion& region) {
   if (const auto* c = std::get_if<genesis::FillCylinder>(&region))
-    return {{"region", "cylinder"}, {"center", vec(c->base_centre)}, {"radius", c->radius},
+    return {{"region", "cylinder"},
+            {"center", vec(c->base_centre)},
+            {"radius", c->radius},
             {"height", c->height}};
   const auto& b = std::get<genesis::FillBox>(region);
   return {{"region", "box"}, {"min", vec(b.lo)}, {"max", vec(b.hi)}};
@@ -80,9 +82,12 @@ json region_json(const genesis::FillRegion& region) {
 
 json sizes_json(const RandomFillGenerator& f) {
   if (const auto* n = std::get_if<genesis::NormalSizes>(&f.sizes.kind))
-    return {{"sizes", "normal"},           {"mean_diameter", n->mean},
-            {"sd_diameter", n->sd},        {"min_diameter", f.sizes.min_diameter()},
-            {"max_diameter", f.sizes.max_diameter()}, {"uniformity", optional(f.uniformity)},
+    return {{"sizes", "normal"},
+            {"mean_diameter", n->mean},
+            {"sd_diameter", n->sd},
+            {"min_diameter", f.sizes.min_diameter()},
+            {"max_diameter", f.sizes.max_diameter()},
+            {"uniformity", optional(f.uniformity)},
             {"d50", optional(f.d50)}};
   if (const auto* u = std::get_if<genesis::UniformSizes>(&f.sizes.kind))
     return {{"sizes", "uniform"}, {"min_diameter", u->min}, {"max_diameter", u->max}};
@@ -109,22 +114,24 @@ json random_fill_json(const RandomFillGenerator& f) {
 
 json aggregates_json(const AggregatesConfig& a) {
   const auto& p = a.placement;
-  json j = {{"templates", a.templates},
-            {"sieve", a.grading.sieve},
-            {"percent_passing", a.grading.percent_passing},
-            {"size_measure", p.size_measure == genesis::SizeMeasure::kSieve ? "sieve" : "equivalent_diameter"},
-            {"fraction", a.fraction},
-            {"tolerance", a.tolerance},
-            {"itz_contact_ratio", a.itz_contact_ratio},
-            {"void_ratio", a.void_ratio},
-            {"void_basis", a.void_basis == genesis::VoidBasis::kSpecimenVolume ? "specimen" : "balls"},
-            {"void_clearance", a.void_clearance},
-            {"material", a.material},
-            {"bond", a.bond},
-            {"interface_bond", a.interface_bond},
-            {"boundary", p.boundary == genesis::AggregateBoundary::kCut ? "cut" : "inside"},
-            {"gap", p.gap},
-            {"max_attempts", p.max_attempts}};
+  json j = {
+      {"templates", a.templates},
+      {"sieve", a.grading.sieve},
+      {"percent_passing", a.grading.percent_passing},
+      {"size_measure",
+       p.size_measure == genesis::SizeMeasure::kSieve ? "sieve" : "equivalent_diameter"},
+      {"fraction", a.fraction},
+      {"tolerance", a.tolerance},
+      {"itz_contact_ratio", a.itz_contact_ratio},
+      {"void_ratio", a.void_ratio},
+      {"void_basis", a.void_basis == genesis::VoidBasis::kSpecimenVolume ? "specimen" : "balls"},
+      {"void_clearance", a.void_clearance},
+      {"material", a.material},
+      {"bond", a.bond},
+      {"interface_bond", a.interface_bond},
+      {"boundary", p.boundary == genesis::AggregateBoundary::kCut ? "cut" : "inside"},
+      {"gap", p.gap},
+      {"max_attempts", p.max_attempts}};
   j["seed"] = a.seed ? json(*a.seed) : json(nullptr);
   return j;
 }
@@ -136,29 +143,30 @@ json generator_json(const GeneratorConfig& g) {
             {"spacing", l->spacing}, {"count", l->count},           {"origin", vec(l->origin)},
             {"jitter", l->jitter},   {"velocity", vec(l->velocity)}};
   if (const auto* h = std::get_if<HcpClusterGenerator>(&g))
-    return {{"kind", "hcp_cluster"}, {"material", h->material},       {"radius", h->radius},
-            {"diameter", h->diameter}, {"center", vec(h->center)},    {"layer_angle", h->layer_angle},
-            {"flatten", h->flatten},  {"porosity", h->porosity},      {"flaw_count", h->flaw_count},
-            {"flaw_size", h->flaw_size}, {"bond", h->bond},           {"bond_gap", h->bond_gap},
-            {"velocity", vec(h->velocity)}};
+    return {
+        {"kind", "hcp_cluster"},       {"material", h->material},  {"radius", h->radius},
+        {"diameter", h->diameter},     {"center", vec(h->center)}, {"layer_angle", h->layer_angle},
+        {"flatten", h->flatten},       {"porosity", h->porosity},  {"flaw_count", h->flaw_count},
+        {"flaw_size", h->flaw_size},   {"bond", h->bond},          {"bond_gap", h->bond_gap},
+        {"velocity", vec(h->velocity)}};
   if (const auto* b = std::get_if<BondedSpecimenGenerator>(&g)) {
     json j = {{"kind", "bonded_specimen"},
-            {"material", b->material},
-            {"shape", b->shape == SpecimenShape::kDisc ? "disc" : "cylinder"},
-            {"diameter", b->diameter},
-            {"length", b->length},
-            {"flat_angle", b->flat_angle},
-            {"center", vec(b->center)},
-            {"min_radius", b->min_radius},
-            {"radius_ratio", b->radius_ratio},
-            {"porosity", b->porosity},
-            {"genesis_stress", b->genesis_stress},
-            {"material_density", optional(b->material_density)},
-            {"bond", b->bond},
-            {"bond_gap", b->bond_gap},
-            {"relax_ratio", b->relax_ratio},
-            {"genesis_cache", b->genesis_cache},
-            {"genesis_threads", b->genesis_threads}};
+              {"material", b->material},
+              {"shape", b->shape == SpecimenShape::kDisc ? "disc" : "cylinder"},
+              {"diameter", b->diameter},
+              {"length", b->length},
+              {"flat_angle", b->flat_angle},
+              {"center", vec(b->center)},
+              {"min_radius", b->min_radius},
+              {"radius_ratio", b->radius_ratio},
+              {"porosity", b->porosity},
+              {"genesis_stress", b->genesis_stress},
+              {"material_density", optional(b->material_density)},
+              {"bond", b->bond},
+              {"bond_gap", b->bond_gap},
+              {"relax_ratio", b->relax_ratio},
+              {"genesis_cache", b->genesis_cache},
+              {"genesis_threads", b->genesis_threads}};
     if (b->aggregates) j["aggregates"] = aggregates_json(*b->aggregates);
     return j;
   }
@@ -208,7 +216,11 @@ json until_json(const StopRule& u) {
       return {{"bonds_broken", static_cast<std::int64_t>(u.value)}};
     case StopKind::kFragmentation:
       return {{"fragmentation",
-               {{"wall", u.wall}, {"base_wall", u.base_wall}, {"drop", u.drop}, {"split", u.split}, {"then", u.then},
+               {{"wall", u.wall},
+                {"base_wall", u.base_wall},
+                {"drop", u.drop},
+                {"split", u.split},
+                {"then", u.then},
                 {"max_displacement", u.max_displacement}}}};
   }
   return nullptr;
@@ -267,21 +279,27 @@ json bond_type_json(const BondTypeConfig& b) {
 
 json breakage_json(const BreakageConfig& b) {
   if (!b.enabled) return nullptr;
-  return {{"criterion", b.criterion},           {"strength", b.strength},
-          {"sigma0", b.sigma0},                 {"weibull_modulus", b.weibull_modulus},
+  return {{"criterion", b.criterion},
+          {"strength", b.strength},
+          {"sigma0", b.sigma0},
+          {"weibull_modulus", b.weibull_modulus},
           {"reference_diameter", optional(b.reference_diameter)},
-          {"check_every", b.check_every},       {"min_diameter", b.min_diameter},
-          {"max_generations", b.max_generations}, {"plane", b.plane},
-          {"fragments", b.fragments},           {"mass", b.mass},
+          {"check_every", b.check_every},
+          {"min_diameter", b.min_diameter},
+          {"max_generations", b.max_generations},
+          {"plane", b.plane},
+          {"fragments", b.fragments},
+          {"mass", b.mass},
           {"surface_energy", b.surface_energy},
-          {"fragment_bond", b.fragment_bond},   {"materials", b.materials}};
+          {"fragment_bond", b.fragment_bond},
+          {"materials", b.materials}};
 }
 
 json bond_json(const BondConfig& b) { return {{"particles", {b.a, b.b}}, {"type", b.type}}; }
 
 json lab_json(const LabConfig& l) {
   if (l.test == LabTest::kNone) return nullptr;
-  const char* test = l.test == LabTest::kShielding    ? "shielding"
+  const char* test = l.test == LabTest::kShielding   ? "shielding"
                      : l.test == LabTest::kOedometer ? "oedometer"
                      : l.test == LabTest::kBrazilian ? "brazilian"
                      : l.test == LabTest::kUniaxial  ? "uniaxial"
@@ -304,7 +322,8 @@ json lab_json(const LabConfig& l) {
     j["shield_velocity"] = optional(l.shield_velocity);
     j["shield_max_travel"] = optional(l.shield_max_travel);
   }
-  if (l.test == LabTest::kBrazilian || l.test == LabTest::kUniaxial) j["wall_friction"] = optional(l.wall_friction);
+  if (l.test == LabTest::kBrazilian || l.test == LabTest::kUniaxial)
+    j["wall_friction"] = optional(l.wall_friction);
   if (l.test == LabTest::kOedometer) {
     j["cell_diameter"] = l.cell_diameter;
     j["cell_height"] = l.cell_height;

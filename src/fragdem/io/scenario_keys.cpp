@@ -1,12 +1,12 @@
 #include "fragdem/io/scenario_keys.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <numbers>
 #include <unordered_map>
-
-#include <fmt/format.h>
 
 namespace fragdem::io {
 namespace {
@@ -94,11 +94,12 @@ std::vector<KeySpec> build_keys() {
   k.push_back(integer("run.threads", kNonNegative, "0", "Worker threads; 0 = all cores."));
   k.push_back(boolean("run.density_scaling", "false",
                       "Quasi-static fictitious mass; the dynamics are then not physical."));
-  k.push_back(boolean("run.exact_dissipation", "true",
-                      "Energy ledger: dashpots booked exactly for the integrator; false: at the half-step "
-                      "velocity (first order in dt), about 15 % faster in damped granular flow."));
-  k.push_back(quantity("run.max_overlap_ratio", kDimensionless, Interval{0, 2, true, true}, false, "0.5",
-                       "Overlap / smaller radius that stops the run as unstable."));
+  k.push_back(
+      boolean("run.exact_dissipation", "true",
+              "Energy ledger: dashpots booked exactly for the integrator; false: at the half-step "
+              "velocity (first order in dt), about 15 % faster in damped granular flow."));
+  k.push_back(quantity("run.max_overlap_ratio", kDimensionless, Interval{0, 2, true, true}, false,
+                       "0.5", "Overlap / smaller radius that stops the run as unstable."));
   k.push_back(
       quantity("run.overlap_tolerance", kDimensionless, kUnitClosedOpen, false, "0.01",
                "Initial overlap of explicit particles accepted, fraction of the smaller radius."));
@@ -112,8 +113,9 @@ std::vector<KeySpec> build_keys() {
   k.push_back(quantity("material[].young", kPressure, kPositive, false, "",
                        "Young's modulus E (hertz-mindlin: young or shear_modulus required; linear: "
                        "instead of kn, each ball gets k_n = 4 R E, seed eq. 6.6)."));
-  k.push_back(quantity("material[].shear_modulus", kPressure, kPositive, false, "young / (2 (1 + poisson))",
-                       "Shear modulus G (hertz-mindlin; linear from moduli: k_s = 4 R G, seed eq. 6.7)."));
+  k.push_back(
+      quantity("material[].shear_modulus", kPressure, kPositive, false, "young / (2 (1 + poisson))",
+               "Shear modulus G (hertz-mindlin; linear from moduli: k_s = 4 R G, seed eq. 6.7)."));
   k.push_back(quantity("material[].poisson", kDimensionless, kPoisson, false, "0.25",
                        "Poisson's ratio nu."));
   k.push_back(quantity("material[].kn", kStiffness, kPositive, false, "",
@@ -154,23 +156,27 @@ std::vector<KeySpec> build_keys() {
   const std::vector<std::string> lattice{"lattice"};
   k.push_back(entries("generate", "Particle generators, appended after explicit particles."));
   const std::vector<std::string> hcp{"hcp_cluster"};
-  k.push_back(choice("generate[].kind", true, "", {"lattice", "file", "hcp_cluster", "random_fill", "bonded_specimen"},
-                     "\"lattice\": simple cubic lattice; \"file\": \"id x y z r\" rows in SI; "
-                     "\"hcp_cluster\": a crushable grain of equal balls on a hexagonal close packing; "
-                     "\"random_fill\": grains of a size distribution placed without overlap in a region; "
-                     "\"bonded_specimen\": a bonded-particle disc or cylinder by the Potyondy & Cundall genesis "
-                     "(seed sec. 6.3.2)."));
+  k.push_back(choice(
+      "generate[].kind", true, "",
+      {"lattice", "file", "hcp_cluster", "random_fill", "bonded_specimen"},
+      "\"lattice\": simple cubic lattice; \"file\": \"id x y z r\" rows in SI; "
+      "\"hcp_cluster\": a crushable grain of equal balls on a hexagonal close packing; "
+      "\"random_fill\": grains of a size distribution placed without overlap in a region; "
+      "\"bonded_specimen\": a bonded-particle disc or cylinder by the Potyondy & Cundall genesis "
+      "(seed sec. 6.3.2)."));
   k.push_back(text("generate[].material", true, "", "Material name."));
-  k.push_back(only_for(
-      quantity("generate[].radius", kLength, kPositive, true, "", "Sphere (ball) radius."),
-      {"lattice", "hcp_cluster"}));
+  k.push_back(
+      only_for(quantity("generate[].radius", kLength, kPositive, true, "", "Sphere (ball) radius."),
+               {"lattice", "hcp_cluster"}));
   k.push_back(only_for(quantity("generate[].diameter", kLength, kPositive, true, "",
                                 "Grain diameter D: balls lie wholly inside this sphere."),
                        hcp));
-  k.push_back(only_for(vector("generate[].center", kLength, false, "[0, 0, 0]", "Grain centre."), hcp));
-  k.push_back(only_for(quantity("generate[].layer_angle", kAngle, kAny, false, "0",
-                                "Tilt of the HCP layers from the horizontal (seed: 0, 30, 45, 60, 90 deg)."),
-                       hcp));
+  k.push_back(
+      only_for(vector("generate[].center", kLength, false, "[0, 0, 0]", "Grain centre."), hcp));
+  k.push_back(only_for(
+      quantity("generate[].layer_angle", kAngle, kAny, false, "0",
+               "Tilt of the HCP layers from the horizontal (seed: 0, 30, 45, 60, 90 deg)."),
+      hcp));
   k.push_back(only_for(quantity("generate[].flatten", kDimensionless, kFlatten, false, "0",
                                 "Fraction of D trimmed off top and bottom together (seed: 0.05)."),
                        hcp));
@@ -184,10 +190,11 @@ std::vector<KeySpec> build_keys() {
                                "Balls per flaw: <= 10 a ball and touching neighbours; > 10 the "
                                "nearest balls around a centre."),
                        hcp));
-  k.push_back(only_for(text("generate[].bond", false, "", "Bond type joining every touching pair; none if absent."),
-                       hcp));
-  k.push_back(only_for(quantity("generate[].bond_gap", kLength, kNonNegative, false, "1e-6 x radius",
-                                "Surfaces closer than this are bonded."),
+  k.push_back(only_for(
+      text("generate[].bond", false, "", "Bond type joining every touching pair; none if absent."),
+      hcp));
+  k.push_back(only_for(quantity("generate[].bond_gap", kLength, kNonNegative, false,
+                                "1e-6 x radius", "Surfaces closer than this are bonded."),
                        hcp));
   k.push_back(only_for(
       quantity("generate[].spacing", kLength, kPositive, true, "", "Centre-to-centre distance."),
@@ -205,100 +212,132 @@ std::vector<KeySpec> build_keys() {
   // bonded_specimen (seed sec. 6.3.2; lab/bonded_specimen.hpp).  diameter, center and porosity
   // are listed again: their meaning differs from the grain's.
   const std::vector<std::string> specimen{"bonded_specimen"};
-  k.push_back(only_for(choice("generate[].shape", false, "\"cylinder\"", {"disc", "cylinder"},
-                              "\"disc\": axis along y (a Brazilian disc loaded along z); \"cylinder\": axis along z."),
-                       specimen));
+  k.push_back(only_for(
+      choice(
+          "generate[].shape", false, "\"cylinder\"", {"disc", "cylinder"},
+          "\"disc\": axis along y (a Brazilian disc loaded along z); \"cylinder\": axis along z."),
+      specimen));
   k.push_back(only_for(quantity("generate[].diameter", kLength, kPositive, true, "",
-                                "Specimen diameter D (seed: 150 mm disc, 100 mm cylinder)."), specimen));
+                                "Specimen diameter D (seed: 150 mm disc, 100 mm cylinder)."),
+                       specimen));
   k.push_back(only_for(quantity("generate[].length", kLength, kPositive, true, "",
-                                "Disc thickness t or cylinder height L (seed: 100 mm, 200 mm)."), specimen));
-  k.push_back(only_for(vector("generate[].center", kLength, false, "[0, 0, 0]", "Specimen centre."), specimen));
-  k.push_back(only_for(quantity("generate[].flat_angle", kAngle, Interval{0, 60 * std::numbers::pi / 180, false, false},
-                                false, "0",
-                                "Disc: each loaded end flat over the arc 2 alpha (a flattened Brazilian disc), so that "
-                                "the platen bears on a flat of width D sin(alpha), as ASTM C496's bearing strips "
-                                "(2 alpha ~ 20 deg) or the ISRM jaws (~10 deg) do, instead of on one ball; the flats "
-                                "are faces the compaction walls made."),
+                                "Disc thickness t or cylinder height L (seed: 100 mm, 200 mm)."),
                        specimen));
+  k.push_back(only_for(vector("generate[].center", kLength, false, "[0, 0, 0]", "Specimen centre."),
+                       specimen));
+  k.push_back(only_for(
+      quantity(
+          "generate[].flat_angle", kAngle, Interval{0, 60 * std::numbers::pi / 180, false, false},
+          false, "0",
+          "Disc: each loaded end flat over the arc 2 alpha (a flattened Brazilian disc), so that "
+          "the platen bears on a flat of width D sin(alpha), as ASTM C496's bearing strips "
+          "(2 alpha ~ 20 deg) or the ISRM jaws (~10 deg) do, instead of on one ball; the flats "
+          "are faces the compaction walls made."),
+      specimen));
   k.push_back(only_for(quantity("generate[].min_radius", kLength, kPositive, true, "",
-                                "Smallest ball radius R_min (seed: 1 mm)."), specimen));
-  k.push_back(only_for(quantity("generate[].radius_ratio", kDimensionless, Interval{1, kInf, true, true}, false,
-                                "1.66", "R_max / R_min; radii uniform between (Potyondy & Cundall 2004)."),
+                                "Smallest ball radius R_min (seed: 1 mm)."),
                        specimen));
+  k.push_back(only_for(
+      quantity("generate[].radius_ratio", kDimensionless, Interval{1, kInf, true, true}, false,
+               "1.66", "R_max / R_min; radii uniform between (Potyondy & Cundall 2004)."),
+      specimen));
   k.push_back(only_for(quantity("generate[].porosity", kDimensionless, kUnitOpen, false, "0.35",
-                                "Porosity of the initial cloud, which sets the ball count."), specimen));
+                                "Porosity of the initial cloud, which sets the ball count."),
+                       specimen));
   k.push_back(only_for(quantity("generate[].genesis_stress", kPressure, kPositive, true, "",
-                                "Isotropic stress of the compaction (seed: 1 % of the UCS)."), specimen));
-  k.push_back(only_for(quantity("generate[].material_density", kDensity, kPositive, false, "",
-                                "rho_mat: the balls get (1 + n) rho_mat, n the compacted porosity (seed eq. 6.8), "
-                                "instead of the material's density."),
+                                "Isotropic stress of the compaction (seed: 1 % of the UCS)."),
                        specimen));
-  k.push_back(only_for(text("generate[].bond", true, "", "Bond type installed on every contact."), specimen));
-  k.push_back(only_for(quantity("generate[].bond_gap", kLength, kNonNegative, false, "1e-6 x min_radius",
-                                "Surfaces closer than this are bonded."),
+  k.push_back(only_for(
+      quantity("generate[].material_density", kDensity, kPositive, false, "",
+               "rho_mat: the balls get (1 + n) rho_mat, n the compacted porosity (seed eq. 6.8), "
+               "instead of the material's density."),
+      specimen));
+  k.push_back(only_for(text("generate[].bond", true, "", "Bond type installed on every contact."),
                        specimen));
-  k.push_back(only_for(text("generate[].genesis_cache", false, "",
-                            "Folder (relative to the scenario file) where compacted boxes are kept and reused: "
-                            "a run with the same box, balls, material, stress, seed and threads skips the compaction; "
-                            "a run that finds the same box being compacted by another waits for it."),
+  k.push_back(only_for(quantity("generate[].bond_gap", kLength, kNonNegative, false,
+                                "1e-6 x min_radius", "Surfaces closer than this are bonded."),
                        specimen));
-  k.push_back(only_for(integer("generate[].genesis_threads", kNonNegative, "0",
-                               "Threads of the compaction, at most 4096; 0 = the run's.  The compacted box depends on the thread "
-                               "count (its sums run in another order), so the cache is keyed by it: a fixed value "
-                               "lets runs on other thread counts share a genesis_cache entry."),
-                       specimen));
-  k.push_back(only_for(quantity("generate[].relax_ratio", kDimensionless, kPositive, false, "1e-3",
-                                "The bonded box relaxes without walls until the unbalanced-force ratio is below this."),
-                       specimen));
+  k.push_back(only_for(
+      text("generate[].genesis_cache", false, "",
+           "Folder (relative to the scenario file) where compacted boxes are kept and reused: "
+           "a run with the same box, balls, material, stress, seed and threads skips the "
+           "compaction; "
+           "a run that finds the same box being compacted by another waits for it."),
+      specimen));
+  k.push_back(only_for(
+      integer("generate[].genesis_threads", kNonNegative, "0",
+              "Threads of the compaction, at most 4096; 0 = the run's.  The compacted box depends "
+              "on the thread "
+              "count (its sums run in another order), so the cache is keyed by it: a fixed value "
+              "lets runs on other thread counts share a genesis_cache entry."),
+      specimen));
+  k.push_back(only_for(
+      quantity(
+          "generate[].relax_ratio", kDimensionless, kPositive, false, "1e-3",
+          "The bonded box relaxes without walls until the unbalanced-force ratio is below this."),
+      specimen));
   // [generate.aggregates]: concrete (seed sec. 6.3.3; lab/concrete_aggregates.hpp).
-  k.push_back(only_for(table("generate[].aggregates",
-                             "Coarse aggregates, ITZ and voids: the specimen becomes concrete (seed sec. 6.3.3)."),
-                       specimen));
+  k.push_back(only_for(
+      table("generate[].aggregates",
+            "Coarse aggregates, ITZ and voids: the specimen becomes concrete (seed sec. 6.3.3)."),
+      specimen));
   const Interval unit_closed{0, 1, false, false};
-  k.push_back(text("generate[].aggregates.templates", true, "",
-                   "Folder of aggregate shapes (.xyz, .ply, .stl point clouds), relative to the scenario file; "
-                   "each becomes its convex hull (examples/chapter6/aggregates holds 20)."));
-  k.push_back(of_type(quantity("generate[].aggregates.sieve", kLength, kPositive, true, "",
-                               "Sieve sizes of the coarse aggregates' grading curve, increasing (seed eq. 6.11)."),
-                      VT::kQuantityArray));
-  k.push_back(of_type(quantity("generate[].aggregates.percent_passing", kDimensionless, Interval{0, 100, false, false},
-                               true, "",
-                               "Percent passing by mass at each sieve: 0 at the first, 100 at the last, "
-                               "nondecreasing."),
-                      VT::kQuantityArray));
-  k.push_back(choice("generate[].aggregates.size_measure", false, "\"sieve\"", {"sieve", "equivalent_diameter"},
-                     "What the sieve sizes measure: the intermediate edge of the minimum bounding box, or the "
-                     "equal-volume sphere's diameter."));
+  k.push_back(text(
+      "generate[].aggregates.templates", true, "",
+      "Folder of aggregate shapes (.xyz, .ply, .stl point clouds), relative to the scenario file; "
+      "each becomes its convex hull (examples/chapter6/aggregates holds 20)."));
+  k.push_back(of_type(
+      quantity("generate[].aggregates.sieve", kLength, kPositive, true, "",
+               "Sieve sizes of the coarse aggregates' grading curve, increasing (seed eq. 6.11)."),
+      VT::kQuantityArray));
+  k.push_back(
+      of_type(quantity("generate[].aggregates.percent_passing", kDimensionless,
+                       Interval{0, 100, false, false}, true, "",
+                       "Percent passing by mass at each sieve: 0 at the first, 100 at the last, "
+                       "nondecreasing."),
+              VT::kQuantityArray));
+  k.push_back(choice(
+      "generate[].aggregates.size_measure", false, "\"sieve\"", {"sieve", "equivalent_diameter"},
+      "What the sieve sizes measure: the intermediate edge of the minimum bounding box, or the "
+      "equal-volume sphere's diameter."));
   k.push_back(quantity("generate[].aggregates.fraction", kDimensionless, kUnitOpen, false, "0.45",
                        "Target aggregate volume fraction of the balls (seed: about 45 %)."));
   k.push_back(quantity("generate[].aggregates.tolerance", kDimensionless, kPositive, false, "0.01",
                        "Relative tolerance of the eta iteration on the fraction (seed: 1 %)."));
-  k.push_back(quantity("generate[].aggregates.itz_contact_ratio", kDimensionless, unit_closed, false, "0.8",
-                       "alpha: share of the interface bonds kept (seed: 0.8, sensitivity 0.5-1.0)."));
-  k.push_back(quantity("generate[].aggregates.void_ratio", kDimensionless, kUnitClosedOpen, false, "0.04",
-                       "Mortar balls deleted until their volume is this share of void_basis (seed: 4 %)."));
-  k.push_back(choice("generate[].aggregates.void_basis", false, "\"specimen\"", {"specimen", "balls"},
-                     "What void_ratio is a share of: the specimen's volume (air content of the concrete), or the "
-                     "balls' volume (of the modelled solid, 61 % of it)."));
-  k.push_back(quantity("generate[].aggregates.void_clearance", kLength, kNonNegative, false, "0",
-                       "No void ball whose centre lies nearer the specimen's surface than this: the voids "
-                       "kept off the skin and the loaded rim (an experiment; the seed: 0)."));
+  k.push_back(
+      quantity("generate[].aggregates.itz_contact_ratio", kDimensionless, unit_closed, false, "0.8",
+               "alpha: share of the interface bonds kept (seed: 0.8, sensitivity 0.5-1.0)."));
+  k.push_back(
+      quantity("generate[].aggregates.void_ratio", kDimensionless, kUnitClosedOpen, false, "0.04",
+               "Mortar balls deleted until their volume is this share of void_basis (seed: 4 %)."));
+  k.push_back(choice(
+      "generate[].aggregates.void_basis", false, "\"specimen\"", {"specimen", "balls"},
+      "What void_ratio is a share of: the specimen's volume (air content of the concrete), or the "
+      "balls' volume (of the modelled solid, 61 % of it)."));
+  k.push_back(
+      quantity("generate[].aggregates.void_clearance", kLength, kNonNegative, false, "0",
+               "No void ball whose centre lies nearer the specimen's surface than this: the voids "
+               "kept off the skin and the loaded rim (an experiment; the seed: 0)."));
   k.push_back(text("generate[].aggregates.material", false, "the specimen's",
                    "Material of the balls inside an aggregate."));
-  k.push_back(text("generate[].aggregates.bond", true, "",
-                   "Bond type of the bonds inside an aggregate (seed table 6.2, aggregate column)."));
-  k.push_back(text("generate[].aggregates.interface_bond", false, "the specimen's bond",
-                   "Bond type of the kept bonds across an interface (mortar-aggregate, or two aggregates)."));
-  k.push_back(choice("generate[].aggregates.boundary", false, "\"cut\"", {"cut", "inside"},
-                     "\"cut\": an aggregate centre anywhere in the specimen, its shape cut by the surface (seed); "
-                     "\"inside\": whole aggregates only."));
+  k.push_back(
+      text("generate[].aggregates.bond", true, "",
+           "Bond type of the bonds inside an aggregate (seed table 6.2, aggregate column)."));
+  k.push_back(text(
+      "generate[].aggregates.interface_bond", false, "the specimen's bond",
+      "Bond type of the kept bonds across an interface (mortar-aggregate, or two aggregates)."));
+  k.push_back(choice(
+      "generate[].aggregates.boundary", false, "\"cut\"", {"cut", "inside"},
+      "\"cut\": an aggregate centre anywhere in the specimen, its shape cut by the surface (seed); "
+      "\"inside\": whole aggregates only."));
   k.push_back(quantity("generate[].aggregates.gap", kLength, kNonNegative, false, "0",
                        "Clearance between the aggregates' equivalent spheres at placement."));
   k.push_back(integer("generate[].aggregates.max_attempts", kAtLeastOne, "5000",
                       "Position draws per aggregate before it is given up."));
-  k.push_back(integer("generate[].aggregates.seed", Interval{0, kInf, false, true}, "from run.seed",
-                      "Own seed of the placement, ITZ and voids: other aggregates in the same compacted packing "
-                      "(which a genesis_cache then reuses)."));
+  k.push_back(integer(
+      "generate[].aggregates.seed", Interval{0, kInf, false, true}, "from run.seed",
+      "Own seed of the placement, ITZ and voids: other aggregates in the same compacted packing "
+      "(which a genesis_cache then reuses)."));
   k.push_back(
       only_for(text("generate[].path", true, "",
                     "Text file of \"id x y z r\" rows (SI), relative to the scenario file."),
@@ -327,29 +366,32 @@ std::vector<KeySpec> build_keys() {
                               "Box region: highest corner, above min on every axis (required for "
                               "region = \"box\")."),
                        fill));
-  k.push_back(only_for(choice("generate[].sizes", true, "", {"normal", "uniform", "table"},
-                              "Grain diameters, drawn by number: a truncated normal, uniform between "
-                              "min and max, or a grading table by mass (psd_file)."),
-                       fill));
-  k.push_back(only_for(quantity("generate[].mean_diameter", kLength, kPositive, false, "",
-                                "normal: mean of the normal (with sd_diameter; or give uniformity and d50)."),
-                       fill));
+  k.push_back(
+      only_for(choice("generate[].sizes", true, "", {"normal", "uniform", "table"},
+                      "Grain diameters, drawn by number: a truncated normal, uniform between "
+                      "min and max, or a grading table by mass (psd_file)."),
+               fill));
+  k.push_back(only_for(
+      quantity("generate[].mean_diameter", kLength, kPositive, false, "",
+               "normal: mean of the normal (with sd_diameter; or give uniformity and d50)."),
+      fill));
   k.push_back(only_for(quantity("generate[].sd_diameter", kLength, kNonNegative, false, "",
                                 "normal: standard deviation of the normal; 0 = equal grains."),
                        fill));
-  k.push_back(only_for(quantity("generate[].uniformity", kDimensionless, Interval{1, kInf, false, true},
-                                false, "",
-                                "normal: uniformity coefficient Cu = D60 / D10 of the grading by mass "
-                                "(seed: 1.07), with d50; sets mean and sd."),
-                       fill));
-  k.push_back(only_for(quantity("generate[].d50", kLength, kPositive, false, "",
-                                "normal: median diameter D50 by mass (seed: 1.36 mm), with uniformity."),
-                       fill));
-  k.push_back(only_for(quantity("generate[].min_diameter", kLength, kNonNegative, false,
-                                "mean - 3 sd",
-                                "normal: lower truncation (optional); uniform: smallest diameter "
-                                "(required, > 0)."),
-                       fill));
+  k.push_back(only_for(
+      quantity("generate[].uniformity", kDimensionless, Interval{1, kInf, false, true}, false, "",
+               "normal: uniformity coefficient Cu = D60 / D10 of the grading by mass "
+               "(seed: 1.07), with d50; sets mean and sd."),
+      fill));
+  k.push_back(
+      only_for(quantity("generate[].d50", kLength, kPositive, false, "",
+                        "normal: median diameter D50 by mass (seed: 1.36 mm), with uniformity."),
+               fill));
+  k.push_back(
+      only_for(quantity("generate[].min_diameter", kLength, kNonNegative, false, "mean - 3 sd",
+                        "normal: lower truncation (optional); uniform: smallest diameter "
+                        "(required, > 0)."),
+               fill));
   k.push_back(only_for(quantity("generate[].max_diameter", kLength, kPositive, false, "mean + 3 sd",
                                 "normal: upper truncation (optional); uniform: largest diameter "
                                 "(required)."),
@@ -362,9 +404,10 @@ std::vector<KeySpec> build_keys() {
   k.push_back(only_for(integer("generate[].count", kAtLeastOne, "",
                                "Number of grains (exactly one of count / solid_fraction)."),
                        fill));
-  k.push_back(only_for(quantity("generate[].solid_fraction", kDimensionless, kUnitOpen, false, "",
-                                "Grains drawn until their volume is this fraction of the region's."),
-                       fill));
+  k.push_back(
+      only_for(quantity("generate[].solid_fraction", kDimensionless, kUnitOpen, false, "",
+                        "Grains drawn until their volume is this fraction of the region's."),
+               fill));
   k.push_back(only_for(quantity("generate[].min_gap", kLength, kNonNegative, false, "0",
                                 "Clearance kept between grains and to the region's boundary."),
                        fill));
@@ -375,164 +418,208 @@ std::vector<KeySpec> build_keys() {
   k.push_back(vector("generate[].velocity", kVelocity, false, "[0, 0, 0]", "Initial velocity."));
 
   // [[bond_type]], [[bond]]
-  k.push_back(entries("bond_type", "Bond properties: parallel bonds (Potyondy & Cundall 2004, seed eqs. 3.5-3.7) "
-                                   "or displacement-softening contact bonds (seed sec. 6.3.1)."));
+  k.push_back(
+      entries("bond_type",
+              "Bond properties: parallel bonds (Potyondy & Cundall 2004, seed eqs. 3.5-3.7) "
+              "or displacement-softening contact bonds (seed sec. 6.3.1)."));
   k.push_back(text("bond_type[].name", true, "", "Unique name, used by generators and [[bond]]."));
-  k.push_back(choice("bond_type[].model", false, "\"parallel\"", {"parallel", "softening"},
-                     "Bond model: \"parallel\" (a bonded cylinder carrying force and moment) or "
-                     "\"softening\" (a contact bond whose force softens linearly after its peak, seed fig. 6.6). "
-                     "One model per scenario."));
+  k.push_back(choice(
+      "bond_type[].model", false, "\"parallel\"", {"parallel", "softening"},
+      "Bond model: \"parallel\" (a bonded cylinder carrying force and moment) or "
+      "\"softening\" (a contact bond whose force softens linearly after its peak, seed fig. 6.6). "
+      "One model per scenario."));
   k.push_back(quantity("bond_type[].radius_multiplier", kDimensionless, kPositive, false, "1",
                        "Bond radius / smaller ball radius."));
-  k.push_back(quantity("bond_type[].normal_stiffness", kStiffnessPerArea, kPositive, false, "",
-                       "Normal stiffness per unit area kn (seed table 3.1: 1.6e13 N/m^3); or give young."));
+  k.push_back(
+      quantity("bond_type[].normal_stiffness", kStiffnessPerArea, kPositive, false, "",
+               "Normal stiffness per unit area kn (seed table 3.1: 1.6e13 N/m^3); or give young."));
   k.push_back(quantity("bond_type[].shear_stiffness", kStiffnessPerArea, kPositive, false,
                        "normal_stiffness", "Shear stiffness per unit area ks."));
-  k.push_back(quantity("bond_type[].young", kPressure, kPositive, false, "",
-                       "Bond modulus: parallel kn = E / (R_a + R_b) per bond (seed ch. 4); softening (required): "
-                       "k_nl = the mean of the balls' 4 R E = 2 E (R_a + R_b) (seed eq. 6.6 and sec. 6.3.1)."));
+  k.push_back(quantity(
+      "bond_type[].young", kPressure, kPositive, false, "",
+      "Bond modulus: parallel kn = E / (R_a + R_b) per bond (seed ch. 4); softening (required): "
+      "k_nl = the mean of the balls' 4 R E = 2 E (R_a + R_b) (seed eq. 6.6 and sec. 6.3.1)."));
   k.push_back(quantity("bond_type[].shear_modulus", kPressure, kPositive, false, "young / 2.5",
                        "ks = G / (R_a + R_b) per bond, with young."));
-  k.push_back(quantity("bond_type[].tensile_strength", kPressure, kPositive, true, "",
-                       "Normal strength sigma_c (mean when scattered); softening: sigma_t, F_max = A0 sigma_t with "
-                       "A0 = pi (R_a + R_b)^2 / 4 (seed eq. 6.3)."));
-  k.push_back(quantity("bond_type[].shear_strength", kPressure, kPositive, false, "tensile_strength",
-                       "Shear strength tau_c (mean when scattered)."));
-  k.push_back(quantity("bond_type[].strength_ratio", kDimensionless, kPositive, false, "",
-                       "softening: tau / sigma_t, instead of shear_strength; applies to each bond's drawn "
-                       "sigma_t (seed table 6.2: 20)."));
+  k.push_back(quantity(
+      "bond_type[].tensile_strength", kPressure, kPositive, true, "",
+      "Normal strength sigma_c (mean when scattered); softening: sigma_t, F_max = A0 sigma_t with "
+      "A0 = pi (R_a + R_b)^2 / 4 (seed eq. 6.3)."));
+  k.push_back(quantity("bond_type[].shear_strength", kPressure, kPositive, false,
+                       "tensile_strength", "Shear strength tau_c (mean when scattered)."));
+  k.push_back(
+      quantity("bond_type[].strength_ratio", kDimensionless, kPositive, false, "",
+               "softening: tau / sigma_t, instead of shear_strength; applies to each bond's drawn "
+               "sigma_t (seed table 6.2: 20)."));
   k.push_back(quantity("bond_type[].stiffness_ratio", kDimensionless, kPositive, false, "1",
                        "softening: k_nl / k_sl (seed table 6.2: 6)."));
-  k.push_back(quantity("bond_type[].fracture_energy", kStiffness, kPositive, false, "",
-                       "softening: G_f; the area under the normal force-opening curve is G_f A0, which sets the "
-                       "softening stiffness (seed eq. 6.9; table 6.2: 80 N/m).  Give this or ultimate_opening."));
-  k.push_back(quantity("bond_type[].ultimate_opening", kLength, kPositive, false, "",
-                       "softening: the opening u_f at which the force is back to zero, so G_f = sigma_t u_f / 2 "
-                       "scales with the strength (the seed's aggregates, sec. 6.4.2)."));
-  k.push_back(choice("bond_type[].shear_softening", false, "\"shape\"", {"shape", "energy", "brittle"},
-                     "softening: how the shear force falls after its peak.  \"shape\": as the normal one, scaled "
-                     "(the same u_f / u_p); \"energy\": the area under the shear curve is G_f A0 as under the "
-                     "normal one, brittle where the elastic part alone holds more (table 6.2's ratios: every "
-                     "bond); \"brittle\": the bond fails when the shear force reaches F_max^s."));
-  k.push_back(choice("bond_type[].contact_shear", false, "\"parallel\"", {"parallel", "off"},
-                     "softening: the contact law's tangential spring and friction at a bonded contact.  "
-                     "\"parallel\": they act alongside the bond's shear spring; \"off\": the bond alone carries "
-                     "the shear (k_sl, F_max^s) until it breaks, as in a contact-bond model, and the contact's "
-                     "spring starts from zero after the break."));
+  k.push_back(quantity(
+      "bond_type[].fracture_energy", kStiffness, kPositive, false, "",
+      "softening: G_f; the area under the normal force-opening curve is G_f A0, which sets the "
+      "softening stiffness (seed eq. 6.9; table 6.2: 80 N/m).  Give this or ultimate_opening."));
+  k.push_back(quantity(
+      "bond_type[].ultimate_opening", kLength, kPositive, false, "",
+      "softening: the opening u_f at which the force is back to zero, so G_f = sigma_t u_f / 2 "
+      "scales with the strength (the seed's aggregates, sec. 6.4.2)."));
+  k.push_back(choice(
+      "bond_type[].shear_softening", false, "\"shape\"", {"shape", "energy", "brittle"},
+      "softening: how the shear force falls after its peak.  \"shape\": as the normal one, scaled "
+      "(the same u_f / u_p); \"energy\": the area under the shear curve is G_f A0 as under the "
+      "normal one, brittle where the elastic part alone holds more (table 6.2's ratios: every "
+      "bond); \"brittle\": the bond fails when the shear force reaches F_max^s."));
+  k.push_back(choice(
+      "bond_type[].contact_shear", false, "\"parallel\"", {"parallel", "off"},
+      "softening: the contact law's tangential spring and friction at a bonded contact.  "
+      "\"parallel\": they act alongside the bond's shear spring; \"off\": the bond alone carries "
+      "the shear (k_sl, F_max^s) until it breaks, as in a contact-bond model, and the contact's "
+      "spring starts from zero after the break."));
   k.push_back(choice("bond_type[].strength_distribution", false, "\"constant\"",
                      {"constant", "normal", "weibull"},
                      "Per-bond scatter of both strengths, drawn from run.seed."));
-  k.push_back(quantity("bond_type[].strength_cv", kDimensionless, kNonNegative, false, "0",
-                       "normal: standard deviation / mean (draws below 1 % of the mean are redrawn)."));
+  k.push_back(
+      quantity("bond_type[].strength_cv", kDimensionless, kNonNegative, false, "0",
+               "normal: standard deviation / mean (draws below 1 % of the mean are redrawn)."));
   k.push_back(quantity("bond_type[].weibull_modulus", kDimensionless, kPositive, false, "",
                        "weibull: shape m; the scale is set so the mean is the given strength."));
   k.push_back(entries("bond", "Explicit bonds between scenario particles."));
-  k.push_back(of_type(integer("bond[].particles", kNonNegative, "", "The two particle indices (required)."),
-                      VT::kIntegerArray));
+  k.push_back(
+      of_type(integer("bond[].particles", kNonNegative, "", "The two particle indices (required)."),
+              VT::kIntegerArray));
   k.push_back(text("bond[].type", true, "", "Bond type name."));
 
   // [lab]
   const std::vector<std::string> shield{"shielding"};
   k.push_back(table("lab", "Laboratory preset: adds walls, stages and results (seed ch. 3)."));
-  k.push_back(choice("lab.test", true, "", {"single_grain_crush", "shielding", "oedometer", "brazilian", "uniaxial"},
-                     "The test; single_grain_crush and shielding crush the first hcp_cluster generator's grain; "
-                     "brazilian and uniaxial load the first bonded_specimen (seed sec. 6.2, lab/concrete_lab.hpp)."));
-  k.push_back(text("lab.platen_material", false, "the grain's material", "Material of the platens."));
+  k.push_back(choice(
+      "lab.test", true, "",
+      {"single_grain_crush", "shielding", "oedometer", "brazilian", "uniaxial"},
+      "The test; single_grain_crush and shielding crush the first hcp_cluster generator's grain; "
+      "brazilian and uniaxial load the first bonded_specimen (seed sec. 6.2, "
+      "lab/concrete_lab.hpp)."));
+  k.push_back(
+      text("lab.platen_material", false, "the grain's material", "Material of the platens."));
   k.push_back(quantity("lab.platen_velocity", kVelocity, kPositive, true, "",
                        "Approach speed of each moving platen."));
   k.push_back(boolean("lab.bottom_fixed", "false", "Only the top platen moves."));
-  k.push_back(quantity("lab.force_drop", kDimensionless, kUnitOpen, false, "0.3",
-                       "First fragmentation: the platen force falls below (1 - drop) x its running peak."));
-  k.push_back(quantity("lab.split_fraction", kDimensionless, kUnitClosedOpen, false, "0.1",
-                       "... or when the largest bonded piece has lost this fraction of the mass (0: off)."));
+  k.push_back(
+      quantity("lab.force_drop", kDimensionless, kUnitOpen, false, "0.3",
+               "First fragmentation: the platen force falls below (1 - drop) x its running peak."));
+  k.push_back(quantity(
+      "lab.split_fraction", kDimensionless, kUnitClosedOpen, false, "0.1",
+      "... or when the largest bonded piece has lost this fraction of the mass (0: off)."));
   k.push_back(quantity("lab.post_peak_displacement", kLength, kPositive, false, "2 % of D",
                        "Further platen approach after the first fragmentation."));
   k.push_back(quantity("lab.max_displacement", kLength, kPositive, false, "25 % of D",
                        "Stop loading here if no fragmentation was seen."));
   k.push_back(quantity("lab.kappa", kDimensionless, kPositive, false, "0.9",
                        "Strength sigma = kappa F / d^2 (seed eq. 3.1)."));
-  k.push_back(integer("lab.settle_steps", kNonNegative, "0", "Steps under gravity before loading."));
+  k.push_back(
+      integer("lab.settle_steps", kNonNegative, "0", "Steps under gravity before loading."));
   k.push_back(only_for(text("lab.shield_layout", true, "",
                             "\"N1xN2\" of seed table 3.2 (e.g. \"10x3\") or \"random\"."),
                        shield));
-  k.push_back(only_for(integer("lab.shield_count", kAtLeastOne, "", "Walls of a random layout."), shield));
+  k.push_back(
+      only_for(integer("lab.shield_count", kAtLeastOne, "", "Walls of a random layout."), shield));
   k.push_back(only_for(quantity("lab.shield_radius", kLength, kPositive, false, "0.05 mm",
                                 "Radius of the shielding disks."),
                        shield));
-  k.push_back(only_for(text("lab.shield_material", false, "platen_material", "Material of the shielding walls."),
-                       shield));
-  k.push_back(only_for(quantity("lab.shield_velocity", kVelocity, kPositive, false, "platen_velocity",
-                                "Approach speed of the shielding walls until the first bond breaks."),
-                       shield));
-  k.push_back(only_for(quantity("lab.shield_max_travel", kLength, kPositive, false, "0.5 x ball radius",
-                                "The shielding walls also stop after moving this far (no bond broke)."),
-                       shield));
+  k.push_back(only_for(
+      text("lab.shield_material", false, "platen_material", "Material of the shielding walls."),
+      shield));
+  k.push_back(
+      only_for(quantity("lab.shield_velocity", kVelocity, kPositive, false, "platen_velocity",
+                        "Approach speed of the shielding walls until the first bond breaks."),
+               shield));
+  k.push_back(
+      only_for(quantity("lab.shield_max_travel", kLength, kPositive, false, "0.5 x ball radius",
+                        "The shielding walls also stop after moving this far (no bond broke)."),
+               shield));
 
   // [lab] test = "oedometer"
   const std::vector<std::string> oedo{"oedometer"};
   k.push_back(only_for(quantity("lab.cell_diameter", kLength, kPositive, true, "",
-                                "Inner diameter of the cylindrical cell (seed: 15 mm)."), oedo));
-  k.push_back(only_for(quantity("lab.cell_height", kLength, kPositive, true, "",
-                                "Height of the cell; the grains must lie inside it (seed fill region: 30 mm)."), oedo));
-  k.push_back(only_for(text("lab.cell_material", false, "platen_material", "Material of the cell wall and platens."),
+                                "Inner diameter of the cylindrical cell (seed: 15 mm)."),
                        oedo));
+  k.push_back(only_for(
+      quantity("lab.cell_height", kLength, kPositive, true, "",
+               "Height of the cell; the grains must lie inside it (seed fill region: 30 mm)."),
+      oedo));
+  k.push_back(only_for(
+      text("lab.cell_material", false, "platen_material", "Material of the cell wall and platens."),
+      oedo));
   k.push_back(only_for(quantity("lab.axial_strain", kDimensionless, kUnitOpen, false, "0.1548",
-                                "Compress to this axial strain (seed: 15.48 %)."), oedo));
-  k.push_back(only_for(quantity("lab.sample_height", kLength, kPositive, false, "",
-                                "After deposition, grains centred above it are removed (seed: 12.25 mm)."), oedo));
+                                "Compress to this axial strain (seed: 15.48 %)."),
+                       oedo));
+  k.push_back(
+      only_for(quantity("lab.sample_height", kLength, kPositive, false, "",
+                        "After deposition, grains centred above it are removed (seed: 12.25 mm)."),
+               oedo));
   k.push_back(only_for(quantity("lab.deposit_ratio", kDimensionless, kPositive, false, "1e-3",
-                                "Deposition ends when the unbalanced-force ratio falls below it."), oedo));
-  k.push_back(only_for(quantity("lab.deposit_friction", kDimensionless, kNonNegative, false, "the materials'",
-                                "Friction of the grain materials (all but cell_material) during the deposit, "
-                                "restored for the compression: lower gives a denser specimen."),
+                                "Deposition ends when the unbalanced-force ratio falls below it."),
                        oedo));
-  k.push_back(only_for(quantity("lab.compress_dt", kTime, kPositive, false, "the run's step",
-                                "Time step of the compression stage.  With run.density_scaling the balls of "
-                                "fragment clusters then get the inertia this step needs (docs/user-guide.md)."),
-                       oedo));
-  k.push_back(only_for(quantity("lab.wall_friction", kDimensionless, kNonNegative, false, "mixing rule",
-                                "Friction coefficient between the grains and the cell and platens (brazilian, "
-                                "uniaxial: the platens; a large value makes the seed's fixed ends)."),
-                       {"oedometer", "brazilian", "uniaxial"}));
-  k.push_back(only_for(of_type(quantity("lab.psd_strains", kDimensionless, kAny, false, "",
-                                        "Axial strains at which psd/psd_<k>.csv is written (seed: 0, 4.40, "
-                                        "7.12, 11.28, 15.48 %)."),
-                               VT::kQuantityArray),
-                       oedo));
+  k.push_back(only_for(
+      quantity("lab.deposit_friction", kDimensionless, kNonNegative, false, "the materials'",
+               "Friction of the grain materials (all but cell_material) during the deposit, "
+               "restored for the compression: lower gives a denser specimen."),
+      oedo));
+  k.push_back(only_for(
+      quantity("lab.compress_dt", kTime, kPositive, false, "the run's step",
+               "Time step of the compression stage.  With run.density_scaling the balls of "
+               "fragment clusters then get the inertia this step needs (docs/user-guide.md)."),
+      oedo));
+  k.push_back(only_for(
+      quantity("lab.wall_friction", kDimensionless, kNonNegative, false, "mixing rule",
+               "Friction coefficient between the grains and the cell and platens (brazilian, "
+               "uniaxial: the platens; a large value makes the seed's fixed ends)."),
+      {"oedometer", "brazilian", "uniaxial"}));
+  k.push_back(
+      only_for(of_type(quantity("lab.psd_strains", kDimensionless, kAny, false, "",
+                                "Axial strains at which psd/psd_<k>.csv is written (seed: 0, 4.40, "
+                                "7.12, 11.28, 15.48 %)."),
+                       VT::kQuantityArray),
+               oedo));
 
   // [breakage]
-  k.push_back(table("breakage", "Replacement breakage of grains (seed ch. 4): a sphere whose criterion stress "
-                                "reaches its strength is replaced by fragments."));
-  k.push_back(choice("breakage.criterion", false, "max_contact_force",
-                     {"max_contact_force", "mean_stress", "octahedral_shear", "tsoungui", "mean_normal_force"},
-                     "Stress compared with the strength: F_max/d^2 (seed), p, q, (s1 - 3 s3)/2, mean F_n/d^2."));
+  k.push_back(table("breakage",
+                    "Replacement breakage of grains (seed ch. 4): a sphere whose criterion stress "
+                    "reaches its strength is replaced by fragments."));
+  k.push_back(choice(
+      "breakage.criterion", false, "max_contact_force",
+      {"max_contact_force", "mean_stress", "octahedral_shear", "tsoungui", "mean_normal_force"},
+      "Stress compared with the strength: F_max/d^2 (seed), p, q, (s1 - 3 s3)/2, mean F_n/d^2."));
   k.push_back(choice("breakage.strength", false, "weibull", {"weibull", "constant"},
-                     "Per-grain strength: Weibull with size effect, P_s = exp[-(d/d0)^3 (s/sigma0)^m], or sigma0."));
+                     "Per-grain strength: Weibull with size effect, P_s = exp[-(d/d0)^3 "
+                     "(s/sigma0)^m], or sigma0."));
   k.push_back(quantity("breakage.sigma0", kPressure, kPositive, true, "",
                        "Characteristic strength at d0 (seed table 4.2: 12 MPa)."));
   k.push_back(quantity("breakage.weibull_modulus", kDimensionless, kPositive, false, "3",
                        "Weibull modulus m (seed table 4.2: 3)."));
   k.push_back(quantity("breakage.reference_diameter", kLength, kPositive, false,
                        "mean initial diameter of the breakable grains", "d0 of the size effect."));
-  k.push_back(integer("breakage.check_every", kAtLeastOne, "10", "Steps between breakage checks (seed: 10)."));
+  k.push_back(integer("breakage.check_every", kAtLeastOne, "10",
+                      "Steps between breakage checks (seed: 10)."));
   k.push_back(quantity("breakage.min_diameter", kLength, kNonNegative, false, "0",
                        "Smaller spheres never split (seed: 0.2 mm, the XCT resolution)."));
   k.push_back(integer("breakage.max_generations", kAtLeastOne, "4",
                       "Generations of particles, the originals counted as the first (seed: 4)."));
   k.push_back(choice("breakage.plane", false, "seed",
-                     {"seed", "max_tensile_stress", "max_contact_force", "force_chain", "three_largest_forces",
-                      "weighted_distance"},
+                     {"seed", "max_tensile_stress", "max_contact_force", "force_chain",
+                      "three_largest_forces", "weighted_distance"},
                      "Breakage plane rule: the seed's (sec. 4.4) or M1-M5 of seed sec. 4.3.2."));
   k.push_back(choice("breakage.fragments", false, "hybrid17",
                      {"hybrid17", "mcdowell_de_bono", "lobo_guerrero", "ciantia14"},
                      "Fragment template: two bonded 17-ball clusters (seed), 2, 8 or 14 spheres."));
-  k.push_back(choice("breakage.mass", false, "lose", {"lose", "conserve"},
-                     "lose: the volume outside the fragments is lost as fines; conserve: denser fragments."));
-  k.push_back(quantity("breakage.surface_energy", kStiffness, kNonNegative, false, "0.5 N/m",
-                       "Surface free energy Gamma [J/m^2 = N/m] (seed sec. 5.3.4: 0.5; rocks 0.3-1.0): history "
-                       "column breakage_surface_energy = Gamma x surface_created."));
-  k.push_back(text("breakage.fragment_bond", false, "", "[[bond_type]] joining the balls of a bonded fragment."));
-  k.push_back(of_type(text("breakage.materials", false, "all", "Breakable materials."), VT::kStringArray));
+  k.push_back(choice(
+      "breakage.mass", false, "lose", {"lose", "conserve"},
+      "lose: the volume outside the fragments is lost as fines; conserve: denser fragments."));
+  k.push_back(quantity(
+      "breakage.surface_energy", kStiffness, kNonNegative, false, "0.5 N/m",
+      "Surface free energy Gamma [J/m^2 = N/m] (seed sec. 5.3.4: 0.5; rocks 0.3-1.0): history "
+      "column breakage_surface_energy = Gamma x surface_created."));
+  k.push_back(text("breakage.fragment_bond", false, "",
+                   "[[bond_type]] joining the balls of a bonded fragment."));
+  k.push_back(
+      of_type(text("breakage.materials", false, "all", "Breakable materials."), VT::kStringArray));
 
   // [[wall]]
   const std::vector<std::string> flat{"plane", "disk"};
@@ -573,7 +660,9 @@ std::vector<KeySpec> build_keys() {
                        "cylinder cell's cross-section for a plane)."));
 
   // [[stage]]
-  k.push_back(entries("stage", "Stages, run in order; at least one unless [lab] adds its own (they run first).", false));
+  k.push_back(entries(
+      "stage", "Stages, run in order; at least one unless [lab] adds its own (they run first).",
+      false));
   k.push_back(text("stage[].name", false, "\"stage-N\"", "Unique name, reported in run.json."));
   k.push_back(table("stage[].until", "Stop rule: exactly one of the keys below.", true));
   k.push_back(quantity("stage[].until.time", kTime, kPositive, false, "", "Stage duration."));
@@ -595,18 +684,19 @@ std::vector<KeySpec> build_keys() {
                        "Stop when the mean unbalanced force ratio falls below it."));
   k.push_back(integer("stage[].until.bonds_broken", kAtLeastOne, "",
                       "Stop when this many bonds have failed since the stage start."));
-  k.push_back(table("stage[].until.fragmentation",
-                    "Stop a set approach after the loading force first drops (see the user guide)."));
+  k.push_back(
+      table("stage[].until.fragmentation",
+            "Stop a set approach after the loading force first drops (see the user guide)."));
   k.push_back(text("stage[].until.fragmentation.wall", false, "\"top\"", "Loading wall."));
   k.push_back(text("stage[].until.fragmentation.base_wall", false, "\"bottom\"", "Opposite wall."));
   k.push_back(quantity("stage[].until.fragmentation.drop", kDimensionless, kUnitOpen, false, "0.3",
                        "Fraction of the running peak force lost at fragmentation."));
-  k.push_back(quantity("stage[].until.fragmentation.split", kDimensionless, kUnitClosedOpen, false, "0.1",
-                       "... or the mass fraction the largest bonded piece lost (0: off)."));
+  k.push_back(quantity("stage[].until.fragmentation.split", kDimensionless, kUnitClosedOpen, false,
+                       "0.1", "... or the mass fraction the largest bonded piece lost (0: off)."));
   k.push_back(quantity("stage[].until.fragmentation.then", kLength, kNonNegative, true, "",
                        "Further approach of the walls after the drop."));
-  k.push_back(quantity("stage[].until.fragmentation.max_displacement", kLength, kPositive, false, "",
-                       "Stop anyway at this approach (no fragmentation found)."));
+  k.push_back(quantity("stage[].until.fragmentation.max_displacement", kLength, kPositive, false,
+                       "", "Stop anyway at this approach (no fragmentation found)."));
   k.push_back({"stage[].set",
                VT::kOpenTable,
                {},
@@ -649,12 +739,14 @@ std::vector<KeySpec> build_keys() {
                       VT::kStepsOrTime));
   k.push_back(integer("output.checkpoint_every", kAtLeastOne, "",
                       "Steps between periodic checkpoints; none if absent."));
-  k.push_back(integer("output.fragments_every", kAtLeastOne, "",
-                      "Steps between fragments/fragments_<step>.csv files (bonded runs); fragments.csv "
-                      "is always written at the end."));
+  k.push_back(
+      integer("output.fragments_every", kAtLeastOne, "",
+              "Steps between fragments/fragments_<step>.csv files (bonded runs); fragments.csv "
+              "is always written at the end."));
 
   // [sweep]: read by `fragdem sweep`; `fragdem run` ignores it.
-  k.push_back(table("sweep", "Parameter sweep for `fragdem sweep FILE` (ignored by `fragdem run`)."));
+  k.push_back(
+      table("sweep", "Parameter sweep for `fragdem sweep FILE` (ignored by `fragdem run`)."));
   k.push_back({"sweep.parameters",
                VT::kOpenTable,
                {},
@@ -665,8 +757,9 @@ std::vector<KeySpec> build_keys() {
                {},
                "Scenario keys (as for --set, e.g. \"material[0].friction\") mapped to a list of "
                "values, or to a range table { from, to, count, scale = \"linear\" | \"log\" }."});
-  k.push_back(choice("sweep.combine", false, "\"grid\"", {"grid", "zip"},
-                     "grid: every combination of the parameter lists; zip: the i-th values together."));
+  k.push_back(
+      choice("sweep.combine", false, "\"grid\"", {"grid", "zip"},
+             "grid: every combination of the parameter lists; zip: the i-th values together."));
   k.push_back(integer("sweep.replicas", kAtLeastOne, "1",
                       "Runs per combination, with seeds run.seed, run.seed + 1, ..."));
   k.push_back(integer("sweep.jobs", kNonNegative, "0", "Runs at once (processes); 0 = all cores."));

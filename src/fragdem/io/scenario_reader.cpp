@@ -1,9 +1,9 @@
 #include "fragdem/io/scenario_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "fragdem/io/near_miss.hpp"
 #include "fragdem/io/scenario_overrides.hpp"

@@ -14,8 +14,8 @@
 #include "fragdem/genesis/flaws.hpp"
 #include "fragdem/genesis/hcp_cluster.hpp"
 #include "fragdem/genesis/touching_pairs.hpp"
-#include "fragdem/lab/bond_factory.hpp"
 #include "fragdem/io/aggregate_library.hpp"
+#include "fragdem/lab/bond_factory.hpp"
 #include "fragdem/lab/bonded_specimen.hpp"
 #include "fragdem/lab/concrete_aggregates.hpp"
 #include "fragdem/lab/crush_lab.hpp"
@@ -52,14 +52,16 @@ static world::Material to_material(const io::MaterialConfig& m) {
   }
   out.kn = m.kn.value_or(0.0);
   out.ks = m.ks.value_or(out.kn);
-  out.stiffness_from_moduli = m.law == world::LawKind::kLinear && !m.kn && (m.young || m.shear_modulus);
+  out.stiffness_from_moduli =
+      m.law == world::LawKind::kLinear && !m.kn && (m.young || m.shear_modulus);
   out.friction = m.friction;
   out.restitution = m.restitution;
   out.local_damping = m.local_damping;
   return out;
 }
 
-static void add_lattice(world::World& w, const io::LatticeGenerator& g, std::uint64_t seed, int index) {
+static void add_lattice(world::World& w, const io::LatticeGenerator& g, std::uint64_t seed,
+                        int index) {
   const int mat = w.material_index(g.material);
   const double density = w.materials[static_cast<std::size_t>(mat)].density;
   auto rng = random_stream(seed, "generate." + std::to_string(index));
@@ -73,7 +75,8 @@ static void add_lattice(world::World& w, const io::LatticeGenerator& g, std::uin
       }
 }
 
-static void add_xyzr_file(world::World& w, const io::XyzrFileGenerator& g, const std::string& scenario_file) {
+static void add_xyzr_file(world::World& w, const io::XyzrFileGenerator& g,
+                          const std::string& scenario_file) {
   namespace fs = std::filesystem;
   fs::path path = g.path;
   if (path.is_relative()) path = fs::path(scenario_file).parent_path() / path;
@@ -90,7 +93,8 @@ static void add_xyzr_file(world::World& w, const io::XyzrFileGenerator& g, const
     double id, x, y, z, r;
     if (!(ls >> id >> x >> y >> z >> r) || r <= 0) {
       SourcePosition where{path.string(), line_no, 1};
-      throw ScenarioError({{where, "generate.path", "expected 'id x y z r' with r > 0 (SI units)"}});
+      throw ScenarioError(
+          {{where, "generate.path", "expected 'id x y z r' with r > 0 (SI units)"}});
     }
     w.particles.add({r, Vec3(x, y, z), g.velocity, Vec3::Zero(), mat, false, density});
   }
@@ -103,7 +107,8 @@ static int bond_type_index(const io::Scenario& s, const std::string& name) {
 }
 
 // Bonds every pair of the given particles whose surfaces are within `gap`.
-static void bond_touching(world::World& w, std::span<const std::uint32_t> ids, double gap, BondFactory& factory) {
+static void bond_touching(world::World& w, std::span<const std::uint32_t> ids, double gap,
+                          BondFactory& factory) {
   auto& p = w.particles;
   std::vector<Vec3> x;
   std::vector<double> r;
@@ -120,7 +125,8 @@ static void bond_touching(world::World& w, std::span<const std::uint32_t> ids, d
 }
 
 // A crushable grain (seed sec. 3.2.2 and 3.4): HCP balls in a sphere, flaws, bonds.
-static void add_hcp_cluster(world::World& w, const io::Scenario& s, const io::HcpClusterGenerator& g, int index) {
+static void add_hcp_cluster(world::World& w, const io::Scenario& s,
+                            const io::HcpClusterGenerator& g, int index) {
   const int mat = w.material_index(g.material);
   const double density = w.materials[static_cast<std::size_t>(mat)].density;
   genesis::HcpClusterSpec spec;
@@ -131,14 +137,19 @@ static void add_hcp_cluster(world::World& w, const io::Scenario& s, const io::Hc
   spec.center = g.center;
   std::vector<Vec3> centres = genesis::hcp_cluster(spec);
   if (centres.empty())
-    throw ScenarioError({{g.where, "generate", "the grain holds no whole ball; expected diameter well above 2 x radius"}});
+    throw ScenarioError(
+        {{g.where, "generate",
+          "the grain holds no whole ball; expected diameter well above 2 x radius"}});
   try {
-    const std::uint64_t flaw_seed = mix_seed(s.run.seed ^ hash_name("flaws." + std::to_string(index)));
+    const std::uint64_t flaw_seed =
+        mix_seed(s.run.seed ^ hash_name("flaws." + std::to_string(index)));
     if (g.porosity > 0) {
-      const auto f = genesis::make_flaws(centres, g.radius, genesis::PorosityFlaws{g.porosity}, flaw_seed);
+      const auto f =
+          genesis::make_flaws(centres, g.radius, genesis::PorosityFlaws{g.porosity}, flaw_seed);
       centres = genesis::remove_indices(centres, f.removed);
     } else if (g.flaw_count > 0) {
-      const auto f = genesis::make_flaws(centres, g.radius, genesis::ClusteredFlaws{g.flaw_count, g.flaw_size}, flaw_seed);
+      const auto f = genesis::make_flaws(
+          centres, g.radius, genesis::ClusteredFlaws{g.flaw_count, g.flaw_size}, flaw_seed);
       centres = genesis::remove_indices(centres, f.removed);
     }
   } catch (const std::invalid_argument& e) {
@@ -162,7 +173,8 @@ static void add_explicit_bonds(world::World& w, const io::Scenario& s) {
     factories.emplace_back(s.bond_types[k], static_cast<int>(k), s.run.seed ^ 0x5bd1e995ULL);
   auto& p = w.particles;
   for (const auto& b : s.bonds) {
-    const auto ia = p.slot_of(static_cast<std::uint32_t>(b.a)), ib = p.slot_of(static_cast<std::uint32_t>(b.b));
+    const auto ia = p.slot_of(static_cast<std::uint32_t>(b.a)),
+               ib = p.slot_of(static_cast<std::uint32_t>(b.b));
     const int type = bond_type_index(s, b.type);
     w.bonds.add(static_cast<std::uint32_t>(b.a), static_cast<std::uint32_t>(b.b),
                 factories[static_cast<std::size_t>(type)].make(p.radius[ia], p.radius[ib]),
@@ -187,8 +199,10 @@ static void check_generated_inside_cylinders(const io::Scenario& s, const world:
       if (rho + w.particles.radius[i] > cyl.radius * (1 + 1e-9)) {
         issues.push_back({wc.where, "wall." + cyl.name,
                           "generated particle " + std::to_string(i) + " reaches " +
-                              std::to_string(rho + w.particles.radius[i]) + " m from the axis, outside the cylinder radius " +
-                              std::to_string(cyl.radius) + " m; move the generator or widen the cell"});
+                              std::to_string(rho + w.particles.radius[i]) +
+                              " m from the axis, outside the cylinder radius " +
+                              std::to_string(cyl.radius) +
+                              " m; move the generator or widen the cell"});
         ++reported;
       }
     }
@@ -197,17 +211,20 @@ static void check_generated_inside_cylinders(const io::Scenario& s, const world:
 
 // The aggregates of a concrete specimen (seed sec. 6.3.3), or nothing for mortar.  Their own
 // seed, when given, varies the aggregates in the same packing (which a genesis cache reuses).
-static std::optional<ConcreteLayout> concrete_layout(const io::Scenario& s, const io::BondedSpecimenGenerator& g,
-                                                     const BondedSpecimen& specimen, std::uint64_t seed) {
+static std::optional<ConcreteLayout> concrete_layout(const io::Scenario& s,
+                                                     const io::BondedSpecimenGenerator& g,
+                                                     const BondedSpecimen& specimen,
+                                                     std::uint64_t seed) {
   if (!g.aggregates) return std::nullopt;
   const auto& a = *g.aggregates;
-  const auto templates =
-      io::load_aggregate_templates((std::filesystem::path(s.file).parent_path() / a.templates).string());
+  const auto templates = io::load_aggregate_templates(
+      (std::filesystem::path(s.file).parent_path() / a.templates).string());
   const std::uint64_t own = mix_seed(a.seed.value_or(seed) ^ hash_name("aggregates"));
   try {
     return lay_out_concrete(specimen, g, templates, own);
   } catch (const std::exception& e) {
-    throw ScenarioError({{a.where, "generate.aggregates", std::string("concrete genesis failed: ") + e.what()}});
+    throw ScenarioError(
+        {{a.where, "generate.aggregates", std::string("concrete genesis failed: ") + e.what()}});
   }
 }
 
@@ -217,43 +234,52 @@ static std::optional<ConcreteLayout> concrete_layout(const io::Scenario& s, cons
 // its density taken as its rho_mat.  Concrete: aggregate balls take the aggregate material,
 // deleted (void) balls and removed (ITZ) bonds are left out, and the bonds of the aggregate and
 // interface zones take their bond types' properties while keeping their relaxed state.
-static void add_bonded_specimen(world::World& w, const io::Scenario& s, const io::BondedSpecimenGenerator& g,
-                                int index, int threads, std::vector<SpecimenReport>& reports) {
+static void add_bonded_specimen(world::World& w, const io::Scenario& s,
+                                const io::BondedSpecimenGenerator& g, int index, int threads,
+                                std::vector<SpecimenReport>& reports) {
   const auto started = std::chrono::steady_clock::now();
   const int mat = w.material_index(g.material);
   const int type = bond_type_index(s, g.bond);
   BondFactory factory(s.bond_types[static_cast<std::size_t>(type)], type, s.run.seed);
-  const std::uint64_t seed = mix_seed(s.run.seed ^ hash_name("bonded_specimen." + std::to_string(index)));
+  const std::uint64_t seed =
+      mix_seed(s.run.seed ^ hash_name("bonded_specimen." + std::to_string(index)));
   BondedSpecimen specimen;
   try {
     const std::string cache =
-        g.genesis_cache.empty() ? "" : (std::filesystem::path(s.file).parent_path() / g.genesis_cache).string();
-    specimen = make_bonded_specimen(g, w.materials[static_cast<std::size_t>(mat)],
-                                    [&](double ra, double rb) { return factory.make(ra, rb); }, seed, threads, cache);
+        g.genesis_cache.empty()
+            ? ""
+            : (std::filesystem::path(s.file).parent_path() / g.genesis_cache).string();
+    specimen = make_bonded_specimen(
+        g, w.materials[static_cast<std::size_t>(mat)],
+        [&](double ra, double rb) { return factory.make(ra, rb); }, seed, threads, cache);
   } catch (const ScenarioError&) {
     throw;
   } catch (const StopRequested&) {
     throw;  // Ctrl-C, not a fault of the scenario
   } catch (const std::exception& e) {
-    throw ScenarioError({{g.where, "generate", std::string("specimen genesis failed: ") + e.what()}});
+    throw ScenarioError(
+        {{g.where, "generate", std::string("specimen genesis failed: ") + e.what()}});
   }
   const auto concrete = concrete_layout(s, g, specimen, seed);
   const int agg_mat = aggregate_material(g, w);
   if (g.material_density) {
-    w.materials[static_cast<std::size_t>(mat)].density = (1.0 + specimen.porosity) * *g.material_density;
-    if (agg_mat != mat) w.materials[static_cast<std::size_t>(agg_mat)].density *= 1.0 + specimen.porosity;
+    w.materials[static_cast<std::size_t>(mat)].density =
+        (1.0 + specimen.porosity) * *g.material_density;
+    if (agg_mat != mat)
+      w.materials[static_cast<std::size_t>(agg_mat)].density *= 1.0 + specimen.porosity;
   }
   std::vector<std::uint32_t> ids(specimen.centres.size(), UINT32_MAX);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (concrete && concrete->concrete.voids.is_deleted[i]) continue;
     const int m = concrete && concrete->concrete.fit.labels.label[i] >= 0 ? agg_mat : mat;
-    ids[i] = w.particles.add({specimen.radii[i], specimen.centres[i], Vec3::Zero(), Vec3::Zero(), m, false,
-                              w.materials[static_cast<std::size_t>(m)].density});
+    ids[i] = w.particles.add({specimen.radii[i], specimen.centres[i], Vec3::Zero(), Vec3::Zero(), m,
+                              false, w.materials[static_cast<std::size_t>(m)].density});
   }
   const auto& b = specimen.bonds;
   if (!w.bonds.empty() && w.bonds.model != b.model)
-    throw ScenarioError({{g.where, "generate.bond", "the specimen's bonds and the scenario's other bonds have "
-                                                    "different models; expected one bond model per scenario"}});
+    throw ScenarioError({{g.where, "generate.bond",
+                          "the specimen's bonds and the scenario's other bonds have "
+                          "different models; expected one bond model per scenario"}});
   std::optional<BondFactory> aggregate_bonds, interface_bonds;
   if (concrete) {
     const auto& a = *g.aggregates;
@@ -272,14 +298,19 @@ static void add_bonded_specimen(world::World& w, const io::Scenario& s, const io
       const auto& c = concrete->concrete;
       if (!c.bond_keep[k]) continue;
       if (c.itz.zone[k] == genesis::BondZone::kAggregate) retype = &*aggregate_bonds;
-      if (c.itz.zone[k] == genesis::BondZone::kInterface && interface_bonds) retype = &*interface_bonds;
+      if (c.itz.zone[k] == genesis::BondZone::kInterface && interface_bonds)
+        retype = &*interface_bonds;
     }
-    const world::BondParams p = retype ? retype->make(specimen.radii[ia], specimen.radii[ib]) : world::BondParams{};
-    w.bonds.add_copy(b, k, ids[ia], ids[ib], specimen.centres[ib] - specimen.centres[ia], retype ? &p : nullptr);
+    const world::BondParams p =
+        retype ? retype->make(specimen.radii[ia], specimen.radii[ib]) : world::BondParams{};
+    w.bonds.add_copy(b, k, ids[ia], ids[ib], specimen.centres[ib] - specimen.centres[ia],
+                     retype ? &p : nullptr);
   }
-  auto report = specimen_report(specimen, w.materials[static_cast<std::size_t>(mat)].density, w.bonds.size(),
-                                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
-  if (concrete) report.values.insert(report.values.end(), concrete->report.begin(), concrete->report.end());
+  auto report = specimen_report(
+      specimen, w.materials[static_cast<std::size_t>(mat)].density, w.bonds.size(),
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  if (concrete)
+    report.values.insert(report.values.end(), concrete->report.begin(), concrete->report.end());
   reports.push_back(std::move(report));
 }
 
@@ -333,18 +364,19 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_gen
         add_bonded_specimen(w, s, *b, static_cast<int>(k), threads, out.specimens);
       else
         check_bonded_specimen(s, *b);
-    }
-    else if (const auto* h = std::get_if<io::HcpClusterGenerator>(&s.generators[k]))
+    } else if (const auto* h = std::get_if<io::HcpClusterGenerator>(&s.generators[k]))
       add_hcp_cluster(w, s, *h, static_cast<int>(k));
     else if (const auto* f = std::get_if<io::RandomFillGenerator>(&s.generators[k])) {
-      if (auto issue = add_random_fill(w, *f, s.run.seed, static_cast<int>(k))) issues.push_back(*issue);
+      if (auto issue = add_random_fill(w, *f, s.run.seed, static_cast<int>(k)))
+        issues.push_back(*issue);
     } else
       add_xyzr_file(w, std::get<io::XyzrFileGenerator>(s.generators[k]), s.file);
   }
   add_explicit_bonds(w, s);
   double cylinder_area = 0;
   for (const auto& wc : s.walls)
-    if (wc.shape == world::WallShape::kCylinder) cylinder_area = std::numbers::pi * wc.radius * wc.radius;
+    if (wc.shape == world::WallShape::kCylinder)
+      cylinder_area = std::numbers::pi * wc.radius * wc.radius;
   for (const auto& wc : s.walls) {
     world::Wall wall;
     wall.name = wc.name;
@@ -368,14 +400,16 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_gen
         wall.servo_area = std::numbers::pi * wc.radius * wc.radius;
       else if (cylinder_area > 0)
         wall.servo_area = cylinder_area;
-      const bool stress_later = std::any_of(s.stages.begin(), s.stages.end(), [&](const io::StageConfig& st) {
-        return std::any_of(st.set.begin(), st.set.end(), [&](const io::SetAction& a) {
-          return a.key == "wall." + wc.name + ".servo.target_stress";
-        });
-      });
+      const bool stress_later =
+          std::any_of(s.stages.begin(), s.stages.end(), [&](const io::StageConfig& st) {
+            return std::any_of(st.set.begin(), st.set.end(), [&](const io::SetAction& a) {
+              return a.key == "wall." + wc.name + ".servo.target_stress";
+            });
+          });
       if ((wc.servo->target_stress || stress_later) && wall.servo_area <= 0)
         issues.push_back({wc.where, "wall." + wc.name + ".servo",
-                          "a stress target on a plane needs `area` (there is no cylinder cell to take it from)"});
+                          "a stress target on a plane needs `area` (there is no cylinder cell to "
+                          "take it from)"});
       if (wc.servo->target_stress) wall.servo_target_stress = wc.servo->target_stress;
       wall.servo = servo;
     }

@@ -21,39 +21,102 @@ static constexpr std::uint32_t kVersion = 9;  // 2: bonds and the break log; 3: 
 
 static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
   w.pod<std::uint32_t>(p.next_id());
-  w.vec(p.id); w.vec(p.x); w.vec(p.v); w.vec(p.w); w.vec(p.f); w.vec(p.torque);
-  w.vec(p.f_contact); w.vec(p.radius); w.vec(p.mass); w.vec(p.inv_mass); w.vec(p.inv_inertia);
-  w.vec(p.material); w.vec(p.fixed); w.vec(p.cluster); w.vec(p.generation);
+  w.vec(p.id);
+  w.vec(p.x);
+  w.vec(p.v);
+  w.vec(p.w);
+  w.vec(p.f);
+  w.vec(p.torque);
+  w.vec(p.f_contact);
+  w.vec(p.radius);
+  w.vec(p.mass);
+  w.vec(p.inv_mass);
+  w.vec(p.inv_inertia);
+  w.vec(p.material);
+  w.vec(p.fixed);
+  w.vec(p.cluster);
+  w.vec(p.generation);
 }
 
 static void read_particles(BinaryReader& r, world::ParticleStore& p) {
   const auto next_id = r.pod<std::uint32_t>();
-  r.vec(p.id); r.vec(p.x); r.vec(p.v); r.vec(p.w); r.vec(p.f); r.vec(p.torque);
-  r.vec(p.f_contact); r.vec(p.radius); r.vec(p.mass); r.vec(p.inv_mass); r.vec(p.inv_inertia);
-  r.vec(p.material); r.vec(p.fixed); r.vec(p.cluster); r.vec(p.generation);
+  r.vec(p.id);
+  r.vec(p.x);
+  r.vec(p.v);
+  r.vec(p.w);
+  r.vec(p.f);
+  r.vec(p.torque);
+  r.vec(p.f_contact);
+  r.vec(p.radius);
+  r.vec(p.mass);
+  r.vec(p.inv_mass);
+  r.vec(p.inv_inertia);
+  r.vec(p.material);
+  r.vec(p.fixed);
+  r.vec(p.cluster);
+  r.vec(p.generation);
   // The scenario's particles come first; replacement breakage only adds ids after them.
-  if (next_id < p.next_id()) throw std::runtime_error("checkpoint does not match the scenario (particle ids)");
+  if (next_id < p.next_id())
+    throw std::runtime_error("checkpoint does not match the scenario (particle ids)");
   for (auto id : p.id)
-    if (id >= next_id) throw std::runtime_error("checkpoint is damaged (particle id beyond the id count)");
+    if (id >= next_id)
+      throw std::runtime_error("checkpoint is damaged (particle id beyond the id count)");
   p.restore_slot_map(next_id);
 }
 
 static void write_bonds(BinaryWriter& w, const world::World& world) {
   const auto& b = world.bonds;
-  w.vec(b.id_a); w.vec(b.id_b); w.vec(b.slot_a); w.vec(b.slot_b);
-  w.vec(b.radius); w.vec(b.rest_length); w.vec(b.kn); w.vec(b.ks); w.vec(b.tensile_strength); w.vec(b.shear_strength);
-  w.vec(b.type); w.vec(b.fn); w.vec(b.mn); w.vec(b.fs); w.vec(b.ms); w.vec(b.normal);
-  w.pod(b.model); w.vec(b.kn_soft); w.vec(b.ks_soft); w.vec(b.damage); w.vec(b.shear_damage); w.vec(b.opening); w.vec(b.shear_displacement);
+  w.vec(b.id_a);
+  w.vec(b.id_b);
+  w.vec(b.slot_a);
+  w.vec(b.slot_b);
+  w.vec(b.radius);
+  w.vec(b.rest_length);
+  w.vec(b.kn);
+  w.vec(b.ks);
+  w.vec(b.tensile_strength);
+  w.vec(b.shear_strength);
+  w.vec(b.type);
+  w.vec(b.fn);
+  w.vec(b.mn);
+  w.vec(b.fs);
+  w.vec(b.ms);
+  w.vec(b.normal);
+  w.pod(b.model);
+  w.vec(b.kn_soft);
+  w.vec(b.ks_soft);
+  w.vec(b.damage);
+  w.vec(b.shear_damage);
+  w.vec(b.opening);
+  w.vec(b.shear_displacement);
   w.vec(b.contact_shear);
   w.vec(world.bond_breaks);
 }
 
 static void read_bonds(BinaryReader& r, world::World& world) {
   auto& b = world.bonds;
-  r.vec(b.id_a); r.vec(b.id_b); r.vec(b.slot_a); r.vec(b.slot_b);
-  r.vec(b.radius); r.vec(b.rest_length); r.vec(b.kn); r.vec(b.ks); r.vec(b.tensile_strength); r.vec(b.shear_strength);
-  r.vec(b.type); r.vec(b.fn); r.vec(b.mn); r.vec(b.fs); r.vec(b.ms); r.vec(b.normal);
-  b.model = r.pod<world::BondModel>(); r.vec(b.kn_soft); r.vec(b.ks_soft); r.vec(b.damage); r.vec(b.shear_damage); r.vec(b.opening);
+  r.vec(b.id_a);
+  r.vec(b.id_b);
+  r.vec(b.slot_a);
+  r.vec(b.slot_b);
+  r.vec(b.radius);
+  r.vec(b.rest_length);
+  r.vec(b.kn);
+  r.vec(b.ks);
+  r.vec(b.tensile_strength);
+  r.vec(b.shear_strength);
+  r.vec(b.type);
+  r.vec(b.fn);
+  r.vec(b.mn);
+  r.vec(b.fs);
+  r.vec(b.ms);
+  r.vec(b.normal);
+  b.model = r.pod<world::BondModel>();
+  r.vec(b.kn_soft);
+  r.vec(b.ks_soft);
+  r.vec(b.damage);
+  r.vec(b.shear_damage);
+  r.vec(b.opening);
   r.vec(b.shear_displacement);
   r.vec(b.contact_shear);
   r.vec(world.bond_breaks);
@@ -62,8 +125,13 @@ static void read_bonds(BinaryReader& r, world::World& world) {
 static void write_walls(BinaryWriter& w, const std::vector<world::Wall>& walls) {
   w.pod<std::uint64_t>(walls.size());
   for (const auto& wall : walls) {
-    w.pod(wall.point); w.pod(wall.normal); w.pod(wall.velocity); w.pod(wall.start_point);
-    w.pod(wall.force); w.pod(wall.torque); w.pod(wall.normal_force_sum);
+    w.pod(wall.point);
+    w.pod(wall.normal);
+    w.pod(wall.velocity);
+    w.pod(wall.start_point);
+    w.pod(wall.force);
+    w.pod(wall.torque);
+    w.pod(wall.normal_force_sum);
     w.pod<std::uint8_t>(wall.servo ? 1 : 0);
     if (wall.servo) w.pod(*wall.servo);
     w.pod<std::uint8_t>(wall.servo_target_stress ? 1 : 0);
@@ -74,21 +142,33 @@ static void write_walls(BinaryWriter& w, const std::vector<world::Wall>& walls) 
 }
 
 static void read_walls(BinaryReader& r, std::vector<world::Wall>& walls) {
-  if (r.pod<std::uint64_t>() != walls.size()) throw std::runtime_error("checkpoint does not match the scenario (walls)");
+  if (r.pod<std::uint64_t>() != walls.size())
+    throw std::runtime_error("checkpoint does not match the scenario (walls)");
   for (auto& wall : walls) {
-    wall.point = r.pod<Vec3>(); wall.normal = r.pod<Vec3>(); wall.velocity = r.pod<Vec3>();
-    wall.start_point = r.pod<Vec3>(); wall.force = r.pod<Vec3>(); wall.torque = r.pod<Vec3>();
+    wall.point = r.pod<Vec3>();
+    wall.normal = r.pod<Vec3>();
+    wall.velocity = r.pod<Vec3>();
+    wall.start_point = r.pod<Vec3>();
+    wall.force = r.pod<Vec3>();
+    wall.torque = r.pod<Vec3>();
     wall.normal_force_sum = r.pod<double>();
-    if (r.pod<std::uint8_t>()) wall.servo = r.pod<world::WallServo>(); else wall.servo.reset();
+    if (r.pod<std::uint8_t>())
+      wall.servo = r.pod<world::WallServo>();
+    else
+      wall.servo.reset();
     const bool has_stress = r.pod<std::uint8_t>();
     const double stress = r.pod<double>();
-    if (has_stress) wall.servo_target_stress = stress; else wall.servo_target_stress.reset();
+    if (has_stress)
+      wall.servo_target_stress = stress;
+    else
+      wall.servo_target_stress.reset();
     wall.servo_area = r.pod<double>();
     wall.servo_active = r.pod<std::uint8_t>() != 0;
   }
 }
 
-static void write_specimen_reports(BinaryWriter& w, const std::vector<lab::SpecimenReport>& reports) {
+static void write_specimen_reports(BinaryWriter& w,
+                                   const std::vector<lab::SpecimenReport>& reports) {
   w.pod<std::uint64_t>(reports.size());
   for (const auto& r : reports) {
     w.pod<std::uint64_t>(r.values.size());
@@ -116,7 +196,8 @@ static std::vector<lab::SpecimenReport> read_specimen_reports(BinaryReader& r) {
 }
 
 void write_checkpoint(const std::string& dir, const world::World& world, engine::Engine& engine,
-                      const DriverState& d, const CheckpointMeta& meta, const std::string& scenario_text) {
+                      const DriverState& d, const CheckpointMeta& meta,
+                      const std::string& scenario_text) {
   const fs::path cdir = fs::path(dir) / "checkpoint";
   fs::create_directories(cdir);
   const fs::path tmp = cdir / "state.bin.tmp";
@@ -130,23 +211,51 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     write_bonds(w, world);
     w.pod<std::uint64_t>(world.materials.size());
     for (const auto& m : world.materials) {  // `set` actions may have changed these
-      w.pod(m.friction); w.pod(m.local_damping);
+      w.pod(m.friction);
+      w.pod(m.local_damping);
       w.pod(m.density);  // a bonded specimen's genesis sets it from its porosity (seed eq. 6.8)
     }
-    w.pod(world.gravity); w.pod(world.time); w.pod(world.step);
+    w.pod(world.gravity);
+    w.pod(world.time);
+    w.pod(world.step);
     const auto s = engine.state();
-    w.pod(s.dt); w.pod<std::uint8_t>(s.dt_set ? 1 : 0); w.pod(s.ledger); w.pod(s.diagnostics); w.pod(s.domain_lo); w.pod(s.domain_hi);
-    w.vec(s.scaled_inv_mass); w.vec(s.scaled_inv_inertia);
+    w.pod(s.dt);
+    w.pod<std::uint8_t>(s.dt_set ? 1 : 0);
+    w.pod(s.ledger);
+    w.pod(s.diagnostics);
+    w.pod(s.domain_lo);
+    w.pod(s.domain_hi);
+    w.vec(s.scaled_inv_mass);
+    w.vec(s.scaled_inv_inertia);
     auto& list = engine.neighbors_mutable();
-    w.pod(list.skin); w.pod(list.builds);
-    w.vec(list.pairs.offset); w.vec(list.pairs.partner); w.vec(list.pairs.shear);
-    w.vec(list.wall_pairs.particle); w.vec(list.wall_pairs.wall); w.vec(list.wall_pairs.shear);
-    w.vec(list.built_positions()); w.vec(list.built_wall_points());
-    w.pod(d.stage); w.pod(d.origin.step); w.pod(d.origin.time); w.vec(d.origin.wall_points);
-    w.pod(d.origin.gap); w.pod(d.history_rows); w.pod(d.snapshots); w.pod(d.next_snapshot_time);
-    w.vec(d.snapshot_times); w.vec(d.stage_wall_seconds); w.vec(d.stage_steps); w.pod(d.wall_seconds);
-    w.pod(d.origin.bonds_broken); w.pod(d.origin.monitor); w.pod(d.crush);
-    w.vec(d.grain_breaks); w.pod(d.next_cluster); w.pod(d.psd_written);
+    w.pod(list.skin);
+    w.pod(list.builds);
+    w.vec(list.pairs.offset);
+    w.vec(list.pairs.partner);
+    w.vec(list.pairs.shear);
+    w.vec(list.wall_pairs.particle);
+    w.vec(list.wall_pairs.wall);
+    w.vec(list.wall_pairs.shear);
+    w.vec(list.built_positions());
+    w.vec(list.built_wall_points());
+    w.pod(d.stage);
+    w.pod(d.origin.step);
+    w.pod(d.origin.time);
+    w.vec(d.origin.wall_points);
+    w.pod(d.origin.gap);
+    w.pod(d.history_rows);
+    w.pod(d.snapshots);
+    w.pod(d.next_snapshot_time);
+    w.vec(d.snapshot_times);
+    w.vec(d.stage_wall_seconds);
+    w.vec(d.stage_steps);
+    w.pod(d.wall_seconds);
+    w.pod(d.origin.bonds_broken);
+    w.pod(d.origin.monitor);
+    w.pod(d.crush);
+    w.vec(d.grain_breaks);
+    w.pod(d.next_cluster);
+    w.pod(d.psd_written);
     write_specimen_reports(w, d.specimens);
     w.pod(kMagic);
     out.flush();
@@ -158,8 +267,11 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     out << scenario_text;
   }
   fs::rename(cdir / "scenario.toml.tmp", cdir / "scenario.toml");
-  nlohmann::json j = {{"scenario_file", meta.scenario_file}, {"overrides", meta.overrides},
-                      {"threads", meta.threads}, {"step", world.step}, {"time", world.time}};
+  nlohmann::json j = {{"scenario_file", meta.scenario_file},
+                      {"overrides", meta.overrides},
+                      {"threads", meta.threads},
+                      {"step", world.step},
+                      {"time", world.time}};
   {
     std::ofstream out(cdir / "meta.json.tmp", std::ios::trunc);
     out << j.dump(2) << "\n";
@@ -182,7 +294,8 @@ CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenari
   return m;
 }
 
-DriverState read_checkpoint_state(const std::string& dir, world::World& world, engine::Engine& engine) {
+DriverState read_checkpoint_state(const std::string& dir, world::World& world,
+                                  engine::Engine& engine) {
   std::ifstream in(fs::path(dir) / "checkpoint" / "state.bin", std::ios::binary);
   if (!in) throw std::runtime_error("no checkpoint/state.bin in " + dir);
   BinaryReader r(in);
@@ -191,7 +304,8 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world, e
   read_particles(r, world.particles);
   read_walls(r, world.walls);
   read_bonds(r, world);
-  if (r.pod<std::uint64_t>() != world.materials.size()) throw std::runtime_error("checkpoint does not match the scenario (materials)");
+  if (r.pod<std::uint64_t>() != world.materials.size())
+    throw std::runtime_error("checkpoint does not match the scenario (materials)");
   for (auto& m : world.materials) {
     m.friction = r.pod<double>();
     m.local_damping = r.pod<double>();
@@ -201,21 +315,39 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world, e
   world.time = r.pod<double>();
   world.step = r.pod<long long>();
   engine::Engine::State s;
-  s.dt = r.pod<double>(); s.dt_set = r.pod<std::uint8_t>() != 0; s.ledger = r.pod<engine::EnergyLedger>();
+  s.dt = r.pod<double>();
+  s.dt_set = r.pod<std::uint8_t>() != 0;
+  s.ledger = r.pod<engine::EnergyLedger>();
   s.diagnostics = r.pod<engine::StepDiagnostics>();
-  s.domain_lo = r.pod<Vec3>(); s.domain_hi = r.pod<Vec3>();
-  r.vec(s.scaled_inv_mass); r.vec(s.scaled_inv_inertia);
+  s.domain_lo = r.pod<Vec3>();
+  s.domain_hi = r.pod<Vec3>();
+  r.vec(s.scaled_inv_mass);
+  r.vec(s.scaled_inv_inertia);
   auto& list = engine.neighbors_mutable();
-  list.skin = r.pod<double>(); list.builds = r.pod<long long>();
-  r.vec(list.pairs.offset); r.vec(list.pairs.partner); r.vec(list.pairs.shear);
-  r.vec(list.wall_pairs.particle); r.vec(list.wall_pairs.wall); r.vec(list.wall_pairs.shear);
-  r.vec(list.built_positions()); r.vec(list.built_wall_points());
+  list.skin = r.pod<double>();
+  list.builds = r.pod<long long>();
+  r.vec(list.pairs.offset);
+  r.vec(list.pairs.partner);
+  r.vec(list.pairs.shear);
+  r.vec(list.wall_pairs.particle);
+  r.vec(list.wall_pairs.wall);
+  r.vec(list.wall_pairs.shear);
+  r.vec(list.built_positions());
+  r.vec(list.built_wall_points());
   engine.restore(s);
   DriverState d;
-  d.stage = r.pod<int>(); d.origin.step = r.pod<long long>(); d.origin.time = r.pod<double>();
-  r.vec(d.origin.wall_points); d.origin.gap = r.pod<double>(); d.history_rows = r.pod<long long>();
-  d.snapshots = r.pod<long long>(); d.next_snapshot_time = r.pod<double>();
-  r.vec(d.snapshot_times); r.vec(d.stage_wall_seconds); r.vec(d.stage_steps); d.wall_seconds = r.pod<double>();
+  d.stage = r.pod<int>();
+  d.origin.step = r.pod<long long>();
+  d.origin.time = r.pod<double>();
+  r.vec(d.origin.wall_points);
+  d.origin.gap = r.pod<double>();
+  d.history_rows = r.pod<long long>();
+  d.snapshots = r.pod<long long>();
+  d.next_snapshot_time = r.pod<double>();
+  r.vec(d.snapshot_times);
+  r.vec(d.stage_wall_seconds);
+  r.vec(d.stage_steps);
+  d.wall_seconds = r.pod<double>();
   d.origin.bonds_broken = r.pod<long long>();
   d.origin.monitor = r.pod<lab::FragmentationMonitor>();
   d.crush = r.pod<lab::FragmentationMonitor>();
@@ -223,7 +355,8 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world, e
   d.next_cluster = r.pod<std::int32_t>();
   d.psd_written = r.pod<int>();
   d.specimens = read_specimen_reports(r);
-  if (r.pod<std::uint64_t>() != kMagic) throw std::runtime_error("checkpoint/state.bin is corrupt (trailer)");
+  if (r.pod<std::uint64_t>() != kMagic)
+    throw std::runtime_error("checkpoint/state.bin is corrupt (trailer)");
   return d;
 }
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "fragdem/engine/engine.hpp"
 #include "fragdem/breakage/replacement.hpp"
+#include "fragdem/engine/engine.hpp"
 #include "fragdem/lab/bonded_specimen.hpp"
 #include "fragdem/lab/stage.hpp"
 #include "fragdem/world/world.hpp"
@@ -19,17 +19,17 @@ namespace fragdem::run {
 struct DriverState {
   int stage = 0;
   lab::StageOrigin origin;
-  long long history_rows = 0;       // data rows in history.csv at the checkpoint
-  long long snapshots = 0;          // snapshot files written
-  double next_snapshot_time = 0;    // [s]
+  long long history_rows = 0;     // data rows in history.csv at the checkpoint
+  long long snapshots = 0;        // snapshot files written
+  double next_snapshot_time = 0;  // [s]
   std::vector<double> snapshot_times;
   std::vector<double> stage_wall_seconds;
   std::vector<long long> stage_steps;
   double wall_seconds = 0;          // run wall time before the checkpoint
   lab::FragmentationMonitor crush;  // the last finished fragmentation stage (lab results)
   std::vector<breakage::ReplacementEvent> grain_breaks;  // replacement breakage log
-  std::int32_t next_cluster = 0;    // first free cluster id for new fragments
-  int psd_written = 0;              // oedometer PSD snapshots written (lab.psd_strains)
+  std::int32_t next_cluster = 0;                         // first free cluster id for new fragments
+  int psd_written = 0;  // oedometer PSD snapshots written (lab.psd_strains)
   // The bonded specimens' genesis reports (run.json): a resume takes the specimen from the
   // checkpoint and does not redo its genesis, which takes tens of minutes at the seed's size.
   std::vector<lab::SpecimenReport> specimens;
@@ -49,6 +49,7 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
 CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenario_text);
 
 // Restores World state, Engine state and lists into an already built World/Engine.
-DriverState read_checkpoint_state(const std::string& dir, world::World& world, engine::Engine& engine);
+DriverState read_checkpoint_state(const std::string& dir, world::World& world,
+                                  engine::Engine& engine);
 
 }  // namespace fragdem::run

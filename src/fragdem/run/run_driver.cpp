@@ -1,5 +1,8 @@
 #include "fragdem/run/run_driver.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -10,9 +13,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
-
-#include <fmt/format.h>
 
 #include "fragdem/core/error.hpp"
 #include "fragdem/core/stop_request.hpp"
@@ -22,18 +22,18 @@
 #include "fragdem/io/json_file.hpp"
 #include "fragdem/io/progress.hpp"
 #include "fragdem/io/pvd_series.hpp"
-#include "fragdem/io/wall_mesh.hpp"
 #include "fragdem/io/scenario_json.hpp"
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/io/vtk_writer.hpp"
+#include "fragdem/io/wall_mesh.hpp"
 #include "fragdem/lab/concrete_lab.hpp"
 #include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/grain_breakage.hpp"
 #include "fragdem/lab/oedometer_lab.hpp"
 #include "fragdem/lab/oedometer_report.hpp"
 #include "fragdem/lab/stage.hpp"
-#include "fragdem/measure/fragments.hpp"
 #include "fragdem/lab/world_builder.hpp"
+#include "fragdem/measure/fragments.hpp"
 #include "fragdem/run/checkpoint.hpp"
 #include "fragdem/run/run_units.hpp"
 #include "fragdem/run/sweep_csv.hpp"
@@ -88,10 +88,14 @@ bool needs_diagnostics(const Session& s, const io::StopRule& rule, double fracti
   if (next % s.scenario.output.history_every == 0) return true;
   if (s.max_steps >= 0 && next >= s.max_steps) return true;
   switch (rule.kind) {
-    case io::StopKind::kEquilibrium: return true;
-    case io::StopKind::kSteps: return next - s.d.origin.step >= static_cast<long long>(rule.value);
-    case io::StopKind::kTime: return s.built.world.time + 1.5 * s.engine->dt() >= s.d.origin.time + rule.value;
-    default: return fraction > 0.995;
+    case io::StopKind::kEquilibrium:
+      return true;
+    case io::StopKind::kSteps:
+      return next - s.d.origin.step >= static_cast<long long>(rule.value);
+    case io::StopKind::kTime:
+      return s.built.world.time + 1.5 * s.engine->dt() >= s.d.origin.time + rule.value;
+    default:
+      return fraction > 0.995;
   }
 }
 
@@ -110,9 +114,11 @@ void write_history_row(Session& s) {
   if (!s.engine->diagnostics_current()) s.engine->refresh_energies();
   io::history_row(s.world(), *s.engine, s.scenario.output.probes, s.row);
   lab::lab_history_values(s.scenario, s.world(), s.row);
-  if (lab::is_oedometer(s.scenario)) lab::oedometer_history_values(s.scenario, s.world(), *s.engine, s.row);
+  if (lab::is_oedometer(s.scenario))
+    lab::oedometer_history_values(s.scenario, s.world(), *s.engine, s.row);
   if (s.breakage)
-    lab::grain_breakage_history_values(*s.breakage, s.world(), s.scenario.breakage.surface_energy, s.row);
+    lab::grain_breakage_history_values(*s.breakage, s.world(), s.scenario.breakage.surface_energy,
+                                       s.row);
   if (s.scenario.run.density_scaling) s.row.push_back(s.engine->diagnostics().scaled_mass_ratio);
   s.history->write_row(s.row);
   s.d.history_rows = static_cast<long long>(s.history->rows());
@@ -126,8 +132,9 @@ void write_snapshot(Session& s) {
   std::vector<std::int32_t> fragment;
   if (!s.world().bonds.empty() || !s.world().bond_breaks.empty()) {
     const auto& w = s.world();
-    fragment = measure::find_fragments(w.particles.x, w.particles.radius, w.particles.mass, w.bonds.slot_a,
-                                       w.bonds.slot_b).label_of;
+    fragment = measure::find_fragments(w.particles.x, w.particles.radius, w.particles.mass,
+                                       w.bonds.slot_a, w.bonds.slot_b)
+                   .label_of;
   }
   io::write_particles_vtu((dir / name).string(), s.world().particles, s.material_names, fragment);
   char wname[64];
@@ -158,10 +165,11 @@ void write_bond_breaks(Session& s) {
   const auto& types = s.scenario.bond_types;
   for (const auto& b : s.world().bond_breaks) {
     const std::string type = b.type >= 0 && static_cast<std::size_t>(b.type) < types.size()
-                                 ? types[static_cast<std::size_t>(b.type)].name : "";
-    text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", b.time, b.step, b.position.x(), b.position.y(),
-                        b.position.z(), b.id_a, b.id_b, b.tensile ? "tensile" : "shear", b.sigma, b.tau,
-                        b.energy, type);
+                                 ? types[static_cast<std::size_t>(b.type)].name
+                                 : "";
+    text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", b.time, b.step, b.position.x(),
+                        b.position.y(), b.position.z(), b.id_a, b.id_b,
+                        b.tensile ? "tensile" : "shear", b.sigma, b.tau, b.energy, type);
   }
   io::write_file_atomic((fs::path(s.out) / "bond_breaks.csv").string(), text);
 }
@@ -176,17 +184,18 @@ void write_due_psd(Session& s) {
   const fs::path initial = fs::path(s.out) / "psd" / "initial.csv";
   if (!fs::exists(initial)) {
     fs::create_directories(initial.parent_path());
-    io::write_file_atomic(initial.string(), fmt::format("# start of the compression, time {} s, step {}\n",
-                                                        s.world().time, s.world().step) +
-                                                lab::assembly_psd_csv(s.world()));
+    io::write_file_atomic(initial.string(),
+                          fmt::format("# start of the compression, time {} s, step {}\n",
+                                      s.world().time, s.world().step) +
+                              lab::assembly_psd_csv(s.world()));
   }
   while (s.d.psd_written < static_cast<int>(strains.size()) &&
          strain >= strains[static_cast<std::size_t>(s.d.psd_written)]) {
     const fs::path dir = fs::path(s.out) / "psd";
     fs::create_directories(dir);
     const double target = strains[static_cast<std::size_t>(s.d.psd_written)];
-    std::string text = fmt::format("# axial strain {} (listed {}), time {} s, step {}\n", strain, target,
-                                   s.world().time, s.world().step);
+    std::string text = fmt::format("# axial strain {} (listed {}), time {} s, step {}\n", strain,
+                                   target, s.world().time, s.world().step);
     text += lab::assembly_psd_csv(s.world());
     io::write_file_atomic((dir / fmt::format("psd_{}.csv", s.d.psd_written)).string(), text);
     ++s.d.psd_written;
@@ -211,14 +220,16 @@ void write_oedometer_report(Session& s) {
 void write_concrete_report(Session& s, const lab::FragmentationMonitor& m) {
   s.history->flush();
   const auto table = run::read_csv((fs::path(s.out) / "history.csv").string());
-  const int t = table.column("time"), e = table.column("lab.strain"), st = table.column("lab.stress"),
-            f = table.column("lab.platen_force");
+  const int t = table.column("time"), e = table.column("lab.strain"),
+            st = table.column("lab.stress"), f = table.column("lab.platen_force");
   std::vector<lab::LoadPoint> curve;
   if (t >= 0 && e >= 0 && st >= 0 && f >= 0)
     for (const auto& row : table.rows) {
       try {
-        curve.push_back({std::stod(row[static_cast<std::size_t>(t)]), std::stod(row[static_cast<std::size_t>(e)]),
-                         std::stod(row[static_cast<std::size_t>(st)]), std::stod(row[static_cast<std::size_t>(f)])});
+        curve.push_back({std::stod(row[static_cast<std::size_t>(t)]),
+                         std::stod(row[static_cast<std::size_t>(e)]),
+                         std::stod(row[static_cast<std::size_t>(st)]),
+                         std::stod(row[static_cast<std::size_t>(f)])});
       } catch (const std::exception&) {
         // a partial last line of a killed run: skip it
       }
@@ -235,7 +246,8 @@ void write_concrete_report(Session& s, const lab::FragmentationMonitor& m) {
 void write_reports_so_far(Session& s, bool in_loading) {
   try {
     if (has_bonds(s)) write_bond_breaks(s);
-    if (lab::is_concrete_test(s.scenario) && in_loading) write_concrete_report(s, s.d.origin.monitor);
+    if (lab::is_concrete_test(s.scenario) && in_loading)
+      write_concrete_report(s, s.d.origin.monitor);
   } catch (const std::exception& e) {
     std::cerr << "fragdem: warning: could not write the reports so far: " << e.what() << "\n";
   }
@@ -270,9 +282,11 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
   const long long steps = s.world().step;
   nlohmann::json stages = nlohmann::json::array();
   for (std::size_t k = 0; k < s.d.stage_steps.size(); ++k)
-    stages.push_back({{"name", s.scenario.stages[k].name}, {"steps", s.d.stage_steps[k]},
+    stages.push_back({{"name", s.scenario.stages[k].name},
+                      {"steps", s.d.stage_steps[k]},
                       {"wall_seconds", s.d.stage_wall_seconds[k]}});
-  const double particle_steps = static_cast<double>(s.world().particles.size()) * static_cast<double>(steps);
+  const double particle_steps =
+      static_cast<double>(s.world().particles.size()) * static_cast<double>(steps);
   nlohmann::json j = {
       {"status", status},
       {"program", "fragdem"},
@@ -313,9 +327,12 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
       {"specimens", specimens_json(s.d.specimens)},
       {"scenario", io::scenario_to_json(s.scenario)},
   };
-  if (s.scenario.run.density_scaling) j["final"]["scaled_mass_ratio"] = s.engine->diagnostics().scaled_mass_ratio;
   if (s.scenario.run.density_scaling)
-    j["density_scaling_note"] = "masses are fictitious (seed ch. 3 density scaling): dynamics and kinetic energy are not physical";
+    j["final"]["scaled_mass_ratio"] = s.engine->diagnostics().scaled_mass_ratio;
+  if (s.scenario.run.density_scaling)
+    j["density_scaling_note"] =
+        "masses are fictitious (seed ch. 3 density scaling): dynamics and kinetic energy are not "
+        "physical";
   if (!message.empty()) j["message"] = message;
   if (s.scenario.lab.test != io::LabTest::kNone) {
     nlohmann::json results = nlohmann::json::object();
@@ -324,10 +341,12 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
     const auto stage = static_cast<std::size_t>(s.d.stage);
     const bool in_crush = stage < s.scenario.stages.size() &&
                           s.scenario.stages[stage].until.kind == io::StopKind::kFragmentation;
-    for (const auto& [k, v] : lab::lab_results(s.scenario, s.world(), in_crush ? s.d.origin.monitor : s.d.crush))
+    for (const auto& [k, v] :
+         lab::lab_results(s.scenario, s.world(), in_crush ? s.d.origin.monitor : s.d.crush))
       results[k] = v;
     if (lab::is_oedometer(s.scenario))
-      for (const auto& [k, v] : lab::oedometer_results(s.scenario, s.world(), *s.engine)) results[k] = v;
+      for (const auto& [k, v] : lab::oedometer_results(s.scenario, s.world(), *s.engine))
+        results[k] = v;
     for (const auto& [k, v] : s.final_report) results[k] = v;
     j["results"] = results;
     j["results_units"] = results_units(results);
@@ -357,8 +376,10 @@ void checkpoint(Session& s) {
 
 // The stage loop.  `mid_stage`: resuming inside stage d.stage (its `set` was already applied).
 int drive(Session& s, bool mid_stage, bool quiet) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> null_sink(quiet ? std::fopen("/dev/null", "w") : nullptr, &std::fclose);
-  io::ProgressReporter progress(!quiet && isatty(STDERR_FILENO), quiet && null_sink ? null_sink.get() : stderr);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> null_sink(
+      quiet ? std::fopen("/dev/null", "w") : nullptr, &std::fclose);
+  io::ProgressReporter progress(!quiet && isatty(STDERR_FILENO),
+                                quiet && null_sink ? null_sink.get() : stderr);
   const auto& out_cfg = s.scenario.output;
   auto& world = s.world();
   for (; s.d.stage < static_cast<int>(s.scenario.stages.size()); ++s.d.stage) {
@@ -377,23 +398,28 @@ int drive(Session& s, bool mid_stage, bool quiet) {
       const double f = lab::stop_progress(stage.until, s.d.origin, world, *s.engine);
       if (f >= 1.0) break;
       if (s.max_steps >= 0 && world.step >= s.max_steps) {
-        s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+        s.d.stage_wall_seconds.back() =
+            stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
         progress.end_stage();
         if (world.step % out_cfg.history_every != 0) write_history_row(s);
         s.history->flush();
         write_reports_so_far(s, stage.until.kind == io::StopKind::kFragmentation);
-        write_run_json(s, "stopped", "stopped at --max-steps " + std::to_string(s.max_steps) + " in stage " + stage.name);
+        write_run_json(
+            s, "stopped",
+            "stopped at --max-steps " + std::to_string(s.max_steps) + " in stage " + stage.name);
         return kExitCompleted;
       }
       if (interrupt_pending(world.step)) {
-        s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+        s.d.stage_wall_seconds.back() =
+            stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
         progress.end_stage();
         checkpoint(s);
         write_reports_so_far(s, stage.until.kind == io::StopKind::kFragmentation);
-        write_run_json(s, "interrupted", "interrupted at step " + std::to_string(world.step) +
-                                             "; continue with: fragdem resume " + s.out);
-        std::cerr << "fragdem: interrupted at step " << world.step << "; checkpoint written, resume with `fragdem resume "
-                  << s.out << "`\n";
+        write_run_json(s, "interrupted",
+                       "interrupted at step " + std::to_string(world.step) +
+                           "; continue with: fragdem resume " + s.out);
+        std::cerr << "fragdem: interrupted at step " << world.step
+                  << "; checkpoint written, resume with `fragdem resume " << s.out << "`\n";
         return kExitInterrupted;
       }
       if (s.breakage) s.breakage->before_step(*s.engine);
@@ -403,15 +429,18 @@ int drive(Session& s, bool mid_stage, bool quiet) {
       if (world.step % out_cfg.history_every == 0) write_history_row(s);
       if (snapshot_due(s)) write_snapshot(s);
       if (lab::is_oedometer(s.scenario) && stage.name == "compress") write_due_psd(s);
-      if (out_cfg.fragments_every_steps && world.step % *out_cfg.fragments_every_steps == 0 && has_bonds(s)) {
+      if (out_cfg.fragments_every_steps && world.step % *out_cfg.fragments_every_steps == 0 &&
+          has_bonds(s)) {
         char name[64];
         std::snprintf(name, sizeof name, "fragments_%09lld.csv", world.step);
         write_fragments(s, fs::path(s.out) / "fragments" / name);
       }
-      if (out_cfg.checkpoint_every_steps && world.step % *out_cfg.checkpoint_every_steps == 0) checkpoint(s);
+      if (out_cfg.checkpoint_every_steps && world.step % *out_cfg.checkpoint_every_steps == 0)
+        checkpoint(s);
       progress.update(f, world.step - s.d.origin.step, world.step);
     }
-    s.d.stage_wall_seconds.back() = stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+    s.d.stage_wall_seconds.back() =
+        stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
     progress.end_stage();
     if (stage.until.kind == io::StopKind::kFragmentation) s.d.crush = s.d.origin.monitor;
   }
@@ -421,7 +450,8 @@ int drive(Session& s, bool mid_stage, bool quiet) {
     write_bond_breaks(s);
   }
   if (s.breakage)
-    io::write_file_atomic((fs::path(s.out) / "grain_breaks.csv").string(), lab::grain_breaks_csv(s.breakage->events()));
+    io::write_file_atomic((fs::path(s.out) / "grain_breaks.csv").string(),
+                          lab::grain_breaks_csv(s.breakage->events()));
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
   if (lab::is_oedometer(s.scenario)) write_oedometer_report(s);
   if (lab::is_concrete_test(s.scenario)) write_concrete_report(s, s.d.crush);
@@ -432,8 +462,8 @@ int drive(Session& s, bool mid_stage, bool quiet) {
 
 // Removes outputs of an earlier run in the same directory, so nothing stale looks current.
 void clear_outputs(const std::string& out) {
-  for (const char* name : {"run.json", "history.csv", "snapshots.pvd", "fragments.csv", "bond_breaks.csv", "grain_breaks.csv",
-                           "shape.csv"})
+  for (const char* name : {"run.json", "history.csv", "snapshots.pvd", "fragments.csv",
+                           "bond_breaks.csv", "grain_breaks.csv", "shape.csv"})
     fs::remove(fs::path(out) / name);
   fs::remove_all(fs::path(out) / "cracks");
   fs::remove_all(fs::path(out) / "snapshots");
@@ -497,8 +527,9 @@ int run_scenario(const RunRequest& r) {
   } catch (const StopRequested& e) {
     // Before the first step there is nothing to checkpoint, and nothing has been written to
     // the output directory; a compaction kept in a genesis_cache is written only once whole.
-    std::cerr << "fragdem: interrupted during " << e.what() << ", before the run's first step; nothing was written to "
-              << r.out_dir << " (run it again to start over)\n";
+    std::cerr << "fragdem: interrupted during " << e.what()
+              << ", before the run's first step; nothing was written to " << r.out_dir
+              << " (run it again to start over)\n";
     return kExitInterrupted;
   }
   s.out = r.out_dir;
@@ -515,7 +546,8 @@ int run_scenario(const RunRequest& r) {
     write_history_row(s);
     if (s.scenario.output.snapshot_every_steps || s.scenario.output.snapshot_every_time) {
       write_snapshot(s);
-      if (s.scenario.output.snapshot_every_time) s.d.next_snapshot_time = *s.scenario.output.snapshot_every_time;
+      if (s.scenario.output.snapshot_every_time)
+        s.d.next_snapshot_time = *s.scenario.output.snapshot_every_time;
     }
     return drive(s, false, r.quiet);
   });
@@ -543,11 +575,11 @@ int resume_run(const std::string& out_dir, bool quiet, int threads) {
     s.d = read_checkpoint_state(out_dir, s.world(), *s.engine);
     if (s.breakage) s.breakage->restore(s.d.grain_breaks, s.d.next_cluster);
     s.dt_critical = s.engine->critical_time_step();
-    s.history = std::make_unique<io::CsvWriter>(io::CsvWriter::resume(
-        (fs::path(out_dir) / "history.csv").string(), history_header(s),
-        static_cast<std::size_t>(s.d.history_rows), 64));
-    s.pvd = std::make_unique<io::PvdSeries>(io::PvdSeries::resume(
-        (fs::path(out_dir) / "snapshots.pvd").string(), s.world().time));
+    s.history = std::make_unique<io::CsvWriter>(
+        io::CsvWriter::resume((fs::path(out_dir) / "history.csv").string(), history_header(s),
+                              static_cast<std::size_t>(s.d.history_rows), 64));
+    s.pvd = std::make_unique<io::PvdSeries>(
+        io::PvdSeries::resume((fs::path(out_dir) / "snapshots.pvd").string(), s.world().time));
     write_run_json(s, "running");
     return drive(s, true, quiet);
   });

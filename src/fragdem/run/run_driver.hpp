@@ -14,9 +14,9 @@ struct RunRequest {
   std::string scenario_file;
   std::vector<std::string> overrides;  // --set key=value
   std::string out_dir;
-  int threads = 0;                     // --threads; 0 = from the scenario
-  bool quiet = false;                  // no progress output
-  long long max_steps = -1;            // --max-steps: stop early with status "stopped" (smoke tests)
+  int threads = 0;           // --threads; 0 = from the scenario
+  bool quiet = false;        // no progress output
+  long long max_steps = -1;  // --max-steps: stop early with status "stopped" (smoke tests)
 };
 
 int run_scenario(const RunRequest& request);
