@@ -49,7 +49,7 @@ foreach(example ${example_files})
   endif()
   add_test(NAME example.${name}.run
            COMMAND fragdem_cli run ${example} --out ${CMAKE_CURRENT_BINARY_DIR}/examples/${name}
-                   --max-steps 200 --quiet --threads 1)
+                   --max-steps 200 --quiet --threads 1 --overwrite)
   set_tests_properties(example.${name}.check example.${name}.run PROPERTIES LABELS regression)
 endforeach()
 # Full-size examples (examples/*/full/) are only validated: building their specimens alone

@@ -12,6 +12,8 @@
 #include "fragdem/run/breakage_model_command.hpp"
 #include "fragdem/run/energy_command.hpp"
 #include "fragdem/run/plot.hpp"
+#include "fragdem/run/provenance.hpp"
+#include "fragdem/run/run_directory.hpp"
 #include "fragdem/run/run_driver.hpp"
 #include "fragdem/run/sweep.hpp"
 
@@ -43,20 +45,66 @@ static int check(const std::string& file, const std::vector<std::string>& overri
   }
 }
 
+// `fragdem info DIR`: what a run directory holds, and whether a "running" run still runs.
+static int info_dir(const std::string& dir) {
+  const auto st = run::inspect_run_directory(dir);
+  if (!st.holds_run) {
+    std::cout << dir << ": no run\n";
+    return 0;
+  }
+  const auto& j = st.run_json;
+  std::string status =
+      st.stale ? "stale (run.json says running, but its process is gone)" : st.status;
+  if (st.alive) status = "running (its process is alive)";
+  std::cout << dir << ": " << status << "\n";
+  if (j.is_object()) {
+    if (j.contains("name")) std::cout << "  name: " << j["name"].get<std::string>() << "\n";
+    if (j.contains("command"))
+      std::cout << "  command: " << j["command"].get<std::string>() << "\n";
+    if (j.contains("started_at"))
+      std::cout << "  started: " << j["started_at"].get<std::string>() << "\n";
+    if (j.contains("finished_at"))
+      std::cout << "  finished: " << j["finished_at"].get<std::string>() << "\n";
+    if (j.contains("steps")) std::cout << "  steps: " << j["steps"] << "\n";
+    if (j.contains("segments"))
+      std::cout << "  segments (processes): " << j["segments"].size() << "\n";
+  }
+  if (!st.detail.empty()) std::cout << "  " << st.detail << "\n";
+  std::cout << "  checkpoint: "
+            << (st.has_checkpoint ? "yes (fragdem resume " + dir + ")" : std::string("none"))
+            << "\n";
+  return 0;
+}
+
 static int info(bool keys) {
   if (keys) {
     std::cout << io::scenario_reference_markdown();
     return 0;
   }
-  std::cout
-      << "fragdem " << FRAGDEM_VERSION << "\n"
-      << "  contact laws: hertz-mindlin, linear (both with restitution dashpots, Coulomb slip)\n"
-      << "  walls: plane, disk, cylinder (inside); imposed velocity or force/stress servo\n"
-      << "  bonds: parallel (Potyondy & Cundall 2004), breakage log, fragments\n"
-      << "  generators: lattice, file, hcp_cluster (flaws: porosity or clustered), random_fill\n"
-      << "  lab presets: single_grain_crush, shielding\n"
-      << "  stop rules: time, steps, wall_displacement, axial_strain, equilibrium, bonds_broken, "
-         "fragmentation\n";
+  // The lists come from the scenario key table, where each model is declared once.
+  const auto choices = [](const char* key) {
+    std::string out;
+    if (const auto* spec = io::find_key_spec(key))
+      for (const auto& c : spec->choices) out += (out.empty() ? "" : ", ") + c;
+    return out;
+  };
+  std::string stops;
+  for (const auto& k : io::scenario_keys()) {
+    const std::string prefix = "stage[].until.";
+    if (k.path.starts_with(prefix) && k.path.find('.', prefix.size()) == std::string::npos)
+      stops += (stops.empty() ? "" : ", ") + k.path.substr(prefix.size());
+  }
+  std::cout << run::version_line() << "\n"
+            << "  contact laws: " << choices("material[].law")
+            << " (restitution dashpots, Coulomb slip)\n"
+            << "  walls: " << choices("wall[].shape")
+            << "; imposed velocity or force/stress servo\n"
+            << "  bonds: " << choices("bond_type[].model") << "; breakage log, fragments\n"
+            << "  generators: " << choices("generate[].kind") << "\n"
+            << "  lab presets: " << choices("lab.test") << "\n"
+            << "  replacement breakage ([breakage]) criteria: " << choices("breakage.criterion")
+            << "\n"
+            << "  stop rules: " << stops << "\n";
 #ifdef _OPENMP
   std::cout << "  OpenMP: yes, " << omp_get_num_procs() << " processors available\n";
 #else
@@ -66,18 +114,46 @@ static int info(bool keys) {
   return 0;
 }
 
+// The default output folder: out/<folder of the file>/<file name without extension>, so that
+// two scenarios of one name in different folders (a reduced and a full-size test) never share it.
+static std::string default_out(const std::string& file, const std::string& suffix = "") {
+  const auto path = std::filesystem::absolute(file).lexically_normal();
+  const std::string folder = path.parent_path().filename().string();
+  return "out/" + (folder.empty() ? std::string() : folder + "/") + path.stem().string() + suffix;
+}
+
+static int dispatch(int argc, char** argv);
+
 int main(int argc, char** argv) {
+  // Every failure reaches the user as a message and an exit code, never as `terminate called`.
+  try {
+    return dispatch(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "fragdem: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "fragdem: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+static int dispatch(int argc, char** argv) {
   CLI::App app{"fragdem: discrete element simulation of particulate fragmentation"};
+  app.set_version_flag("--version", run::version_line());
   app.require_subcommand(1);
+  const std::string command = run::shell_command_line(std::vector<std::string>(argv, argv + argc));
   std::string file, out, dir;
   std::vector<std::string> overrides;
   int threads = 0;
   long long max_steps = -1;
-  bool quiet = false, keys = false;
+  bool quiet = false, keys = false, overwrite = false;
 
   auto* run = app.add_subcommand("run", "run a scenario file");
   run->add_option("FILE", file, "scenario file (TOML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--out,-o", out, "output directory (default: out/<scenario name>)");
+  run->add_option("--out,-o", out, "output directory (default: out/<folder>/<file name>)");
+  run->add_flag(
+      "--overwrite", overwrite,
+      "replace a run already in the output directory (only the files fragdem wrote are removed)");
   run->add_option("--threads,-t", threads, "threads (default: run.threads, 0 = all cores)")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--set", overrides, "override a scenario key, e.g. --set run.seed=3")->take_all();
@@ -95,10 +171,17 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   res->add_option("--threads,-t", threads, "threads (default: those of the interrupted run)")
       ->check(CLI::NonNegativeNumber);
+  res->add_option("--set", overrides,
+                  "change a key from the checkpoint on, e.g. --set run.max_steps=200000")
+      ->take_all();
   res->add_flag("--quiet,-q", quiet, "no progress output");
 
-  auto* inf = app.add_subcommand("info", "print version, capabilities and the scenario key list");
+  auto* inf = app.add_subcommand(
+      "info", "print version and capabilities, the scenario key list, or a run's state");
   inf->add_flag("--keys", keys, "print the scenario key reference (markdown)");
+  inf->add_option("DIR", dir,
+                  "a run directory: its status (completed, failed, running, stale, ...)")
+      ->check(CLI::ExistingDirectory);
 
   int jobs = -1;
   auto* swp =
@@ -223,21 +306,18 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   if (*run) {
-    if (out.empty()) {
-      std::string stem = std::filesystem::path(file).stem().string();
-      out = "out/" + stem;
-    }
+    if (out.empty()) out = default_out(file);
     run::install_interrupt_handlers();
-    return run::run_scenario({file, overrides, out, threads, quiet, max_steps});
+    return run::run_scenario({file, overrides, out, threads, quiet, max_steps, overwrite, command});
   }
   if (*chk) return check(file, overrides);
   if (*res) {
     run::install_interrupt_handlers();
-    return run::resume_run(dir, quiet, threads);
+    return run::resume_run(dir, quiet, threads, overrides, command);
   }
-  if (*inf) return info(keys);
+  if (*inf) return dir.empty() ? info(keys) : info_dir(dir);
   if (*swp) {
-    if (out.empty()) out = "out/" + std::filesystem::path(file).stem().string() + "-sweep";
+    if (out.empty()) out = default_out(file, "-sweep");
     return run::run_sweep({file, out, jobs, quiet});
   }
   if (*plt) return run::plot_dir(plot_request);

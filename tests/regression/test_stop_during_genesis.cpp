@@ -1,16 +1,18 @@
 // Ctrl-C during a bonded specimen's genesis (its compaction takes up to ~25 minutes at full
-// size) stops the run within a few steps, with exit code 130 and nothing written: no output
-// directory and no compaction stored in the genesis cache.  A compaction that did not poll the stop
-// request would run to its end, store itself in the cache, and stop only at the first loading
-// step, with a checkpoint in the output directory: both are checked absent.
+// size) stops the run within a few steps, with exit code 130, a run.json that says so, and no
+// compaction stored in the genesis cache.  A compaction that did not poll the stop request
+// would run to its end, store itself in the cache, and stop only at the first loading step,
+// with a history and a checkpoint in the output directory: all are checked absent.
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "fragdem/core/stop_request.hpp"
 #include "fragdem/run/run_driver.hpp"
+#include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
 using namespace fragdem;
@@ -34,7 +36,14 @@ TEST(StopDuringGenesis, InterruptedCompactionExitsWithNothingWritten) {
   signal.join();
   g_stop_requested = 0;
   EXPECT_EQ(code, run::kExitInterrupted);
-  EXPECT_FALSE(fs::exists(base / "out")) << "an interrupted genesis writes no output";
+  // The folder says what happened from the first moment: interrupted before the first step,
+  // with nothing to resume (no history, no checkpoint).
+  const auto j = nlohmann::json::parse(fragdem::test_support::slurp(base / "out" / "run.json"));
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_NE(j["message"].get<std::string>().find("before the run's first step"), std::string::npos)
+      << j["message"];
+  EXPECT_FALSE(fs::exists(base / "out" / "history.csv"));
+  EXPECT_FALSE(fs::exists(base / "out" / "checkpoint"));
   // The cache holds the box's lock file (lab/compaction_cache.hpp) but no stored compaction.
   for (const auto& entry : fs::directory_iterator(base / "cache"))
     EXPECT_NE(entry.path().extension(), ".txt")

@@ -35,6 +35,8 @@ struct RunConfig {
   double max_overlap_ratio = 0.5;  // overlap / smaller radius that stops the run as unstable
   double overlap_tolerance =
       0.01;  // initial overlap of explicit particles accepted, / smaller radius
+  std::optional<double> max_wall_time;  // [s]: end as "stopped", with a checkpoint
+  std::optional<long long> max_steps;   // likewise after this many steps (of the whole run)
 };
 
 struct MaterialConfig {
@@ -341,6 +343,7 @@ struct OutputConfig {
   std::optional<int> snapshot_every_steps;
   std::optional<double> snapshot_every_time;  // [s]
   std::optional<int> checkpoint_every_steps;  // periodic checkpoints (besides on interrupt)
+  double checkpoint_interval = 600;           // wall time between checkpoints [s]; 0 = none
   std::optional<int> fragments_every_steps;   // fragments/fragments_<step>.csv (bonded runs)
 };
 

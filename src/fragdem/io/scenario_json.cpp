@@ -36,7 +36,9 @@ json run_json(const RunConfig& r) {
           {"density_scaling", r.density_scaling},
           {"exact_dissipation", r.exact_dissipation},
           {"max_overlap_ratio", r.max_overlap_ratio},
-          {"overlap_tolerance", r.overlap_tolerance}};
+          {"overlap_tolerance", r.overlap_tolerance},
+          {"max_wall_time", optional(r.max_wall_time)},
+          {"max_steps", optional(r.max_steps)}};
 }
 
 json material_json(const MaterialConfig& m) {
@@ -246,6 +248,7 @@ json output_json(const OutputConfig& o) {
           {"snapshot_every_steps", optional(o.snapshot_every_steps)},
           {"snapshot_every_time", optional(o.snapshot_every_time)},
           {"checkpoint_every_steps", optional(o.checkpoint_every_steps)},
+          {"checkpoint_interval", o.checkpoint_interval},
           {"fragments_every_steps", optional(o.fragments_every_steps)}};
 }
 

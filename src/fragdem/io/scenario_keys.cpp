@@ -103,6 +103,14 @@ std::vector<KeySpec> build_keys() {
   k.push_back(
       quantity("run.overlap_tolerance", kDimensionless, kUnitClosedOpen, false, "0.01",
                "Initial overlap of explicit particles accepted, fraction of the smaller radius."));
+  k.push_back(
+      quantity("run.max_wall_time", kTime, kPositive, false, "",
+               "Guard: past this wall time the run ends as \"stopped\", with a checkpoint to "
+               "resume from; none if absent."));
+  k.push_back(
+      integer("run.max_steps", kAtLeastOne, "",
+              "Guard: after this many steps the run ends as \"stopped\", with a checkpoint; "
+              "none if absent."));
 
   // [[material]]
   k.push_back(entries("material", "Materials: density and contact-law parameters."));
@@ -739,6 +747,10 @@ std::vector<KeySpec> build_keys() {
                       VT::kStepsOrTime));
   k.push_back(integer("output.checkpoint_every", kAtLeastOne, "",
                       "Steps between periodic checkpoints; none if absent."));
+  k.push_back(
+      quantity("output.checkpoint_interval", kTime, kNonNegative, false, "\"10 min\"",
+               "Wall time between checkpoints (and one at every stage end), so that a killed run "
+               "loses at most this much; 0 = none but on Ctrl-C/SIGTERM and at guards."));
   k.push_back(
       integer("output.fragments_every", kAtLeastOne, "",
               "Steps between fragments/fragments_<step>.csv files (bonded runs); fragments.csv "

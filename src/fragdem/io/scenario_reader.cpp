@@ -102,6 +102,8 @@ void read_run(const TableReader& root, ReadContext& c) {
   if (auto v = r->boolean("exact_dissipation")) run.exact_dissipation = *v;
   if (auto v = r->quantity("max_overlap_ratio")) run.max_overlap_ratio = *v;
   if (auto v = r->quantity("overlap_tolerance")) run.overlap_tolerance = *v;
+  if (auto v = r->quantity("max_wall_time")) run.max_wall_time = *v;
+  if (auto v = r->integer("max_steps")) run.max_steps = *v;
 }
 
 void read_output(const TableReader& root, ReadContext& c) {
@@ -113,6 +115,7 @@ void read_output(const TableReader& root, ReadContext& c) {
   };
   if (auto v = r->integer("history_every")) out.history_every = as_int(*v);
   if (auto v = r->integer("checkpoint_every")) out.checkpoint_every_steps = as_int(*v);
+  if (auto v = r->quantity("checkpoint_interval")) out.checkpoint_interval = *v;
   if (auto v = r->integer("fragments_every")) out.fragments_every_steps = as_int(*v);
   if (const auto* n = r->find("snapshot_every")) {
     const auto* f = n->as_floating_point();

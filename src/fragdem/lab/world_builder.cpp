@@ -75,11 +75,10 @@ static void add_lattice(world::World& w, const io::LatticeGenerator& g, std::uin
       }
 }
 
-static void add_xyzr_file(world::World& w, const io::XyzrFileGenerator& g,
-                          const std::string& scenario_file) {
+// `g.path` is resolved already (io/read_bodies.cpp: against the scenario's folder).
+static void add_xyzr_file(world::World& w, const io::XyzrFileGenerator& g) {
   namespace fs = std::filesystem;
-  fs::path path = g.path;
-  if (path.is_relative()) path = fs::path(scenario_file).parent_path() / path;
+  const fs::path path = g.path;
   std::ifstream in(path);
   if (!in) throw ScenarioError({{g.where, "generate.path", "cannot open " + path.string()}});
   const int mat = w.material_index(g.material);
@@ -370,7 +369,7 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_gen
       if (auto issue = add_random_fill(w, *f, s.run.seed, static_cast<int>(k)))
         issues.push_back(*issue);
     } else
-      add_xyzr_file(w, std::get<io::XyzrFileGenerator>(s.generators[k]), s.file);
+      add_xyzr_file(w, std::get<io::XyzrFileGenerator>(s.generators[k]));
   }
   add_explicit_bonds(w, s);
   double cylinder_area = 0;

@@ -1,5 +1,6 @@
 #include "fragdem/run/checkpoint.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -195,10 +196,44 @@ static std::vector<lab::SpecimenReport> read_specimen_reports(BinaryReader& r) {
   return reports;
 }
 
+std::string text_checksum(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+namespace {
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::trunc | std::ios::binary);
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write checkpoint file " + path.string());
+}
+
+bool complete(const fs::path& cdir) {
+  return fs::exists(cdir / "state.bin") && fs::exists(cdir / "meta.json") &&
+         fs::exists(cdir / "scenario.toml");
+}
+
+// The checkpoint to read: checkpoint/, or the kept previous one when a kill came between the
+// two renames of the swap.
+fs::path readable_checkpoint(const std::string& dir) {
+  const fs::path cdir = fs::path(dir) / "checkpoint";
+  if (complete(cdir)) return cdir;
+  if (complete(fs::path(dir) / "checkpoint.old")) return fs::path(dir) / "checkpoint.old";
+  return cdir;
+}
+
+}  // namespace
+
 void write_checkpoint(const std::string& dir, const world::World& world, engine::Engine& engine,
                       const DriverState& d, const CheckpointMeta& meta,
                       const std::string& scenario_text) {
-  const fs::path cdir = fs::path(dir) / "checkpoint";
+  const fs::path cdir = fs::path(dir) / "checkpoint.new";
+  fs::remove_all(cdir);
   fs::create_directories(cdir);
   const fs::path tmp = cdir / "state.bin.tmp";
   {
@@ -262,25 +297,25 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     if (!out) throw std::runtime_error("cannot write checkpoint " + tmp.string());
   }
   fs::rename(tmp, cdir / "state.bin");
-  {
-    std::ofstream out(cdir / "scenario.toml.tmp", std::ios::trunc);
-    out << scenario_text;
-  }
-  fs::rename(cdir / "scenario.toml.tmp", cdir / "scenario.toml");
+  write_text(cdir / "scenario.toml", scenario_text);
   nlohmann::json j = {{"scenario_file", meta.scenario_file},
                       {"overrides", meta.overrides},
                       {"threads", meta.threads},
                       {"step", world.step},
-                      {"time", world.time}};
-  {
-    std::ofstream out(cdir / "meta.json.tmp", std::ios::trunc);
-    out << j.dump(2) << "\n";
-  }
-  fs::rename(cdir / "meta.json.tmp", cdir / "meta.json");
+                      {"time", world.time},
+                      {"scenario_checksum", text_checksum(scenario_text)},
+                      {"changes", meta.changes}};
+  write_text(cdir / "meta.json", j.dump(2) + "\n");
+  // The swap: the previous checkpoint stays whole (as checkpoint.old) until the new one is in.
+  const fs::path live = fs::path(dir) / "checkpoint", old = fs::path(dir) / "checkpoint.old";
+  fs::remove_all(old);
+  if (fs::exists(live)) fs::rename(live, old);
+  fs::rename(cdir, live);
+  fs::remove_all(old);
 }
 
 CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenario_text) {
-  const fs::path cdir = fs::path(dir) / "checkpoint";
+  const fs::path cdir = readable_checkpoint(dir);
   std::ifstream in(cdir / "meta.json");
   if (!in) throw std::runtime_error("no checkpoint in " + dir + " (missing checkpoint/meta.json)");
   const auto j = nlohmann::json::parse(in);
@@ -288,15 +323,24 @@ CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenari
   m.scenario_file = j.at("scenario_file").get<std::string>();
   m.overrides = j.at("overrides").get<std::vector<std::string>>();
   m.threads = j.at("threads").get<int>();
-  std::ifstream st(cdir / "scenario.toml");
+  if (j.contains("changes")) m.changes = j["changes"];
+  std::ifstream st(cdir / "scenario.toml", std::ios::binary);
   if (!st) throw std::runtime_error("checkpoint/scenario.toml missing in " + dir);
   scenario_text->assign(std::istreambuf_iterator<char>(st), std::istreambuf_iterator<char>());
+  if (!j.contains("scenario_checksum") ||
+      j["scenario_checksum"].get<std::string>() != text_checksum(*scenario_text))
+    throw std::runtime_error(
+        cdir.string() +
+        "/scenario.toml differs from the scenario the checkpoint was written "
+        "with (edited by hand?); a resumed run must continue the state it saved. Change a "
+        "key with `fragdem resume " +
+        dir + " --set KEY=VALUE` instead");
   return m;
 }
 
 DriverState read_checkpoint_state(const std::string& dir, world::World& world,
                                   engine::Engine& engine) {
-  std::ifstream in(fs::path(dir) / "checkpoint" / "state.bin", std::ios::binary);
+  std::ifstream in(readable_checkpoint(dir) / "state.bin", std::ios::binary);
   if (!in) throw std::runtime_error("no checkpoint/state.bin in " + dir);
   BinaryReader r(in);
   if (r.pod<std::uint64_t>() != kMagic || r.pod<std::uint32_t>() != kVersion)

@@ -2,8 +2,12 @@
 // history, and the driver's position in its stages) so that `fragdem resume DIR` continues
 // bit-identically to an uninterrupted run with the same thread count.
 // Layout in DIR/checkpoint/: state.bin (binary, versioned), scenario.toml (the scenario text
-// the run was started from) and meta.json (file name, overrides, threads), written atomically.
+// the run was started from) and meta.json (file name, overrides, threads, the scenario's
+// checksum, the changes made on resume).  A checkpoint is written whole into
+// DIR/checkpoint.new/ and then swapped in, the previous one kept as checkpoint.old/ until the
+// swap is done: a kill at any instant leaves one complete checkpoint.
 #pragma once
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -37,15 +41,20 @@ struct DriverState {
 
 struct CheckpointMeta {
   std::string scenario_file;
-  std::vector<std::string> overrides;
+  std::vector<std::string> overrides;  // --set of the run, then those of each resume
   int threads = 1;
+  nlohmann::json changes = nlohmann::json::array();  // [{step, key, old, new}] made on resume
 };
+
+// FNV-1a of the text, as 16 hex digits: tells a hand-edited checkpoint/scenario.toml.
+std::string text_checksum(const std::string& text);
 
 void write_checkpoint(const std::string& dir, const world::World& world, engine::Engine& engine,
                       const DriverState& driver, const CheckpointMeta& meta,
                       const std::string& scenario_text);
 
-// Reads meta and scenario text only (to rebuild the configuration first).
+// Reads meta and scenario text only (to rebuild the configuration first).  Throws when the
+// scenario text does not match the checksum written with it (edited by hand).
 CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenario_text);
 
 // Restores World state, Engine state and lists into an already built World/Engine.

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fragdem/core/error.hpp"
+#include "fragdem/core/run_pulse.hpp"
 #include "fragdem/core/stop_request.hpp"
 #include "fragdem/io/atomic_file.hpp"
 #include "fragdem/io/csv_writer.hpp"
@@ -35,6 +36,9 @@
 #include "fragdem/lab/world_builder.hpp"
 #include "fragdem/measure/fragments.hpp"
 #include "fragdem/run/checkpoint.hpp"
+#include "fragdem/run/provenance.hpp"
+#include "fragdem/run/resume_changes.hpp"
+#include "fragdem/run/run_directory.hpp"
 #include "fragdem/run/run_units.hpp"
 #include "fragdem/run/sweep_csv.hpp"
 
@@ -72,12 +76,31 @@ struct Session {
   Clock::time_point started = Clock::now();
   long long max_steps = -1;
   std::vector<std::pair<std::string, double>> final_report;  // oedometer: shapes, indices
+  OutputManifest manifest;                                   // every file written into `out`
+  // Provenance (run.json): this process's segment, and those before it (a resumed run).
+  std::string command;
+  std::string segment_started_at = utc_timestamp();
+  long long segment_first_step = 0;
+  nlohmann::json earlier_segments = nlohmann::json::array();
+  std::string run_started_at;                // of the first segment
+  std::string phase = "building the world";  // while there is no engine yet
+  Clock::time_point last_checkpoint = Clock::now(), last_heartbeat = Clock::now();
+  long long breaks_logged = -1;  // bond breaks in bond_breaks.csv; -1: not written (write_logs)
 
   world::World& world() { return built.world; }
+  [[nodiscard]] const nlohmann::json& changes_json() const { return meta.changes; }
   [[nodiscard]] double wall_seconds() const {
     return d.wall_seconds + std::chrono::duration<double>(Clock::now() - started).count();
   }
 };
+
+// `rel` inside the run directory, listed in its manifest (written by fragdem, removed by
+// --overwrite): every output path goes through here.
+std::string output_file(Session& s, const fs::path& rel) {
+  const fs::path path = fs::path(s.out) / rel;
+  s.manifest.add(path);
+  return path.string();
+}
 
 // Whether the coming step must compute its diagnostics (strain and kinetic energy, mean
 // forces): when it writes a history row, when the stop rule reads them, or when the stage may
@@ -129,6 +152,10 @@ void write_snapshot(Session& s) {
   fs::create_directories(dir);
   char name[64];
   std::snprintf(name, sizeof name, "particles_%06lld.vtu", s.d.snapshots);
+  char wname[64];
+  std::snprintf(wname, sizeof wname, "walls_%06lld.vtp", s.d.snapshots);
+  output_file(s, fs::path("snapshots") / name);
+  output_file(s, fs::path("snapshots") / wname);
   std::vector<std::int32_t> fragment;
   if (!s.world().bonds.empty() || !s.world().bond_breaks.empty()) {
     const auto& w = s.world();
@@ -137,8 +164,6 @@ void write_snapshot(Session& s) {
                    .label_of;
   }
   io::write_particles_vtu((dir / name).string(), s.world().particles, s.material_names, fragment);
-  char wname[64];
-  std::snprintf(wname, sizeof wname, "walls_%06lld.vtp", s.d.snapshots);
   io::write_walls_vtp((dir / wname).string(), s.world().walls,
                       io::plane_patch_half_size(s.world().particles, s.world().walls));
   s.pvd->add(s.world().time, (dir / name).string(), (dir / wname).string());
@@ -156,6 +181,7 @@ void write_fragments(Session& s, const fs::path& file) {
   const auto f = measure::find_fragments(p.x, p.radius, p.mass, w.bonds.slot_a, w.bonds.slot_b,
                                          grain.generator >= 0 ? grain.solid_fraction : 1.0);
   fs::create_directories(file.parent_path());
+  s.manifest.add(file);
   io::write_file_atomic(file.string(), measure::fragments_csv(f));
 }
 
@@ -171,7 +197,19 @@ void write_bond_breaks(Session& s) {
                         b.position.y(), b.position.z(), b.id_a, b.id_b,
                         b.tensile ? "tensile" : "shear", b.sigma, b.tau, b.energy, type);
   }
-  io::write_file_atomic((fs::path(s.out) / "bond_breaks.csv").string(), text);
+  io::write_file_atomic(output_file(s, "bond_breaks.csv"), text);
+  s.breaks_logged = static_cast<long long>(s.world().bond_breaks.size());
+}
+
+// The break logs hold every break up to the state on disk: rewritten (atomically) at each
+// checkpoint and at the end, so that a run killed between two checkpoints and resumed writes
+// the same logs as one left alone.
+void write_logs(Session& s) {
+  if (has_bonds(s) && s.breaks_logged != static_cast<long long>(s.world().bond_breaks.size()))
+    write_bond_breaks(s);
+  if (s.breakage)
+    io::write_file_atomic(output_file(s, "grain_breaks.csv"),
+                          lab::grain_breaks_csv(s.breakage->events()));
 }
 
 // Oedometer PSD snapshots (seed fig. 4.13): psd/psd_<k>.csv the first time the axial strain
@@ -184,6 +222,7 @@ void write_due_psd(Session& s) {
   const fs::path initial = fs::path(s.out) / "psd" / "initial.csv";
   if (!fs::exists(initial)) {
     fs::create_directories(initial.parent_path());
+    s.manifest.add(initial);
     io::write_file_atomic(initial.string(),
                           fmt::format("# start of the compression, time {} s, step {}\n",
                                       s.world().time, s.world().step) +
@@ -197,7 +236,8 @@ void write_due_psd(Session& s) {
     std::string text = fmt::format("# axial strain {} (listed {}), time {} s, step {}\n", strain,
                                    target, s.world().time, s.world().step);
     text += lab::assembly_psd_csv(s.world());
-    io::write_file_atomic((dir / fmt::format("psd_{}.csv", s.d.psd_written)).string(), text);
+    io::write_file_atomic(
+        output_file(s, fs::path("psd") / fmt::format("psd_{}.csv", s.d.psd_written)), text);
     ++s.d.psd_written;
   }
 }
@@ -211,7 +251,7 @@ void write_oedometer_report(Session& s) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const double limit = s.scenario.breakage.enabled ? s.scenario.breakage.min_diameter : 0.0;
   auto report = lab::oedometer_report(s.world(), lab::psd_from_csv(text), limit);
-  io::write_file_atomic((fs::path(s.out) / "shape.csv").string(), report.shape_csv);
+  io::write_file_atomic(output_file(s, "shape.csv"), report.shape_csv);
   s.final_report = std::move(report.results);
 }
 
@@ -235,6 +275,8 @@ void write_concrete_report(Session& s, const lab::FragmentationMonitor& m) {
       }
     }
   s.final_report = lab::concrete_results(s.scenario, s.world(), m, curve, s.out).values;
+  for (const char* name : {"50", "90", "100", "end"})
+    s.manifest.add(fs::path(s.out) / "cracks" / fmt::format("cracks_{}.vtk", name));
 }
 
 // What a run stopped early (interrupted, --max-steps) has to show so far: the break log and,
@@ -276,7 +318,49 @@ nlohmann::json specimens_json(const std::vector<lab::SpecimenReport>& reports) {
   return a;
 }
 
+// This process's part of the run: a run killed and resumed has one segment per process.
+nlohmann::json current_segment(Session& s, const std::string& status) {
+  nlohmann::json seg = {{"command", s.command},
+                        {"started_at", s.segment_started_at},
+                        {"status", status},
+                        {"first_step", s.segment_first_step},
+                        {"last_step", s.engine ? s.world().step : s.segment_first_step},
+                        {"threads", s.engine ? s.engine->threads() : s.built.options.threads}};
+  seg.update(process_identity());
+  if (status != "running") seg["finished_at"] = utc_timestamp();
+  return seg;
+}
+
+// What every run.json says, from the first moment on: status, provenance, the process.
+nlohmann::json run_json_head(Session& s, const std::string& status, const std::string& message) {
+  nlohmann::json segments = s.earlier_segments;
+  segments.push_back(current_segment(s, status));
+  nlohmann::json j = {{"status", status},
+                      {"program", "fragdem"},
+                      {"version", FRAGDEM_VERSION},
+                      {"commit", build_commit()},
+                      {"name", s.scenario.run.name},
+                      {"command", segments.front().value("command", s.command)},
+                      {"host", host_name()},
+                      {"started_at", s.run_started_at},
+                      {"segments", segments}};
+  if (status == "running") {
+    j["process"] = process_identity();
+    j["heartbeat_at"] = utc_timestamp();
+    j["phase"] = s.phase;
+  } else {
+    j["finished_at"] = utc_timestamp();
+  }
+  if (!message.empty()) j["message"] = message;
+  return j;
+}
+
 nlohmann::json run_json(Session& s, const std::string& status, const std::string& message) {
+  nlohmann::json head = run_json_head(s, status, message);
+  if (!s.engine) {  // before the world exists (genesis), or its building failed
+    head["scenario"] = io::scenario_to_json(s.scenario);
+    return head;
+  }
   const auto& e = s.engine->energy();
   const double wall = s.wall_seconds();
   const long long steps = s.world().step;
@@ -288,10 +372,6 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
   const double particle_steps =
       static_cast<double>(s.world().particles.size()) * static_cast<double>(steps);
   nlohmann::json j = {
-      {"status", status},
-      {"program", "fragdem"},
-      {"version", FRAGDEM_VERSION},
-      {"name", s.scenario.run.name},
       {"seed", s.scenario.run.seed},
       {"threads", s.engine->threads()},
       {"threads_requested", s.built.options.threads},
@@ -333,7 +413,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
     j["density_scaling_note"] =
         "masses are fictitious (seed ch. 3 density scaling): dynamics and kinetic energy are not "
         "physical";
-  if (!message.empty()) j["message"] = message;
+  if (!s.changes_json().empty()) j["changes"] = s.changes_json();
   if (s.scenario.lab.test != io::LabTest::kNone) {
     nlohmann::json results = nlohmann::json::object();
     // A run that stopped inside its fragmentation stage (failed, interrupted, --max-steps)
@@ -356,11 +436,13 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
     for (const auto& [k, v] : lab::grain_breakage_results(*s.breakage, s.world())) b[k] = v;
     j["breakage"] = b;
   }
-  return j;
+  head.update(j);
+  return head;
 }
 
 void write_run_json(Session& s, const std::string& status, const std::string& message = "") {
-  io::write_json_atomic((fs::path(s.out) / "run.json").string(), run_json(s, status, message));
+  io::write_json_atomic(output_file(s, "run.json"), run_json(s, status, message));
+  s.last_heartbeat = Clock::now();
 }
 
 void checkpoint(Session& s) {
@@ -371,7 +453,44 @@ void checkpoint(Session& s) {
     s.d.grain_breaks = s.breakage->events();
     s.d.next_cluster = s.breakage->next_cluster();
   }
+  write_logs(s);
   write_checkpoint(s.out, s.world(), *s.engine, s.d, s.meta, s.scenario.source_text);
+  s.last_checkpoint = Clock::now();
+}
+
+// run.json "running" is rewritten this often, so that its heartbeat tells a live run from a
+// killed one on another host too (on this host the process id tells).
+constexpr double kHeartbeatSeconds = 30;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// The periodic wall-time checkpoint (output.checkpoint_interval, 0 = none) and the heartbeat.
+void keep_safe(Session& s) {
+  const double interval = s.scenario.output.checkpoint_interval;
+  if (interval > 0 && seconds_since(s.last_checkpoint) >= interval) checkpoint(s);
+  if (seconds_since(s.last_heartbeat) >= kHeartbeatSeconds) write_run_json(s, "running");
+}
+
+// A guard of run.max_steps / --max-steps or run.max_wall_time that ends the run as
+// "stopped", with a checkpoint (`fragdem resume --set run.max_steps=...` goes on); or "".
+std::string guard_hit(const Session& s, const std::string& stage) {
+  const auto& run = s.scenario.run;
+  if (s.max_steps >= 0 && s.built.world.step >= s.max_steps)
+    return fmt::format("stopped at --max-steps {} in stage {}; continue with: fragdem resume {}",
+                       s.max_steps, stage, s.out);
+  if (run.max_steps && s.built.world.step >= *run.max_steps)
+    return fmt::format(
+        "stopped at run.max_steps = {} in stage {}; continue with: fragdem resume {} --set "
+        "run.max_steps=N",
+        *run.max_steps, stage, s.out);
+  if (run.max_wall_time && s.wall_seconds() >= *run.max_wall_time)
+    return fmt::format(
+        "stopped at run.max_wall_time = {} s in stage {}; continue with: fragdem resume {} --set "
+        "\"run.max_wall_time=T h\"",
+        *run.max_wall_time, stage, s.out);
+  return "";
 }
 
 // The stage loop.  `mid_stage`: resuming inside stage d.stage (its `set` was already applied).
@@ -382,6 +501,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
                                 quiet && null_sink ? null_sink.get() : stderr);
   const auto& out_cfg = s.scenario.output;
   auto& world = s.world();
+  s.phase = "stages";
   for (; s.d.stage < static_cast<int>(s.scenario.stages.size()); ++s.d.stage) {
     const auto& stage = s.scenario.stages[static_cast<std::size_t>(s.d.stage)];
     if (!mid_stage) {
@@ -393,28 +513,28 @@ int drive(Session& s, bool mid_stage, bool quiet) {
     mid_stage = false;
     const auto stage_clock = Clock::now();
     const double stage_wall_before = s.d.stage_wall_seconds.back();
+    const auto stage_wall = [&] {
+      s.d.stage_wall_seconds.back() = stage_wall_before + seconds_since(stage_clock);
+    };
     progress.begin_stage(stage.name);
+    const bool in_loading = stage.until.kind == io::StopKind::kFragmentation;
     for (;;) {
       const double f = lab::stop_progress(stage.until, s.d.origin, world, *s.engine);
       if (f >= 1.0) break;
-      if (s.max_steps >= 0 && world.step >= s.max_steps) {
-        s.d.stage_wall_seconds.back() =
-            stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+      if (const auto why = guard_hit(s, stage.name); !why.empty()) {
+        stage_wall();
         progress.end_stage();
         if (world.step % out_cfg.history_every != 0) write_history_row(s);
-        s.history->flush();
-        write_reports_so_far(s, stage.until.kind == io::StopKind::kFragmentation);
-        write_run_json(
-            s, "stopped",
-            "stopped at --max-steps " + std::to_string(s.max_steps) + " in stage " + stage.name);
+        checkpoint(s);
+        write_reports_so_far(s, in_loading);
+        write_run_json(s, "stopped", why);
         return kExitCompleted;
       }
       if (interrupt_pending(world.step)) {
-        s.d.stage_wall_seconds.back() =
-            stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+        stage_wall();
         progress.end_stage();
         checkpoint(s);
-        write_reports_so_far(s, stage.until.kind == io::StopKind::kFragmentation);
+        write_reports_so_far(s, in_loading);
         write_run_json(s, "interrupted",
                        "interrupted at step " + std::to_string(world.step) +
                            "; continue with: fragdem resume " + s.out);
@@ -437,21 +557,20 @@ int drive(Session& s, bool mid_stage, bool quiet) {
       }
       if (out_cfg.checkpoint_every_steps && world.step % *out_cfg.checkpoint_every_steps == 0)
         checkpoint(s);
+      keep_safe(s);
       progress.update(f, world.step - s.d.origin.step, world.step);
     }
-    s.d.stage_wall_seconds.back() =
-        stage_wall_before + std::chrono::duration<double>(Clock::now() - stage_clock).count();
+    stage_wall();
     progress.end_stage();
-    if (stage.until.kind == io::StopKind::kFragmentation) s.d.crush = s.d.origin.monitor;
+    if (in_loading) s.d.crush = s.d.origin.monitor;
+    // Every finished stage is a point to go on from (the last one's end is the run's end).
+    if (out_cfg.checkpoint_interval > 0 &&
+        s.d.stage + 1 < static_cast<int>(s.scenario.stages.size()))
+      checkpoint(s);
   }
   if (world.step % out_cfg.history_every != 0) write_history_row(s);
-  if (has_bonds(s)) {
-    write_fragments(s, fs::path(s.out) / "fragments.csv");
-    write_bond_breaks(s);
-  }
-  if (s.breakage)
-    io::write_file_atomic((fs::path(s.out) / "grain_breaks.csv").string(),
-                          lab::grain_breaks_csv(s.breakage->events()));
+  if (has_bonds(s)) write_fragments(s, fs::path(s.out) / "fragments.csv");
+  write_logs(s);
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
   if (lab::is_oedometer(s.scenario)) write_oedometer_report(s);
   if (lab::is_concrete_test(s.scenario)) write_concrete_report(s, s.d.crush);
@@ -460,34 +579,60 @@ int drive(Session& s, bool mid_stage, bool quiet) {
   return kExitCompleted;
 }
 
-// Removes outputs of an earlier run in the same directory, so nothing stale looks current.
-void clear_outputs(const std::string& out) {
-  for (const char* name : {"run.json", "history.csv", "snapshots.pvd", "fragments.csv",
-                           "bond_breaks.csv", "grain_breaks.csv", "shape.csv"})
-    fs::remove(fs::path(out) / name);
-  fs::remove_all(fs::path(out) / "cracks");
-  fs::remove_all(fs::path(out) / "snapshots");
-  fs::remove_all(fs::path(out) / "fragments");
-  fs::remove_all(fs::path(out) / "psd");
-  fs::remove_all(fs::path(out) / "checkpoint");
-}
-
+// Runs `body`; any exception (an instability, a full disk, memory) ends the run as "failed"
+// with the reason in run.json, never as a run.json that says "running".
 int guarded(Session& s, const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const std::exception& e) {
-    // Instabilities, and anything else that stops a run midway (disk full, unwritable
-    // directory): status failed with the reason, never a run.json that says "running".
-    std::cerr << "fragdem: run failed: " << e.what() << "\n";
+  const auto record = [&](const std::string& status, const std::string& message) {
     try {
       if (s.history) s.history->flush();
-      if (s.history) write_run_json(s, "failed", e.what());
+      write_run_json(s, status, message);
     } catch (const std::exception& e2) {
-      std::cerr << "fragdem: could not record the failure: " << e2.what() << "\n";
+      std::cerr << "fragdem: could not record the failure in " << s.out
+                << "/run.json: " << e2.what() << "\n";
     }
+  };
+  try {
+    return body();
+  } catch (const ScenarioError& e) {
+    // Found once the world is assembled (e.g. a generator's file): still the scenario's fault.
+    std::cerr << e.what();
+    record("failed", e.what());
+    return kExitInvalid;
+  } catch (const StopRequested& e) {
+    // Before the first step (a specimen's genesis) there is nothing to checkpoint; a
+    // compaction kept in a genesis_cache is written only once whole.
+    const std::string message = std::string("interrupted during ") + e.what() +
+                                ", before the run's first step; start it again with --overwrite";
+    std::cerr << "fragdem: " << message << "\n";
+    record("interrupted", message);
+    return kExitInterrupted;
+  } catch (const std::bad_alloc&) {
+    const std::string message =
+        "out of memory (the machine could not give the run the memory it asked for)";
+    std::cerr << "fragdem: run failed: " << message << "\n";
+    record("failed", message);
+    return kExitFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "fragdem: run failed: " << e.what() << "\n";
+    record("failed", e.what());
     return kExitFailed;
   }
 }
+
+// The genesis' heartbeat (core/run_pulse.hpp): run.json stays fresh through a long compaction.
+void on_pulse(void* context, const char* phase, double /*fraction*/) {
+  auto& s = *static_cast<Session*>(context);
+  if (seconds_since(s.last_heartbeat) < kHeartbeatSeconds) return;
+  s.phase = phase;
+  write_run_json(s, "running");
+}
+
+struct PulseScope {
+  explicit PulseScope(Session& s) { set_pulse_handler(&on_pulse, &s); }
+  ~PulseScope() { set_pulse_handler(nullptr, nullptr); }
+  PulseScope(const PulseScope&) = delete;
+  PulseScope& operator=(const PulseScope&) = delete;
+};
 
 }  // namespace
 
@@ -519,29 +664,35 @@ int run_scenario(const RunRequest& r) {
   try {
     s.scenario = io::read_scenario_file(r.scenario_file, r.overrides);
     s.meta = {fs::absolute(r.scenario_file).string(), r.overrides, r.threads};
-    open_session(s, false);  // may report issues found only once the world is assembled
-    s.d.specimens = s.built.specimens;
+    prepare_output_directory(r.out_dir, r.overwrite, r.scenario_file);
   } catch (const ScenarioError& e) {
     std::cerr << e.what();
     return kExitInvalid;
-  } catch (const StopRequested& e) {
-    // Before the first step there is nothing to checkpoint, and nothing has been written to
-    // the output directory; a compaction kept in a genesis_cache is written only once whole.
-    std::cerr << "fragdem: interrupted during " << e.what()
-              << ", before the run's first step; nothing was written to " << r.out_dir
-              << " (run it again to start over)\n";
-    return kExitInterrupted;
+  } catch (const DirectoryRefused& e) {
+    std::cerr << "fragdem: " << e.what() << "\n";
+    return kExitInvalid;
+  } catch (const std::exception& e) {
+    std::cerr << "fragdem: cannot use the output directory " << r.out_dir << ": " << e.what()
+              << "\n";
+    return kExitFailed;
   }
   s.out = r.out_dir;
   s.max_steps = r.max_steps;
+  s.command = r.command.empty() ? "fragdem run " + r.scenario_file : r.command;
+  s.run_started_at = s.segment_started_at;
+  s.manifest = OutputManifest(s.out);
   return guarded(s, [&] {
-    fs::create_directories(s.out);
-    clear_outputs(s.out);
+    write_run_json(s, "running");  // from the first moment: the folder says what it holds
+    {
+      const PulseScope pulses(s);
+      open_session(s, false);  // a bonded specimen's genesis runs here
+    }
+    s.d.specimens = s.built.specimens;
     s.engine->initialise();
     s.dt_critical = s.engine->critical_time_step();
-    s.history = std::make_unique<io::CsvWriter>((fs::path(s.out) / "history.csv").string(),
-                                                history_header(s), 64);
-    s.pvd = std::make_unique<io::PvdSeries>((fs::path(s.out) / "snapshots.pvd").string());
+    s.history =
+        std::make_unique<io::CsvWriter>(output_file(s, "history.csv"), history_header(s), 64);
+    s.pvd = std::make_unique<io::PvdSeries>(output_file(s, "snapshots.pvd"));
     write_run_json(s, "running");
     write_history_row(s);
     if (s.scenario.output.snapshot_every_steps || s.scenario.output.snapshot_every_time) {
@@ -553,33 +704,56 @@ int run_scenario(const RunRequest& r) {
   });
 }
 
-int resume_run(const std::string& out_dir, bool quiet, int threads) {
+int resume_run(const std::string& out_dir, bool quiet, int threads,
+               const std::vector<std::string>& overrides, const std::string& command) {
   Session s;
   s.out = out_dir;
+  s.command = command.empty() ? "fragdem resume " + out_dir : command;
   std::string text;
+  ResumeChanges changes;
   try {
+    check_resumable(out_dir);
     s.meta = read_checkpoint_meta(out_dir, &text);
     if (threads > 0) s.meta.threads = threads;  // saved in the next checkpoint's meta.json
+    changes = plan_resume_changes(text, s.meta.overrides, overrides);
     // The scenario is re-read from the copy saved with the checkpoint, under its original
     // name so that relative paths (e.g. generator files) still resolve.
-    s.scenario = io::read_scenario_string(text, s.meta.scenario_file, s.meta.overrides);
+    s.scenario = io::read_scenario_string(text, s.meta.scenario_file, changes.all_overrides);
     open_session(s, true);
   } catch (const ScenarioError& e) {
     std::cerr << e.what();
+    return kExitInvalid;
+  } catch (const DirectoryRefused& e) {
+    std::cerr << "fragdem: cannot resume: " << e.what() << "\n";
     return kExitInvalid;
   } catch (const std::exception& e) {
     std::cerr << "fragdem: cannot resume: " << e.what() << "\n";
     return kExitFailed;
   }
+  // The earlier processes' segments, from the run.json they left (a killed one says running).
+  const auto previous = io::read_json(fs::path(out_dir) / "run.json");
+  if (previous && previous->contains("segments") && (*previous)["segments"].is_array()) {
+    s.earlier_segments = (*previous)["segments"];
+    auto& last = s.earlier_segments.back();
+    if (last.value("status", std::string()) == "running")
+      last["status"] = "killed (no end recorded)";
+    s.run_started_at = previous->value("started_at", s.segment_started_at);
+  } else {
+    s.run_started_at = s.segment_started_at;
+  }
+  s.manifest = OutputManifest(s.out);
   return guarded(s, [&] {
     s.d = read_checkpoint_state(out_dir, s.world(), *s.engine);
+    s.segment_first_step = s.world().step;
     if (s.breakage) s.breakage->restore(s.d.grain_breaks, s.d.next_cluster);
+    apply_resume_changes(changes, s.scenario, s.world(), *s.engine, s.meta);
     s.dt_critical = s.engine->critical_time_step();
     s.history = std::make_unique<io::CsvWriter>(
         io::CsvWriter::resume((fs::path(out_dir) / "history.csv").string(), history_header(s),
                               static_cast<std::size_t>(s.d.history_rows), 64));
     s.pvd = std::make_unique<io::PvdSeries>(
         io::PvdSeries::resume((fs::path(out_dir) / "snapshots.pvd").string(), s.world().time));
+    s.breaks_logged = -1;  // the log on disk may hold breaks past the checkpoint: rewritten
     write_run_json(s, "running");
     return drive(s, true, quiet);
   });

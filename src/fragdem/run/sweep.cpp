@@ -27,6 +27,8 @@
 #include "fragdem/io/number_format.hpp"
 #include "fragdem/io/scenario_overrides.hpp"
 #include "fragdem/io/scenario_reader.hpp"
+#include "fragdem/run/run_directory.hpp"
+#include "fragdem/run/run_directory.hpp"
 #include "fragdem/run/sweep_csv.hpp"
 #include "fragdem/run/sweep_plan.hpp"
 
@@ -101,12 +103,12 @@ std::string cell(const nlohmann::json& v) {
 }
 
 // Removes what a run writes, so nothing stale is read as this run's result.
+// A point's folder before it runs anew: the earlier run's files (its manifest's) and the
+// sweep's log; the sweep owns the folder, so the run is then started with --overwrite.
 void clear_run_outputs(const fs::path& dir) {
   std::error_code ec;
-  for (const char* name : {"run.json", "history.csv", "snapshots.pvd", "log.txt"})
-    fs::remove(dir / name, ec);
-  fs::remove_all(dir / "snapshots", ec);
-  fs::remove_all(dir / "checkpoint", ec);
+  remove_run_outputs(dir);
+  fs::remove(dir / "log.txt", ec);
 }
 
 // "sweep value `KEY=VALUE`: error: ..." for issues placed on the (virtual) command line.
@@ -306,8 +308,8 @@ class Sweep {
     if (resume) {
       args.insert(args.end(), {"resume", dir.string(), "--quiet"});
     } else {
-      args.insert(args.end(), {"run", spec_.file, "--out", dir.string(), "--quiet", "--threads",
-                               std::to_string(spec_.threads_per_run)});
+      args.insert(args.end(), {"run", spec_.file, "--out", dir.string(), "--quiet", "--overwrite",
+                               "--threads", std::to_string(spec_.threads_per_run)});
       for (const auto& o : run.overrides) args.insert(args.end(), {"--set", o});
     }
     std::vector<char*> argv;

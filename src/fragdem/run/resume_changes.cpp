@@ -1,0 +1,143 @@
+#include "fragdem/run/resume_changes.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <regex>
+#include <sstream>
+
+#include "fragdem/core/error.hpp"
+#include "fragdem/io/scenario_overrides.hpp"
+
+namespace fragdem::run {
+
+namespace {
+
+std::string trim(std::string s) {
+  const auto first = s.find_first_not_of(" \t");
+  const auto last = s.find_last_not_of(" \t");
+  return first == std::string::npos ? "" : s.substr(first, last - first + 1);
+}
+
+std::pair<std::string, std::string> split_override(const std::string& o) {
+  const auto eq = o.find('=');
+  if (eq == std::string::npos) return {trim(o), ""};
+  return {trim(o.substr(0, eq)), trim(o.substr(eq + 1))};
+}
+
+// "stage[2].until.steps" -> "stage[].until.steps"
+std::string pattern_of(const std::string& key) {
+  return std::regex_replace(key, std::regex(R"(\[[0-9]+\])"), "[]");
+}
+
+bool resumable(const std::string& key) {
+  const std::string p = pattern_of(key);
+  for (const auto& k : resumable_keys()) {
+    if (k.ends_with(".*") ? p.starts_with(k.substr(0, k.size() - 1)) : p == k) return true;
+  }
+  return false;
+}
+
+// The value `key` has in the scenario text, as TOML writes it; "default" when it is absent.
+std::string value_in_text(const std::string& text, const std::string& key) {
+  try {
+    const toml::table t = toml::parse(text);
+    const auto node = t.at_path(key);
+    if (!node) return "default";
+    if (const auto* str = node.as_string()) return str->get();
+    // As the user wrote it ("0.4", not the double's 17 digits): the node's source text.
+    const auto& src = node.node()->source();
+    if (src.begin.line == src.end.line && src.end.column > src.begin.column) {
+      std::istringstream lines(text);
+      std::string line;
+      for (toml::source_index k = 0; k < src.begin.line && std::getline(lines, line); ++k) {
+      }
+      if (src.end.column - 1 <= line.size())
+        return line.substr(src.begin.column - 1, src.end.column - src.begin.column);
+    }
+    std::ostringstream out;
+    out << node;
+    return out.str();
+  } catch (const std::exception&) {
+    return "default";
+  }
+}
+
+int material_index_of(const std::string& key) {
+  std::smatch m;
+  if (std::regex_match(key, m, std::regex(R"(material\[([0-9]+)\]\.(friction|local_damping))")))
+    return std::stoi(m[1]);
+  return -1;
+}
+
+}  // namespace
+
+const std::vector<std::string>& resumable_keys() {
+  static const std::vector<std::string> keys = {"output.*",
+                                                "run.max_wall_time",
+                                                "run.max_steps",
+                                                "run.name",
+                                                "stage[].until.*",
+                                                "material[].friction",
+                                                "material[].local_damping",
+                                                "lab.force_drop",
+                                                "lab.split_fraction",
+                                                "lab.post_peak_displacement",
+                                                "lab.max_displacement",
+                                                "lab.axial_strain",
+                                                "lab.psd_strains"};
+  return keys;
+}
+
+ResumeChanges plan_resume_changes(const std::string& scenario_text,
+                                  const std::vector<std::string>& earlier,
+                                  const std::vector<std::string>& added) {
+  ResumeChanges r;
+  r.all_overrides = earlier;
+  std::vector<ScenarioIssue> issues;
+  std::string allowed;
+  for (const auto& k : resumable_keys()) allowed += (allowed.empty() ? "" : ", ") + k;
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    const auto [key, value] = split_override(added[i]);
+    if (!resumable(key)) {
+      issues.push_back(
+          {{std::string(io::kCommandLine), static_cast<int>(i) + 1, 1},
+           key,
+           fmt::format("cannot change on resume: the checkpoint holds the state this key sets up, "
+                       "and would override it; keys that may change: {}",
+                       allowed)});
+      continue;
+    }
+    std::string old = value_in_text(scenario_text, key);
+    for (const auto& e : r.all_overrides)
+      if (const auto [k, v] = split_override(e); k == key) old = v;
+    r.changes.push_back({key, old, value});
+    r.all_overrides.push_back(added[i]);
+  }
+  if (!issues.empty()) throw ScenarioError(std::move(issues));
+  return r;
+}
+
+void apply_resume_changes(const ResumeChanges& changes, const io::Scenario& scenario,
+                          world::World& world, engine::Engine& engine, CheckpointMeta& meta) {
+  bool materials = false;
+  for (const auto& c : changes.changes) {
+    const int k = material_index_of(c.key);
+    if (k >= 0 && static_cast<std::size_t>(k) < scenario.materials.size()) {
+      const auto& m = scenario.materials[static_cast<std::size_t>(k)];
+      auto& target = world.materials[static_cast<std::size_t>(world.material_index(m.name))];
+      // Only the changed field: the other may have been set by a stage since the start.
+      if (c.key.ends_with(".friction"))
+        target.friction = m.friction;
+      else
+        target.local_damping = m.local_damping;
+      materials = true;
+    }
+    meta.changes.push_back(
+        {{"step", world.step}, {"key", c.key}, {"old", c.old_value}, {"new", c.new_value}});
+  }
+  if (materials) engine.refresh_materials();
+  meta.overrides = changes.all_overrides;
+}
+
+}  // namespace fragdem::run
