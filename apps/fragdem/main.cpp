@@ -7,6 +7,8 @@
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/io/scenario_keys.hpp"
 #include "fragdem/io/scenario_reader.hpp"
+#include "fragdem/lab/crush_lab.hpp"
+#include "fragdem/lab/start_checks.hpp"
 #include "fragdem/lab/world_builder.hpp"
 #include "fragdem/run/aggregate_command.hpp"
 #include "fragdem/run/breakage_model_command.hpp"
@@ -25,14 +27,24 @@ using namespace fragdem;
 
 static int check(const std::string& file, const std::vector<std::string>& overrides) {
   try {
-    const auto s = io::read_scenario_file(file, overrides);
+    auto s = io::read_scenario_file(file, overrides);
     auto built = lab::build_world(s, 0, /*run_genesis=*/false);
+    auto stages = lab::lab_stages(s, built.world);
+    stages.insert(stages.end(), s.stages.begin(), s.stages.end());
+    std::vector<ScenarioIssue> issues;
+    lab::check_stop_rules_reachable(s, stages, built.world, issues);
     engine::Engine e(built.world, built.options);
     e.refresh_materials();
+    const double dt_critical = e.critical_time_step();
+    auto dt = lab::check_time_step(s, dt_critical);
+    issues.insert(issues.end(), dt.errors.begin(), dt.errors.end());
+    for (const auto& w : dt.warnings) std::cerr << w.format("warning") << "\n";
+    if (!issues.empty()) throw ScenarioError(issues);
     std::cout << file << ": valid; " << built.world.particles.size() << " particles, "
               << built.world.materials.size() << " materials, " << built.world.walls.size()
-              << " walls, " << s.stages.size() << " stages; critical time step "
-              << e.critical_time_step() << " s\n";
+              << " walls, " << stages.size() << " stages; critical time step " << dt_critical
+              << " s; about " << lab::memory_estimate(lab::particle_estimate(s)) / (1 << 20)
+              << " MiB of memory\n";
     if (std::any_of(s.generators.begin(), s.generators.end(), [](const auto& g) {
           return std::holds_alternative<io::BondedSpecimenGenerator>(g);
         }))

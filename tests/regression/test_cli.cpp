@@ -80,10 +80,12 @@ TEST(Cli, ValidScenarioChecksAndCompletes) {
 }
 
 TEST(Cli, InstabilityFailsWithCauseAndParticle) {
-  // A time step far above the critical one (~1e-6 s here) lets the spheres pass through each
-  // other: the run must stop with status failed and name the time step as the likely cause.
+  // Spheres thrown at each other at 5 km/s pass through each other within a step of the
+  // automatic size (a fixed step above the critical one is refused before the run, see
+  // test_check_rejections.cpp): the run must stop with status failed and name the time step as
+  // the likely cause.
   const fs::path d = cli_dir("unstable");
-  std::ofstream(d / "boom.toml") << two_balls("2e-4 s", "100");
+  std::ofstream(d / "boom.toml") << two_balls("auto", "5000");
   const auto r = run_cli("run " + (d / "boom.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("time step"), std::string::npos) << r.err;

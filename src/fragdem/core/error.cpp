@@ -2,12 +2,12 @@
 
 namespace fragdem {
 
-std::string ScenarioIssue::format() const {
+std::string ScenarioIssue::format(const char* severity) const {
   std::string s;
   s.append(where.file.empty() ? "<scenario>" : where.file.c_str());
   s.append(":").append(std::to_string(where.line));
   s.append(":").append(std::to_string(where.column));
-  s.append(": error: ");
+  s.append(": ").append(severity).append(": ");
   if (!key_path.empty()) s.append(key_path).append(": ");
   s.append(message);
   return s;

@@ -18,8 +18,9 @@ struct ScenarioIssue {
   std::string key_path;  // e.g. "material[1].poisson"
   std::string message;   // what is wrong and what is expected
 
-  // "FILE:LINE:COL: error: KEY: MESSAGE", the format of SCENARIO.md.
-  [[nodiscard]] std::string format() const;
+  // "FILE:LINE:COL: error: KEY: MESSAGE", the format of SCENARIO.md ("warning" for a
+  // problem that does not stop the run).
+  [[nodiscard]] std::string format(const char* severity = "error") const;
 };
 
 // Thrown by the reader when one or more issues were found.

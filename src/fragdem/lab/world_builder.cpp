@@ -20,6 +20,7 @@
 #include "fragdem/lab/concrete_aggregates.hpp"
 #include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/random_fill_generator.hpp"
+#include "fragdem/lab/start_checks.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -343,6 +344,12 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_gen
     o.ks = ic.ks.value_or(-1);
     w.overrides.push_back(o);
   }
+  {
+    // Before anything is allocated: a lattice of 300^3 would otherwise end in bad_alloc.
+    std::vector<ScenarioIssue> memory;
+    check_memory(s, memory);
+    if (!memory.empty()) throw ScenarioError(memory);
+  }
   std::size_t total = s.particles.size();
   for (const auto& g : s.generators)
     if (const auto* l = std::get_if<io::LatticeGenerator>(&g))
@@ -416,6 +423,7 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_gen
   }
   add_lab_walls(s, w, issues);
   check_generated_inside_cylinders(s, w, issues);
+  check_walls_clear_of_particles(s, w, issues);
   if (!issues.empty()) throw ScenarioError(issues);
   w.gravity = s.run.gravity;
 

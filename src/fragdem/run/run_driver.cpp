@@ -33,6 +33,7 @@
 #include "fragdem/lab/oedometer_lab.hpp"
 #include "fragdem/lab/oedometer_report.hpp"
 #include "fragdem/lab/stage.hpp"
+#include "fragdem/lab/start_checks.hpp"
 #include "fragdem/lab/world_builder.hpp"
 #include "fragdem/measure/fragments.hpp"
 #include "fragdem/run/checkpoint.hpp"
@@ -403,7 +404,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         {"spring_stiffening_energy", e.spring_stiffening},
         {"energy_residual", e.residual()},
         {"unbalanced_force_ratio", s.engine->diagnostics().unbalanced_force_ratio()}}},
-      {"history_units", history_units(s.history->columns())},
+      {"history_units", history_units(s.history ? s.history->columns() : std::vector<std::string>{})},
       {"specimens", specimens_json(s.d.specimens)},
       {"scenario", io::scenario_to_json(s.scenario)},
   };
@@ -654,6 +655,11 @@ static void open_session(Session& s, bool resuming) {
   // A lab preset's stages run before the file's own; they are echoed in run.json.
   auto stages = lab::lab_stages(s.scenario, s.built.world);
   s.scenario.stages.insert(s.scenario.stages.begin(), stages.begin(), stages.end());
+  if (!resuming) {
+    std::vector<ScenarioIssue> issues;
+    lab::check_stop_rules_reachable(s.scenario, s.scenario.stages, s.built.world, issues);
+    if (!issues.empty()) throw ScenarioError(issues);
+  }
   s.engine = std::make_unique<engine::Engine>(s.built.world, s.built.options);
   s.breakage = lab::grain_breakage_from_scenario(s.scenario, s.built.world);
   for (const auto& m : s.built.world.materials) s.material_names.push_back(m.name);
@@ -690,6 +696,9 @@ int run_scenario(const RunRequest& r) {
     s.d.specimens = s.built.specimens;
     s.engine->initialise();
     s.dt_critical = s.engine->critical_time_step();
+    const auto dt_check = lab::check_time_step(s.scenario, s.dt_critical);
+    for (const auto& w : dt_check.warnings) std::cerr << w.format("warning") << "\n";
+    if (!dt_check.errors.empty()) throw ScenarioError(dt_check.errors);
     s.history =
         std::make_unique<io::CsvWriter>(output_file(s, "history.csv"), history_header(s), 64);
     s.pvd = std::make_unique<io::PvdSeries>(output_file(s, "snapshots.pvd"));
