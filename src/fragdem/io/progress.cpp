@@ -1,9 +1,10 @@
 #include "fragdem/io/progress.hpp"
 
+#include <fmt/format.h>
+#include <sys/ioctl.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 namespace fragdem::io {
 
@@ -26,7 +27,8 @@ std::string clock_time(double seconds) {
 
 }  // namespace
 
-ProgressReporter::ProgressReporter(bool terminal, std::FILE* out) : terminal_(terminal), out_(out) {}
+ProgressReporter::ProgressReporter(bool terminal, std::FILE* out, double line_seconds)
+    : terminal_(terminal), out_(out), line_seconds_(line_seconds) {}
 
 double ProgressReporter::stage_seconds() const {
   return std::chrono::duration<double>(Clock::now() - stage_start_).count();
@@ -35,23 +37,44 @@ double ProgressReporter::stage_seconds() const {
 void ProgressReporter::begin_stage(const std::string& name) {
   if (in_stage_) end_stage();
   stage_ = name;
+  detail_.clear();
   in_stage_ = true;
-  stage_start_ = Clock::now();
-  last_draw_ = Clock::time_point{};
+  stage_start_ = last_draw_ = Clock::now();
   fraction_ = -1;
   steps_ = 0;
+  recent_.clear();
   if (terminal_) draw();
 }
 
-void ProgressReporter::update(double fraction_done, long long steps_done, long long total_steps) {
-  fraction_ = fraction_done < 0 ? -1.0 : std::min(1.0, fraction_done);
+bool ProgressReporter::due() const {
+  const double interval = terminal_ ? 1.0 / kRedrawHz : line_seconds_;
+  return std::chrono::duration<double>(Clock::now() - last_draw_).count() >= interval;
+}
+
+void ProgressReporter::update(double fraction_done, long long steps_done, long long total_steps,
+                              const std::string& detail) {
+  // Never backwards: a measure that falls back (a load after its peak, a bouncing ratio)
+  // keeps the furthest point reached.
+  if (fraction_done >= 0) fraction_ = std::max(fraction_, std::min(1.0, fraction_done));
   steps_ = steps_done;
   total_steps_ = total_steps;
-  if (!terminal_) return;
-  // Redrawing is cheap but terminals are not; a few frames a second reads as live.
-  const auto now = Clock::now();
-  if (now - last_draw_ < std::chrono::duration<double>(1.0 / kRedrawHz)) return;
-  draw();
+  if (!detail.empty()) detail_ = detail;
+  if (!due()) return;
+  if (terminal_) {
+    draw();
+  } else {
+    last_draw_ = Clock::now();
+    remember();
+    std::fputs((line() + "\n").c_str(), out_);
+    std::fflush(out_);
+  }
+}
+
+void ProgressReporter::remember() {
+  if (fraction_ < 0) return;
+  const double secs = stage_seconds();
+  recent_.emplace_back(secs, fraction_);
+  while (recent_.size() > 2 && recent_[1].first < secs - kEtaWindowSeconds) recent_.pop_front();
 }
 
 void ProgressReporter::end_stage() {
@@ -86,24 +109,38 @@ void ProgressReporter::clear_line() {
   bar_shown_ = false;
 }
 
-void ProgressReporter::draw() {
-  last_draw_ = Clock::now();
+std::string ProgressReporter::line() const {
   const double secs = stage_seconds();
   const double rate = secs > 0 ? steps_ / secs : 0.0;
-  std::string line = stage_;
+  std::string text = stage_;
   if (fraction_ >= 0) {
     const int filled = static_cast<int>(fraction_ * kBarWidth);
-    line += " [" + std::string(filled, '#') + std::string(kBarWidth - filled, '-') + "]";
-    line += fmt::format(" {:5.1f}%", 100.0 * fraction_);
+    text += " [" + std::string(filled, '#') + std::string(kBarWidth - filled, '-') + "]";
+    text += fmt::format(" {:5.1f}%", 100.0 * fraction_);
   }
-  line += fmt::format("  step {}  {} steps/s", total_steps_, short_count(rate));
-  if (fraction_ > 0 && fraction_ < 1) {
-    line += "  ETA " + clock_time(secs * (1.0 - fraction_) / fraction_);
-  } else if (fraction_ >= 1) {
-    line += "  " + clock_time(secs);
+  text += fmt::format("  step {}  {} steps/s", total_steps_, short_count(rate));
+  if (fraction_ >= 1) {
+    text += "  " + clock_time(secs);
+  } else if (fraction_ >= 0 && !recent_.empty()) {
+    // The rate of the fraction over the last window: the oldest sample within it.
+    const auto& [t0, f0] = recent_.front();
+    const double speed = secs > t0 ? (fraction_ - f0) / (secs - t0) : 0.0;
+    text += speed > 0 ? "  ETA " + clock_time((1.0 - fraction_) / speed) : std::string("  ETA --");
   }
+  if (!detail_.empty()) text += "  " + detail_;
+  return text;
+}
+
+void ProgressReporter::draw() {
+  last_draw_ = Clock::now();
+  remember();
   clear_line();
-  std::fputs(line.c_str(), out_);
+  // Cut to the terminal's width: a line that wraps cannot be redrawn in place.
+  std::string text = line();
+  winsize size{};
+  if (ioctl(fileno(out_), TIOCGWINSZ, &size) == 0 && size.ws_col > 10 && text.size() >= size.ws_col)
+    text.resize(size.ws_col - 1);
+  std::fputs(text.c_str(), out_);
   std::fflush(out_);
   bar_shown_ = true;
 }

@@ -4,17 +4,18 @@
 #include <cmath>
 #include <numbers>
 
+#include "fragdem/core/run_pulse.hpp"
 #include "fragdem/core/stop_request.hpp"
 #include "fragdem/engine/contact_snapshot.hpp"
-#include "fragdem/lab/compaction_cache.hpp"
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/genesis/touching_pairs.hpp"
+#include "fragdem/lab/compaction_cache.hpp"
 
 namespace fragdem::lab {
 
 namespace {
 
-constexpr double kGenesisDamping = 0.7;   // local damping of compaction and relaxation
+constexpr double kGenesisDamping = 0.7;  // local damping of compaction and relaxation
 constexpr long long kMaxRelaxSteps = 200000;
 constexpr int kCheckEvery = 20;
 
@@ -85,14 +86,16 @@ double surface_distance(const io::BondedSpecimenGenerator& g, const Vec3& d) {
   const double r = 0.5 * g.diameter, h = 0.5 * g.length;
   if (g.shape == io::SpecimenShape::kDisc) {
     const double round_and_ends = std::min(r - std::hypot(d.x(), d.z()), h - std::abs(d.y()));
-    return g.flat_angle > 0 ? std::min(round_and_ends, flat_distance(g) - std::abs(d.z())) : round_and_ends;
+    return g.flat_angle > 0 ? std::min(round_and_ends, flat_distance(g) - std::abs(d.z()))
+                            : round_and_ends;
   }
   return std::min(r - std::hypot(d.x(), d.y()), h - std::abs(d.z()));
 }
 
-BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const world::Material& material,
-                                    const std::function<world::BondParams(double, double)>& make_bond,
-                                    std::uint64_t seed, int threads, const std::string& cache_dir) {
+BondedSpecimen make_bonded_specimen(
+    const io::BondedSpecimenGenerator& g, const world::Material& material,
+    const std::function<world::BondParams(double, double)>& make_bond, std::uint64_t seed,
+    int threads, const std::string& cache_dir) {
   BondedSpecimen out;
   // 1. Compaction (P&C steps 1-3).
   CompactionSpec spec;
@@ -133,6 +136,7 @@ BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const 
   opt.threads = threads;
   engine::Engine e(w, opt);
   e.initialise();
+  double first_ratio = 0;
   for (;;) {
     throw_if_stop_requested("the relaxation of the bonded box");
     const bool check = out.relax_steps % kCheckEvery == 0;
@@ -142,6 +146,13 @@ BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const 
     if (check) {
       out.relax_ratio = e.diagnostics().unbalanced_force_ratio();
       if (out.relax_ratio < g.relax_ratio || out.relax_steps >= kMaxRelaxSteps) break;
+      // Progress: the ratio on a log scale from its first value to the target.
+      if (first_ratio <= 0) first_ratio = out.relax_ratio;
+      const double span = std::log(first_ratio / g.relax_ratio);
+      pulse(
+          "genesis: relaxation of the bonded box",
+          span > 0 ? std::clamp(std::log(first_ratio / out.relax_ratio) / span, 0.0, 0.999) : -1.0,
+          out.relax_steps);
     }
   }
   const Vec3 box = c.box_hi - c.box_lo;
@@ -173,7 +184,8 @@ BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const 
   return out;
 }
 
-SpecimenReport specimen_report(const BondedSpecimen& s, double density, std::size_t bonds, double wall_seconds) {
+SpecimenReport specimen_report(const BondedSpecimen& s, double density, std::size_t bonds,
+                               double wall_seconds) {
   const auto& c = s.compaction;
   SpecimenReport r;
   auto add = [&](const std::string& name, double v) { r.values.emplace_back(name, v); };
@@ -184,7 +196,8 @@ SpecimenReport specimen_report(const BondedSpecimen& s, double density, std::siz
   add("genesis_particles", static_cast<double>(c.placed));
   add("genesis_mean_stress", c.mean_stress);
   const char* faces[6] = {"x_lo", "x_hi", "y_lo", "y_hi", "z_lo", "z_hi"};
-  for (int k = 0; k < 6; ++k) add(std::string("genesis_wall_stress_") + faces[k], c.wall_stress[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < 6; ++k)
+    add(std::string("genesis_wall_stress_") + faces[k], c.wall_stress[static_cast<std::size_t>(k)]);
   add("genesis_porosity", c.porosity);
   add("genesis_coordination", c.coordination);
   add("genesis_floaters", static_cast<double>(c.floaters));

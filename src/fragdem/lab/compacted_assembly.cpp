@@ -1,5 +1,7 @@
 #include "fragdem/lab/compacted_assembly.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,11 +9,10 @@
 #include <numbers>
 #include <string>
 
-#include <fmt/format.h>
-
 #include "fragdem/contact/pair_table.hpp"
 #include "fragdem/core/error.hpp"
 #include "fragdem/core/random.hpp"
+#include "fragdem/core/run_pulse.hpp"
 #include "fragdem/core/stop_request.hpp"
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/genesis/random_fill.hpp"
@@ -110,7 +111,8 @@ double overlap_estimate(const CompactionSpec& s) {
       4.0 * std::numbers::pi * r * r * s.target_stress / (kEstimateCoordination * kEstimateSolid);
   const contact::PairParams pp = contact::mix(s.material, s.material);
   // Linear: k = k0 + k_per_radius R* (contact/linear.hpp), R* = R / 2 for two equal spheres.
-  if (s.material.law == world::LawKind::kLinear) return f / (pp.kn + pp.kn_per_radius * 0.5 * r) / r;
+  if (s.material.law == world::LawKind::kLinear)
+    return f / (pp.kn + pp.kn_per_radius * 0.5 * r) / r;
   // Hertz: F = 4/3 E* sqrt(R*) delta^1.5, R* = R / 2.
   return std::pow(f / (4.0 / 3.0 * pp.e_star * std::sqrt(0.5 * r)), 2.0 / 3.0) / r;
 }
@@ -129,13 +131,15 @@ class Compactor {
   [[nodiscard]] Vec3 box_hi() const;
   [[nodiscard]] std::array<double, kWalls> wall_stress() const;
   [[nodiscard]] double mean_wall_stress() const;
-  [[nodiscard]] double unbalanced() const { return engine_->diagnostics().unbalanced_force_ratio(); }
+  [[nodiscard]] double unbalanced() const {
+    return engine_->diagnostics().unbalanced_force_ratio();
+  }
   // From the contact forces of the last (recorded) step: d sigma_mean / d eps (file header)
   // and the summed secant stiffness of each wall's contacts.
   struct Stiffness {
-    double affine_modulus = 0;            // [Pa]
-    std::array<double, kWalls> wall{};    // [N/m]
-    double mean_contact = 0;              // mean k_c [N/m]
+    double affine_modulus = 0;          // [Pa]
+    std::array<double, kWalls> wall{};  // [N/m]
+    double mean_contact = 0;            // mean k_c [N/m]
   };
   [[nodiscard]] Stiffness stiffness() const;
   void scale_radii(double factor);
@@ -177,13 +181,30 @@ class Compactor {
 };
 
 void Compactor::report(CompactionStage stage) const {
+  // The run's progress line and heartbeat (core/run_pulse.hpp): the radius scaling by the
+  // wall stress over its target, the floater rounds by their count; the servo settles end
+  // when they converge, which no fraction foretells.
+  switch (stage) {
+    case CompactionStage::kRadiusScaling:
+      pulse("genesis: compaction (radius scaling)",
+            std::clamp(mean_wall_stress() / spec_.target_stress, 0.0, 1.0), steps_);
+      break;
+    case CompactionStage::kServo:
+      pulse("genesis: compaction (servo)", -1, steps_);
+      break;
+    case CompactionStage::kFloaters:
+      pulse("genesis: compaction (floaters)", static_cast<double>(floater_rounds_) / kGrowRounds,
+            steps_);
+      break;
+  }
   if (!spec_.progress) return;
   CompactionProgress pr;
   pr.stage = stage;
   pr.steps = steps_;
   pr.mean_stress = mean_wall_stress();
   for (double v : wall_stress())
-    pr.worst_wall_error = std::max(pr.worst_wall_error, std::abs(v - spec_.target_stress) / spec_.target_stress);
+    pr.worst_wall_error =
+        std::max(pr.worst_wall_error, std::abs(v - spec_.target_stress) / spec_.target_stress);
   pr.unbalanced_ratio = unbalanced();
   pr.radius_scale = scale_;
   pr.floaters = floaters_;
@@ -210,19 +231,23 @@ void Compactor::place() {
   for (int attempt = 0;; ++attempt) {
     std::vector<double> d(n);
     for (std::size_t i = 0; i < n; ++i) d[i] = 2.0 * shrink * radius[i];
-    const auto fill = genesis::random_fill(region, d, opt, mix_seed(spec_.seed ^ hash_name("compaction place")));
+    const auto fill =
+        genesis::random_fill(region, d, opt, mix_seed(spec_.seed ^ hash_name("compaction place")));
     if (fill.failed == 0) {
       const auto& m = world_.materials[0];
       world_.particles.reserve(n);
       for (std::size_t i = 0; i < n; ++i)
-        world_.particles.add({fill.radii[i], fill.centres[i], Vec3::Zero(), Vec3::Zero(), 0, false, m.density});
+        world_.particles.add(
+            {fill.radii[i], fill.centres[i], Vec3::Zero(), Vec3::Zero(), 0, false, m.density});
       scale_ = shrink;
       return;
     }
     if (attempt == 10)
-      throw ScenarioError({{SourcePosition{}, "compaction.box",
-                            fmt::format("{} spheres could not be placed in the box even at {:.2f} x their size; "
-                                        "expected a box many diameters wide", n, shrink)}});
+      throw ScenarioError(
+          {{SourcePosition{}, "compaction.box",
+            fmt::format("{} spheres could not be placed in the box even at {:.2f} x their size; "
+                        "expected a box many diameters wide",
+                        n, shrink)}});
     shrink *= 0.95;
   }
 }
@@ -269,7 +294,8 @@ std::array<double, kWalls> Compactor::wall_stress() const {
     const int axis = k / 2;
     const double area = e[(axis + 1) % 3] * e[(axis + 2) % 3];
     const auto& w = world_.walls[static_cast<std::size_t>(k)];
-    s[static_cast<std::size_t>(k)] = -w.force.dot(w.normal) / area;  // particles push against the normal
+    s[static_cast<std::size_t>(k)] =
+        -w.force.dot(w.normal) / area;  // particles push against the normal
   }
   return s;
 }
@@ -377,7 +403,8 @@ bool Compactor::radius_control(double overlap_ratio) {
     within = 0;
     const double modulus = stiffness().affine_modulus;
     const int sign = sigma < s0 ? 1 : -1;
-    if (last_sign != 0) gain = std::clamp(gain * (sign == last_sign ? kGainUp : kGainDown), kGainMin, kGainMax);
+    if (last_sign != 0)
+      gain = std::clamp(gain * (sign == last_sign ? kGainUp : kGainDown), kGainMin, kGainMax);
     last_sign = sign;
     double eps = modulus > 0 ? gain * (s0 - sigma) / modulus : max_change;
     eps = std::clamp(eps, -max_change, max_change);
@@ -426,7 +453,8 @@ bool Compactor::settle_under_servo(double unbalanced_limit, double stress_tolera
     bool ok = unbalanced() < unbalanced_limit;
     for (int k = 0; k < kWalls; ++k) {
       double mean = 0;
-      for (int c = 0; c < window; ++c) mean += recent[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] / window;
+      for (int c = 0; c < window; ++c)
+        mean += recent[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)] / window;
       ok = ok && std::abs(mean - spec_.target_stress) < stress_tolerance * spec_.target_stress;
     }
     if (ok) return true;
@@ -562,7 +590,8 @@ void Compactor::grow_floaters(const std::vector<int>& counts, double overlap) {
 
 std::size_t Compactor::count_floaters(std::vector<int>* counts) {
   const auto c = contact_counts(nullptr, nullptr, nullptr);
-  floaters_ = static_cast<std::size_t>(std::count_if(c.begin(), c.end(), [](int v) { return v < 3; }));
+  floaters_ =
+      static_cast<std::size_t>(std::count_if(c.begin(), c.end(), [](int v) { return v < 3; }));
   if (counts) *counts = c;
   return floaters_;
 }
@@ -604,7 +633,8 @@ bool Compactor::floater_rounds(double unbalanced_limit, double stress_tolerance)
   while (floater_rounds_ < kGrowRounds) {
     double mean_overlap = 0;
     const auto counts = contact_counts(nullptr, nullptr, &mean_overlap);
-    floaters_ = static_cast<std::size_t>(std::count_if(counts.begin(), counts.end(), [](int v) { return v < 3; }));
+    floaters_ = static_cast<std::size_t>(
+        std::count_if(counts.begin(), counts.end(), [](int v) { return v < 3; }));
     if (floaters_ <= spec_.max_floaters) break;
     grow_floaters(counts, std::max(mean_overlap, kFloaterOverlap * spec_.r_min * scale_));
     ok = settle_under_servo(unbalanced_limit, stress_tolerance) && ok;
@@ -671,7 +701,8 @@ CompactedAssembly Compactor::run() {
   double solid = 0;
   for (double r : p.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   out.porosity = 1.0 - solid / (e.x() * e.y() * e.z());
-  out.coordination = p.size() ? 2.0 * static_cast<double>(pairs) / static_cast<double>(p.size()) : 0.0;
+  out.coordination =
+      p.size() ? 2.0 * static_cast<double>(pairs) / static_cast<double>(p.size()) : 0.0;
   out.wall_contacts = wall_contacts;
   out.floaters = floaters;
   out.removed_floaters = removed_;
@@ -694,25 +725,33 @@ bool finite_positive(double x) { return std::isfinite(x) && x > 0; }
 
 void validate(const CompactionSpec& s) {
   std::vector<ScenarioIssue> issues;
-  auto issue = [&](const char* key, std::string msg) { issues.push_back({SourcePosition{}, std::string("compaction.") + key, std::move(msg)}); };
+  auto issue = [&](const char* key, std::string msg) {
+    issues.push_back({SourcePosition{}, std::string("compaction.") + key, std::move(msg)});
+  };
   const Vec3 e = s.box_hi - s.box_lo;
   const bool box_ok = s.box_lo.allFinite() && s.box_hi.allFinite() && (e.array() > 0).all();
   if (!box_ok) issue("box", "expected finite corners with box_hi > box_lo on every axis");
-  if (!finite_positive(s.r_min)) issue("r_min", fmt::format("got {}; expected a radius > 0 [m]", s.r_min));
+  if (!finite_positive(s.r_min))
+    issue("r_min", fmt::format("got {}; expected a radius > 0 [m]", s.r_min));
   if (!(s.radius_ratio >= 1.0 && s.radius_ratio <= 10.0))
     issue("radius_ratio", fmt::format("got {}; expected R_max / R_min in [1, 10]", s.radius_ratio));
   if (!(s.porosity > 0.2 && s.porosity < 0.7))
-    issue("porosity", fmt::format("got {}; expected a porosity in (0.2, 0.7) (the seed uses 0.35)", s.porosity));
+    issue("porosity", fmt::format("got {}; expected a porosity in (0.2, 0.7) (the seed uses 0.35)",
+                                  s.porosity));
   if (!finite_positive(s.target_stress))
-    issue("target_stress", fmt::format("got {}; expected an isotropic stress > 0 [Pa]", s.target_stress));
+    issue("target_stress",
+          fmt::format("got {}; expected an isotropic stress > 0 [Pa]", s.target_stress));
   const auto& m = s.material;
-  if (!finite_positive(m.density)) issue("material.density", fmt::format("got {}; expected > 0 [kg/m^3]", m.density));
+  if (!finite_positive(m.density))
+    issue("material.density", fmt::format("got {}; expected > 0 [kg/m^3]", m.density));
   bool law_ok = true;
   if (m.law == world::LawKind::kLinear && m.stiffness_from_moduli) {
     // k_n = 4 R E, k_s = 4 R G per ball (seed eqs. 6.6-6.7).
     if (!finite_positive(m.young) || !(std::isfinite(m.shear_modulus) && m.shear_modulus >= 0)) {
-      issue("material.young", fmt::format("got E = {}, G = {}; expected E > 0 and G >= 0 [Pa] for a linear law "
-                                          "from moduli", m.young, m.shear_modulus));
+      issue("material.young",
+            fmt::format("got E = {}, G = {}; expected E > 0 and G >= 0 [Pa] for a linear law "
+                        "from moduli",
+                        m.young, m.shear_modulus));
       law_ok = false;
     }
   } else if (m.law == world::LawKind::kLinear) {
@@ -725,38 +764,46 @@ void validate(const CompactionSpec& s) {
       law_ok = false;
     }
   } else {
-    if (!finite_positive(m.young) || !finite_positive(m.shear_modulus) || !(m.poisson > -1 && m.poisson < 0.5)) {
-      issue("material", "Hertz-Mindlin needs young > 0, shear_modulus > 0 and poisson in (-1, 0.5)");
+    if (!finite_positive(m.young) || !finite_positive(m.shear_modulus) ||
+        !(m.poisson > -1 && m.poisson < 0.5)) {
+      issue("material",
+            "Hertz-Mindlin needs young > 0, shear_modulus > 0 and poisson in (-1, 0.5)");
       law_ok = false;
     }
   }
   if (!(m.restitution > 0 && m.restitution <= 1))
-    issue("material.restitution", fmt::format("got {}; expected a restitution in (0, 1]", m.restitution));
+    issue("material.restitution",
+          fmt::format("got {}; expected a restitution in (0, 1]", m.restitution));
   if (!(s.local_damping >= 0 && s.local_damping < 1))
     issue("local_damping", fmt::format("got {}; expected alpha in [0, 1)", s.local_damping));
   if (!(s.stress_tolerance > 0 && s.stress_tolerance < 0.5))
-    issue("stress_tolerance", fmt::format("got {}; expected a fraction in (0, 0.5)", s.stress_tolerance));
+    issue("stress_tolerance",
+          fmt::format("got {}; expected a fraction in (0, 0.5)", s.stress_tolerance));
   if (!(s.unbalanced_tolerance > 0 && s.unbalanced_tolerance < 1))
-    issue("unbalanced_tolerance", fmt::format("got {}; expected a ratio in (0, 1)", s.unbalanced_tolerance));
+    issue("unbalanced_tolerance",
+          fmt::format("got {}; expected a ratio in (0, 1)", s.unbalanced_tolerance));
   if (s.threads < 1) issue("threads", fmt::format("got {}; expected >= 1", s.threads));
   if (s.max_steps < 1) issue("max_steps", fmt::format("got {}; expected >= 1", s.max_steps));
-  const bool sizes_ok = box_ok && finite_positive(s.r_min) && s.radius_ratio >= 1.0 && s.radius_ratio <= 10.0 &&
-                        s.porosity > 0.2 && s.porosity < 0.7;
+  const bool sizes_ok = box_ok && finite_positive(s.r_min) && s.radius_ratio >= 1.0 &&
+                        s.radius_ratio <= 10.0 && s.porosity > 0.2 && s.porosity < 0.7;
   if (sizes_ok) {
     const double d_max = 2.0 * s.radius_ratio * s.r_min;
     if (e.minCoeff() < 4.0 * d_max)
-      issue("box", fmt::format("the shortest edge, {} m, is under 4 largest diameters ({} m); expected a box "
-                               "several particles wide", e.minCoeff(), 4.0 * d_max));
+      issue("box",
+            fmt::format(
+                "the shortest edge, {} m, is under 4 largest diameters ({} m); expected a box "
+                "several particles wide",
+                e.minCoeff(), 4.0 * d_max));
     else if (particle_count(s) > std::numeric_limits<std::uint32_t>::max() - 1)
       issue("box", "more than 2^32 - 1 particles; expected a smaller box or larger r_min");
   }
   if (sizes_ok && law_ok && finite_positive(s.target_stress) && finite_positive(m.density)) {
     const double ratio = overlap_estimate(s);
     if (!(ratio <= kMaxOverlapEstimate))
-      issue("target_stress",
-            fmt::format("{} Pa needs contact overlaps of about {:.3g} x the radius with this stiffness; expected "
-                        "at most {} (a stiffer material or a lower stress)", s.target_stress, ratio,
-                        kMaxOverlapEstimate));
+      issue("target_stress", fmt::format("{} Pa needs contact overlaps of about {:.3g} x the "
+                                         "radius with this stiffness; expected "
+                                         "at most {} (a stiffer material or a lower stress)",
+                                         s.target_stress, ratio, kMaxOverlapEstimate));
   }
   if (!issues.empty()) throw ScenarioError(std::move(issues));
 }

@@ -1,12 +1,13 @@
 #include "fragdem/lab/stage.hpp"
 
-#include "fragdem/lab/oedometer_lab.hpp"
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "fragdem/lab/oedometer_lab.hpp"
 #include "fragdem/measure/fragments.hpp"
 
 namespace fragdem::lab {
@@ -47,7 +48,8 @@ double wall_approach(const world::World& w, int a, int b) {
 static double bonded_largest_fraction(const world::World& w) {
   const auto& p = w.particles;
   std::vector<std::uint8_t> bonded(p.size(), 0);
-  for (std::size_t k = 0; k < w.bonds.size(); ++k) bonded[w.bonds.slot_a[k]] = bonded[w.bonds.slot_b[k]] = 1;
+  for (std::size_t k = 0; k < w.bonds.size(); ++k)
+    bonded[w.bonds.slot_a[k]] = bonded[w.bonds.slot_b[k]] = 1;
   for (const auto& b : w.bond_breaks) {
     bonded[p.slot_of(b.id_a)] = 1;
     bonded[p.slot_of(b.id_b)] = 1;
@@ -56,12 +58,14 @@ static double bonded_largest_fraction(const world::World& w) {
       .largest_mass_fraction();
 }
 
-static double fragmentation_progress(const io::StopRule& rule, StageOrigin& o, const world::World& w) {
+static double fragmentation_progress(const io::StopRule& rule, StageOrigin& o,
+                                     const world::World& w) {
   const int a = w.wall_index(rule.wall), b = w.wall_index(rule.base_wall);
   auto& m = o.monitor;
   m.force = loading_force(w, a, b);
   m.displacement = o.gap - std::abs((w.walls[static_cast<std::size_t>(a)].point -
-                                     w.walls[static_cast<std::size_t>(b)].point).dot(w.walls[static_cast<std::size_t>(a)].normal));
+                                     w.walls[static_cast<std::size_t>(b)].point)
+                                        .dot(w.walls[static_cast<std::size_t>(a)].normal));
   if (!m.fragmented) {
     if (m.force > m.peak_force) {
       m.peak_force = m.force;
@@ -77,7 +81,8 @@ static double fragmentation_progress(const io::StopRule& rule, StageOrigin& o, c
     // A grain can split while the platens keep loading its pieces, with no drop of the force:
     // count the bonded pieces whenever bonds broke, at most every 50 steps.
     const auto breaks = static_cast<long long>(w.bond_breaks.size());
-    if (!m.fragmented && rule.split > 0 && breaks > m.checked_breaks && w.step - m.checked_step >= 50) {
+    if (!m.fragmented && rule.split > 0 && breaks > m.checked_breaks &&
+        w.step - m.checked_step >= 50) {
       m.checked_breaks = breaks;
       m.checked_step = w.step;
       m.largest_fraction = bonded_largest_fraction(w);
@@ -108,17 +113,22 @@ double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::Worl
       break;
     case io::StopKind::kWallDisplacement: {
       const int k = w.wall_index(rule.wall);
-      f = (w.walls[static_cast<std::size_t>(k)].point - o.wall_points[static_cast<std::size_t>(k)]).norm() / std::abs(rule.value);
+      f = (w.walls[static_cast<std::size_t>(k)].point - o.wall_points[static_cast<std::size_t>(k)])
+              .norm() /
+          std::abs(rule.value);
       break;
     }
     case io::StopKind::kAxialStrain:
       f = o.gap > 0 ? (1.0 - axial_gap(rule, w) / o.gap) / rule.value : 0.0;
       break;
     case io::StopKind::kBondsBroken: {
-      f = static_cast<double>(static_cast<long long>(w.bond_breaks.size()) - o.bonds_broken) / rule.value;
+      f = static_cast<double>(static_cast<long long>(w.bond_breaks.size()) - o.bonds_broken) /
+          rule.value;
       const int k = rule.wall.empty() ? -1 : w.wall_index(rule.wall);
       if (k >= 0 && rule.max_displacement > 0)
-        f = std::max(f, (w.walls[static_cast<std::size_t>(k)].point - o.wall_points[static_cast<std::size_t>(k)]).norm() /
+        f = std::max(f, (w.walls[static_cast<std::size_t>(k)].point -
+                         o.wall_points[static_cast<std::size_t>(k)])
+                                .norm() /
                             rule.max_displacement);
       break;
     }
@@ -137,6 +147,44 @@ double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::Worl
     }
   }
   return std::clamp(f, 0.0, 1.0);
+}
+
+ProgressView progress_view(const io::StopRule& rule, const StageOrigin& o, const world::World& w,
+                           const engine::Engine& engine, double stop_fraction,
+                           double& first_ratio) {
+  ProgressView v{stop_fraction, ""};
+  if (rule.kind == io::StopKind::kFragmentation) {
+    const auto& m = o.monitor;
+    const double mm = 1e3;
+    if (m.fragmented) {
+      v.fraction = 0.5 + 0.5 * std::clamp(stop_fraction, 0.0, 1.0);
+      v.detail =
+          fmt::format("past the peak ({:.4g} N): F/Fpeak {:.2f}, travel {:.3g} mm", m.peak_force,
+                      m.peak_force > 0 ? m.force / m.peak_force : 0.0, mm * m.displacement);
+      return v;
+    }
+    const double fall =
+        m.peak_force > 0 && rule.drop > 0 ? (1.0 - m.force / m.peak_force) / rule.drop : 0.0;
+    const double travel = rule.max_displacement > 0 ? m.displacement / rule.max_displacement : 0.0;
+    v.fraction = 0.5 * std::clamp(std::max(fall, travel), 0.0, 0.999);
+    v.detail = fmt::format("F/Fpeak {:.2f} of peak {:.4g} N (ends at {:.2f}), travel {:.3g} mm",
+                           m.peak_force > 0 ? m.force / m.peak_force : 0.0, m.peak_force,
+                           1.0 - rule.drop, mm * m.displacement);
+    return v;
+  }
+  if (rule.kind == io::StopKind::kEquilibrium) {
+    if (w.step - o.step < 10) return {0.0, ""};
+    const auto& d = engine.diagnostics();
+    const double r = std::max(d.unbalanced_force_ratio(), d.unbalanced_to_weight_ratio());
+    if (!(r > 0) || !std::isfinite(r)) return {-1, ""};
+    if (first_ratio <= 0) first_ratio = r;
+    v.fraction = first_ratio <= rule.value
+                     ? 1.0
+                     : std::clamp(std::log(first_ratio / r) / std::log(first_ratio / rule.value),
+                                  0.0, stop_fraction >= 1 ? 1.0 : 0.999);
+    v.detail = fmt::format("unbalanced {:.2e} -> {:.1e}", r, rule.value);
+  }
+  return v;
 }
 
 void apply_set(const io::SetAction& a, world::World& w, engine::Engine& engine) {
@@ -175,7 +223,8 @@ void apply_set(const io::SetAction& a, world::World& w, engine::Engine& engine) 
       wall.servo_target_stress.reset();
       wall.servo_active = true;
     } else if (field == "servo.target_stress") {
-      if (!wall.servo || wall.servo_area <= 0) throw std::runtime_error(key + ": the wall has no stress servo");
+      if (!wall.servo || wall.servo_area <= 0)
+        throw std::runtime_error(key + ": the wall has no stress servo");
       wall.servo_target_stress = num();
       wall.servo_active = true;
     }

@@ -86,7 +86,12 @@ struct Session {
   std::string run_started_at;                // of the first segment
   std::string phase = "building the world";  // while there is no engine yet
   Clock::time_point last_checkpoint = Clock::now(), last_heartbeat = Clock::now();
-  long long breaks_logged = -1;  // bond breaks in bond_breaks.csv; -1: not written (write_logs)
+  // Progress on stderr (nothing with --quiet), from the genesis' first pulse to the end.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> null_sink{nullptr, &std::fclose};
+  std::unique_ptr<io::ProgressReporter> progress;
+  std::string pulse_phase;         // the genesis phase the progress line shows
+  long long pulse_first_step = 0;  // the genesis' step count when that phase began
+  long long breaks_logged = -1;    // bond breaks in bond_breaks.csv; -1: not written (write_logs)
 
   world::World& world() { return built.world; }
   [[nodiscard]] const nlohmann::json& changes_json() const { return meta.changes; }
@@ -404,7 +409,8 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         {"spring_stiffening_energy", e.spring_stiffening},
         {"energy_residual", e.residual()},
         {"unbalanced_force_ratio", s.engine->diagnostics().unbalanced_force_ratio()}}},
-      {"history_units", history_units(s.history ? s.history->columns() : std::vector<std::string>{})},
+      {"history_units",
+       history_units(s.history ? s.history->columns() : std::vector<std::string>{})},
       {"specimens", specimens_json(s.d.specimens)},
       {"scenario", io::scenario_to_json(s.scenario)},
   };
@@ -494,12 +500,15 @@ std::string guard_hit(const Session& s, const std::string& stage) {
   return "";
 }
 
+void open_progress(Session& s, bool quiet) {
+  if (quiet) s.null_sink.reset(std::fopen("/dev/null", "w"));
+  std::FILE* out = quiet && s.null_sink ? s.null_sink.get() : stderr;
+  s.progress = std::make_unique<io::ProgressReporter>(!quiet && isatty(STDERR_FILENO), out);
+}
+
 // The stage loop.  `mid_stage`: resuming inside stage d.stage (its `set` was already applied).
-int drive(Session& s, bool mid_stage, bool quiet) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> null_sink(
-      quiet ? std::fopen("/dev/null", "w") : nullptr, &std::fclose);
-  io::ProgressReporter progress(!quiet && isatty(STDERR_FILENO),
-                                quiet && null_sink ? null_sink.get() : stderr);
+int drive(Session& s, bool mid_stage) {
+  auto& progress = *s.progress;
   const auto& out_cfg = s.scenario.output;
   auto& world = s.world();
   s.phase = "stages";
@@ -518,6 +527,7 @@ int drive(Session& s, bool mid_stage, bool quiet) {
       s.d.stage_wall_seconds.back() = stage_wall_before + seconds_since(stage_clock);
     };
     progress.begin_stage(stage.name);
+    double first_ratio = 0;  // the equilibrium rule's first ratio, for the progress line
     const bool in_loading = stage.until.kind == io::StopKind::kFragmentation;
     for (;;) {
       const double f = lab::stop_progress(stage.until, s.d.origin, world, *s.engine);
@@ -559,7 +569,11 @@ int drive(Session& s, bool mid_stage, bool quiet) {
       if (out_cfg.checkpoint_every_steps && world.step % *out_cfg.checkpoint_every_steps == 0)
         checkpoint(s);
       keep_safe(s);
-      progress.update(f, world.step - s.d.origin.step, world.step);
+      if (progress.due()) {
+        const auto view =
+            lab::progress_view(stage.until, s.d.origin, world, *s.engine, f, first_ratio);
+        progress.update(view.fraction, world.step - s.d.origin.step, world.step, view.detail);
+      }
     }
     stage_wall();
     progress.end_stage();
@@ -620,9 +634,16 @@ int guarded(Session& s, const std::function<int()>& body) {
   }
 }
 
-// The genesis' heartbeat (core/run_pulse.hpp): run.json stays fresh through a long compaction.
-void on_pulse(void* context, const char* phase, double /*fraction*/) {
+// The genesis' pulse (core/run_pulse.hpp): its phases on the progress line, and run.json's
+// heartbeat fresh through a compaction of many minutes.
+void on_pulse(void* context, const char* phase, double fraction, long long steps) {
   auto& s = *static_cast<Session*>(context);
+  if (s.pulse_phase != phase) {
+    s.pulse_phase = phase;
+    s.pulse_first_step = steps;
+    s.progress->begin_stage(phase);
+  }
+  s.progress->update(fraction, steps - s.pulse_first_step, steps);
   if (seconds_since(s.last_heartbeat) < kHeartbeatSeconds) return;
   s.phase = phase;
   write_run_json(s, "running");
@@ -689,10 +710,12 @@ int run_scenario(const RunRequest& r) {
   s.manifest = OutputManifest(s.out);
   return guarded(s, [&] {
     write_run_json(s, "running");  // from the first moment: the folder says what it holds
+    open_progress(s, r.quiet);
     {
       const PulseScope pulses(s);
       open_session(s, false);  // a bonded specimen's genesis runs here
     }
+    if (!s.pulse_phase.empty()) s.progress->end_stage();
     s.d.specimens = s.built.specimens;
     s.engine->initialise();
     s.dt_critical = s.engine->critical_time_step();
@@ -709,7 +732,7 @@ int run_scenario(const RunRequest& r) {
       if (s.scenario.output.snapshot_every_time)
         s.d.next_snapshot_time = *s.scenario.output.snapshot_every_time;
     }
-    return drive(s, false, r.quiet);
+    return drive(s, false);
   });
 }
 
@@ -764,7 +787,8 @@ int resume_run(const std::string& out_dir, bool quiet, int threads,
         io::PvdSeries::resume((fs::path(out_dir) / "snapshots.pvd").string(), s.world().time));
     s.breaks_logged = -1;  // the log on disk may hold breaks past the checkpoint: rewritten
     write_run_json(s, "running");
-    return drive(s, true, quiet);
+    open_progress(s, quiet);
+    return drive(s, true);
   });
 }
 
