@@ -272,6 +272,22 @@ TEST(ScenarioReader, DefaultsWhenOptionalKeysAreAbsent) {
   EXPECT_FALSE(a.run.dt.has_value());
 }
 
+// Guards and checkpoints in the units a user types; a ratio key takes a percentage.
+TEST(ScenarioReader, GuardsCheckpointsAndRatiosInTheUnitsPeopleType) {
+  const Scenario s = read_scenario_string(
+      kBase + "[run]\nmax_wall_time = \"2 h\"\nmax_steps = 5000\n[output]\ncheckpoint_interval = \"15 min\"\n"
+              "[[material]]\nname = \"steel\"\ndensity = \"7800 kg/m^3\"\nyoung = \"29e6 psi\"\n",
+      kScenarioFile);
+  EXPECT_DOUBLE_EQ(*s.run.max_wall_time, 7200);
+  EXPECT_EQ(*s.run.max_steps, 5000);
+  EXPECT_DOUBLE_EQ(s.output.checkpoint_interval, 900);
+  EXPECT_NEAR(*s.materials[1].young, 29e6 * 6894.757293168361, 1);  // 200 GPa
+  EXPECT_DOUBLE_EQ(read_scenario_string(kBase, kScenarioFile).output.checkpoint_interval, 600);  // 10 min
+  EXPECT_DOUBLE_EQ(read_scenario_string(kBase + "[run]\noverlap_tolerance = \"2 %\"\n", kScenarioFile)
+                       .run.overlap_tolerance,
+                   0.02);
+}
+
 TEST(ScenarioReader, SyntaxErrorHasTomlPosition) {
   const std::string text = "[run]\nseed = 1\nname = \"unterminated\n";
   const auto issues = issues_of(text);

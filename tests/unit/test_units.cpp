@@ -33,6 +33,22 @@ TEST(Units, ScenarioExamplesConvertToSi) {
   EXPECT_DOUBLE_EQ(si("1e3 N/m^2", kPressure), 1e3);
 }
 
+// The units of a laboratory's test sheet: loading rates, durations, stresses, forces, ratios.
+TEST(Units, LaboratoryUnitsPeopleType) {
+  EXPECT_DOUBLE_EQ(si("0.5 mm/min", kVelocity), 0.5e-3 / 60);  // a UCS platen rate
+  EXPECT_DOUBLE_EQ(si("2 mm/s", kVelocity), 2e-3);
+  EXPECT_DOUBLE_EQ(si("10 min", kTime), 600);
+  EXPECT_DOUBLE_EQ(si("1.5 h", kTime), 5400);
+  EXPECT_DOUBLE_EQ(si("3 ms", kTime), 3e-3);  // milli-second, not a minute prefix
+  EXPECT_NEAR(si("1000 psi", kPressure), 6.894757e6, 1);
+  EXPECT_DOUBLE_EQ(si("250 kPa", kPressure), 2.5e5);
+  EXPECT_DOUBLE_EQ(si("36.8 GPa", kPressure), 36.8e9);
+  EXPECT_DOUBLE_EQ(si("12 kN", kForce), 1.2e4);
+  EXPECT_DOUBLE_EQ(si("30 %", kDimensionless), 0.3);
+  EXPECT_DOUBLE_EQ(si("1 kN/min", kForce.times(kTime.power(-1))), 1e3 / 60);
+  EXPECT_FALSE(parse_scalar("3 kmin", kTime).ok());  // no prefixes on min, h, psi
+}
+
 TEST(Units, PrefixesOnEveryBaseUnit) {
   EXPECT_DOUBLE_EQ(si("3 nm", kLength), 3e-9);
   EXPECT_DOUBLE_EQ(si("3 um", kLength), 3e-6);

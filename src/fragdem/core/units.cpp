@@ -32,6 +32,11 @@ constexpr std::array kBaseUnits{
     BaseUnit{"Hz", 1.0, kFrequency, true},
     BaseUnit{"rad", 1.0, kAngle, true},
     BaseUnit{"deg", std::numbers::pi / 180.0, kAngle, false},
+    // Laboratory units: loading rates in mm/min, test durations in min and h, stresses in psi
+    // (pound-force per square inch, 6894.757293168 Pa by the international pound and inch).
+    BaseUnit{"min", 60.0, kTime, false},
+    BaseUnit{"h", 3600.0, kTime, false},
+    BaseUnit{"psi", 6894.757293168361, kPressure, false},
     BaseUnit{"%", 0.01, kDimensionless, false},
 };
 
