@@ -1,19 +1,22 @@
 // `fragdem sweep`: the [sweep] table read into runs (in process), and whole sweeps of a tiny
 // scenario through the command line: rows, seeds, invalid combinations, reuse of completed runs.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "fragdem/core/error.hpp"
 #include "fragdem/run/sweep_csv.hpp"
 #include "fragdem/run/sweep_plan.hpp"
-
 #include "support/cli.hpp"
 #include "support/slurp.hpp"
 
@@ -171,8 +174,8 @@ jobs = 2
   const auto r = run_cli("sweep " + f.string() + " --out " + out.string(), d);
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const auto t = summary(out);
-  EXPECT_EQ(t.header, (std::vector<std::string>{"run", "material[0].friction", "seed", "status",
-                                                "exit_code", "wall_seconds", "error"}));
+  EXPECT_EQ(t.header, (std::vector<std::string>{"run", "dir", "material[0].friction", "seed",
+                                                "status", "exit_code", "wall_seconds", "error"}));
   ASSERT_EQ(t.rows.size(), 4u);
   std::set<std::pair<std::string, std::string>> combos;
   for (std::size_t k = 0; k < 4; ++k) {
@@ -182,12 +185,17 @@ jobs = 2
     EXPECT_FALSE(cell(t, k, "wall_seconds").empty());
     combos.insert({cell(t, k, "material[0].friction"), cell(t, k, "seed")});
     // The child ran with the row's seed and friction.
-    const auto run =
-        nlohmann::json::parse(slurp(out / ("run_000" + std::to_string(k)) / "run.json"));
+    // The point's folder is named by its values and seed.
+    const std::string dir = cell(t, k, "dir");
+    EXPECT_EQ(dir.rfind("friction=" + cell(t, k, "material[0].friction") +
+                            "_seed=" + cell(t, k, "seed") + "_",
+                        0),
+              0u)
+        << dir;
+    const auto run = nlohmann::json::parse(slurp(out / dir / "run.json"));
     EXPECT_EQ(run["status"], "completed");
     EXPECT_EQ(std::to_string(run["seed"].get<long long>()), cell(t, k, "seed"));
-    const auto rec =
-        nlohmann::json::parse(slurp(out / ("run_000" + std::to_string(k)) / "sweep.json"));
+    const auto rec = nlohmann::json::parse(slurp(out / dir / "sweep.json"));
     EXPECT_EQ(rec["overrides"][0], "material[0].friction=" + cell(t, k, "material[0].friction"));
   }
   EXPECT_EQ(combos.size(), 4u);  // each (value, seed) once: the replicas have distinct seeds
@@ -196,11 +204,12 @@ jobs = 2
   EXPECT_NE(r.out.find("[4/4]"), std::string::npos) << r.out;
 
   // Running the same sweep again reuses every completed run.
-  const auto before = fs::last_write_time(out / "run_0003" / "run.json");
+  const fs::path last = out / cell(t, 3, "dir") / "run.json";
+  const auto before = fs::last_write_time(last);
   const auto again = run_cli("sweep " + f.string() + " --out " + out.string() + " --quiet", d);
   ASSERT_EQ(again.code, 0) << again.out << again.err;
   EXPECT_NE(again.out.find("skipped 4 completed runs"), std::string::npos) << again.out;
-  EXPECT_EQ(fs::last_write_time(out / "run_0003" / "run.json"), before);
+  EXPECT_EQ(fs::last_write_time(last), before);
   const auto t2 = summary(out);
   ASSERT_EQ(t2.rows.size(), 4u);
   for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(cell(t2, k, "status"), "completed");
@@ -233,7 +242,7 @@ parameters = { "generate[0].radius" = ["1 mm", "-1 mm"] }
   EXPECT_NE(error.find("generate[0].radius"), std::string::npos) << error;
   EXPECT_NE(error.find("-1 mm"), std::string::npos) << error;
   EXPECT_TRUE(cell(t, 1, "exit_code").empty());
-  EXPECT_FALSE(fs::exists(out / "run_0001" / "run.json"));  // never run
+  EXPECT_FALSE(fs::exists(out / cell(t, 1, "dir") / "run.json"));  // never run
   // The error holds commas: the raw line must quote it.
   EXPECT_NE(slurp(out / "summary.csv").find(",\"sweep value"), std::string::npos);
 }
@@ -256,4 +265,90 @@ parameters = { "material[0].fricton" = [0.2, 0.5] }
   EXPECT_EQ(n.code, 2);
   EXPECT_NE(n.err.find("error: sweep: the scenario has no [sweep] table"), std::string::npos)
       << n.err;
+}
+
+// A point is known by what it computes, not by its place in the list: a range with more
+// values reuses every completed point it shares with the earlier one.
+TEST(Sweep, AChangedRangeReusesEveryCompletedPoint) {
+  const fs::path d = sweep_dir("range");
+  const fs::path out = d / "out";
+  const fs::path f = write_scenario(d, R"([sweep]
+parameters = { "material[0].friction" = { from = 0.2, to = 0.6, count = 3 } }
+)");
+  ASSERT_EQ(run_cli("sweep " + f.string() + " --out " + out.string() + " --quiet", d).code, 0);
+  const auto first = summary(out);
+  ASSERT_EQ(first.rows.size(), 3u);
+  std::map<std::string, fs::file_time_type> written;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const fs::path json = out / cell(first, k, "dir") / "run.json";
+    written[cell(first, k, "dir")] = fs::last_write_time(json);
+  }
+  const fs::path g = write_scenario(d, R"([sweep]
+parameters = { "material[0].friction" = { from = 0.2, to = 0.6, count = 5 } }
+)");
+  const auto r = run_cli("sweep " + g.string() + " --out " + out.string() + " --quiet", d);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("skipped 3 completed runs"), std::string::npos) << r.out;
+  const auto second = summary(out);
+  ASSERT_EQ(second.rows.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(cell(second, k, "status"), "completed");
+  for (const auto& [dir, time] : written)
+    EXPECT_EQ(fs::last_write_time(out / dir / "run.json"), time) << dir;
+  EXPECT_EQ(cell(second, 2, "dir"), cell(first, 1, "dir"));  // 0.4: the middle of both
+}
+
+// A point the user ran by hand into the sweep's folder, with the same values, is not redone.
+TEST(Sweep, APointRunByHandWithTheSameValuesIsReused) {
+  const fs::path d = sweep_dir("by_hand");
+  const fs::path out = d / "out";
+  const fs::path f = write_scenario(d, R"([sweep]
+parameters = { "material[0].friction" = [0.3, 0.4] }
+)");
+  const auto hand =
+      run_cli("run " + f.string() + " --out " + (out / "my_run").string() +
+                  " --quiet --set material[0].friction=0.3 --set run.seed=1 --threads 2",
+              d);
+  ASSERT_EQ(hand.code, 0) << hand.err;
+  const auto r = run_cli("sweep " + f.string() + " --out " + out.string() + " --quiet", d);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("skipped 1 completed run"), std::string::npos) << r.out;
+  const auto t = summary(out);
+  EXPECT_EQ(cell(t, 0, "dir"), "my_run");
+  EXPECT_EQ(cell(t, 1, "status"), "completed");
+}
+
+// Two sweeps on one folder: the second refuses while the first works, so no point runs twice.
+TEST(Sweep, ASecondSweepOnTheSameFolderRefusesWhileTheFirstWorks) {
+  const fs::path d = sweep_dir("lock");
+  const fs::path out = d / "out";
+  std::string slow = kTiny;
+  slow.replace(slow.find("until = { steps = 50 }"), 22, "until = { steps = 300000 }");
+  slow.replace(slow.find("gravity = \"0 0 -9.81 m/s^2\""), 27,
+               "gravity = \"0 0 0 m/s^2\"");  // none rolls off
+  std::ofstream(d / "slow.toml")
+      << slow << "\n[sweep]\nparameters = { \"material[0].friction\" = [0.3, 0.4] }\njobs = 1\n";
+  const std::string start = "sh -c '" + std::string(FRAGDEM_BINARY) + " sweep " +
+                            (d / "slow.toml").string() + " --out " + out.string() + " --quiet > " +
+                            (d / "first.txt").string() + " 2>&1 & echo $! > " +
+                            (d / "first.pid").string() + "'";
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (slurp(out / "sweep.lock").empty() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto second =
+      run_cli("sweep " + (d / "slow.toml").string() + " --out " + out.string() + " --quiet", d);
+  EXPECT_EQ(second.code, 2) << second.out << second.err;
+  EXPECT_NE(second.err.find("another sweep"), std::string::npos) << second.err;
+  // The first finishes both points, each run once (one process segment each).
+  const long long pid = std::stoll(slurp(d / "first.pid"));
+  while (kill(static_cast<pid_t>(pid), 0) == 0 &&
+         std::chrono::steady_clock::now() < deadline + std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const auto t = summary(out);
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(cell(t, k, "status"), "completed");
+    const auto j = nlohmann::json::parse(slurp(out / cell(t, k, "dir") / "run.json"));
+    EXPECT_EQ(j["segments"].size(), 1u);
+  }
 }

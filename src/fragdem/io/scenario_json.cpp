@@ -1,5 +1,9 @@
 #include "fragdem/io/scenario_json.hpp"
 
+#include <fmt/format.h>
+
+#include "fragdem/core/digest.hpp"
+
 namespace fragdem::io {
 namespace {
 
@@ -366,6 +370,14 @@ json scenario_to_json(const Scenario& s) {
           {"bonds", list(s.bonds, bond_json)},
           {"lab", lab_json(s.lab)},
           {"breakage", breakage_json(s.breakage)}};
+}
+
+std::string scenario_identity(const Scenario& s) {
+  json j = scenario_to_json(s);
+  j.erase("file");
+  for (const char* k : {"threads", "max_wall_time", "max_steps"}) j["run"].erase(k);
+  for (const char* k : {"checkpoint_every_steps", "checkpoint_interval"}) j["output"].erase(k);
+  return digest_hex(j.dump());
 }
 
 }  // namespace fragdem::io

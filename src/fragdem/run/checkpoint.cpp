@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "fragdem/core/digest.hpp"
 #include "fragdem/run/binary_stream.hpp"
 
 namespace fragdem::run {
@@ -196,13 +197,7 @@ static std::vector<lab::SpecimenReport> read_specimen_reports(BinaryReader& r) {
   return reports;
 }
 
-std::string text_checksum(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
-}
+std::string text_checksum(const std::string& text) { return digest_hex(text); }
 
 namespace {
 

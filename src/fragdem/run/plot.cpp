@@ -380,11 +380,19 @@ nlohmann::json sweep_column_units(const fs::path& dir, const CsvTable& t,
     else if (!c.empty())
       ++missing;
   }
-  const int run = t.column("run");
+  // The point's folder: the `dir` column, or run_<index> in a summary written before it.
+  const int run = t.column("run"), folder = t.column("dir");
   for (std::size_t k = 0; k < completed.size() && missing > 0; ++k) {
-    const auto index = number(t.rows[completed[k]][static_cast<std::size_t>(run)]);
-    if (!index) continue;
-    const auto j = io::read_json(dir / run_dir_name(static_cast<int>(*index)) / "run.json");
+    const auto& row = t.rows[completed[k]];
+    fs::path point;
+    if (folder >= 0) {
+      point = row[static_cast<std::size_t>(folder)];
+    } else if (const auto index = number(row[static_cast<std::size_t>(run)])) {
+      point = run_dir_name(static_cast<int>(*index));
+    } else {
+      continue;
+    }
+    const auto j = io::read_json(dir / point / "run.json");
     if (!j || !j->is_object() || !j->contains("results_units") ||
         !(*j)["results_units"].is_object())
       continue;

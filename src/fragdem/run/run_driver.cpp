@@ -89,6 +89,7 @@ struct Session {
   // Progress on stderr (nothing with --quiet), from the genesis' first pulse to the end.
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> null_sink{nullptr, &std::fclose};
   std::unique_ptr<io::ProgressReporter> progress;
+  std::string identity;            // io::scenario_identity of the scenario as read (run.json)
   std::string pulse_phase;         // the genesis phase the progress line shows
   long long pulse_first_step = 0;  // the genesis' step count when that phase began
   long long breaks_logged = -1;    // bond breaks in bond_breaks.csv; -1: not written (write_logs)
@@ -349,6 +350,7 @@ nlohmann::json run_json_head(Session& s, const std::string& status, const std::s
                       {"command", segments.front().value("command", s.command)},
                       {"host", host_name()},
                       {"started_at", s.run_started_at},
+                      {"scenario_identity", s.identity},
                       {"segments", segments}};
   if (status == "running") {
     j["process"] = process_identity();
@@ -690,6 +692,7 @@ int run_scenario(const RunRequest& r) {
   Session s;
   try {
     s.scenario = io::read_scenario_file(r.scenario_file, r.overrides);
+    s.identity = io::scenario_identity(s.scenario);
     s.meta = {fs::absolute(r.scenario_file).string(), r.overrides, r.threads};
     prepare_output_directory(r.out_dir, r.overwrite, r.scenario_file);
   } catch (const ScenarioError& e) {
@@ -751,6 +754,7 @@ int resume_run(const std::string& out_dir, bool quiet, int threads,
     // The scenario is re-read from the copy saved with the checkpoint, under its original
     // name so that relative paths (e.g. generator files) still resolve.
     s.scenario = io::read_scenario_string(text, s.meta.scenario_file, changes.all_overrides);
+    s.identity = io::scenario_identity(s.scenario);
     open_session(s, true);
   } catch (const ScenarioError& e) {
     std::cerr << e.what();

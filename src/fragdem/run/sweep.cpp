@@ -2,7 +2,9 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,13 +23,14 @@
 #include <sstream>
 #include <thread>
 
+#include "fragdem/core/digest.hpp"
 #include "fragdem/core/error.hpp"
 #include "fragdem/io/atomic_file.hpp"
 #include "fragdem/io/json_file.hpp"
 #include "fragdem/io/number_format.hpp"
+#include "fragdem/io/scenario_json.hpp"
 #include "fragdem/io/scenario_overrides.hpp"
 #include "fragdem/io/scenario_reader.hpp"
-#include "fragdem/run/run_directory.hpp"
 #include "fragdem/run/run_directory.hpp"
 #include "fragdem/run/sweep_csv.hpp"
 #include "fragdem/run/sweep_plan.hpp"
@@ -138,8 +141,10 @@ class Sweep {
   int run() {
     runs_ = plan_sweep_runs(spec_);
     rows_.assign(runs_.size(), Row{});
+    identity_.assign(runs_.size(), "");
     if (const int code = validate(); code != 0) return code;
     fs::create_directories(out_);
+    if (const int code = lock(); code != 0) return code;
     const int skipped = reuse_completed();
     if (skipped > 0)
       std::cout << "skipped " << skipped << " completed run" << (skipped == 1 ? "" : "s") << "\n";
@@ -161,8 +166,18 @@ class Sweep {
   int validate() {
     std::map<std::size_t, ScenarioIssue> key_issues;
     std::map<int, std::pair<bool, std::string>> by_combination;  // valid?, error
+    std::vector<std::string> keys;
+    for (const auto& p : spec_.parameters) keys.push_back(p.key);
     for (std::size_t k = 0; k < runs_.size(); ++k) {
-      const SweepRun& run = runs_[k];
+      SweepRun& run = runs_[k];
+      // The point's identity: the scenario it makes (a replica differs by its seed).
+      try {
+        identity_[k] = io::scenario_identity(io::read_scenario_file(spec_.file, run.overrides));
+      } catch (const std::exception&) {
+        identity_[k] =
+            digest_hex(fmt::format("{}", fmt::join(run.overrides, "\n")));  // invalid: by its text
+      }
+      run.dir = point_dir_name(keys, run, identity_[k]);
       auto it = by_combination.find(run.combination);
       if (it == by_combination.end()) {
         std::pair<bool, std::string> verdict{true, ""};
@@ -217,40 +232,77 @@ class Sweep {
     return j;
   }
 
-  bool same_run(std::size_t k, const nlohmann::json& record) const {
-    return record.value("overrides", nlohmann::json()) == nlohmann::json(runs_[k].overrides) &&
-           record.value("scenario_digest", std::string()) == spec_.scenario_digest;
+  // One sweep at a time in a folder: a second one would run the same points at once.  The
+  // lock is an flock on DIR/sweep.lock, which the kernel drops when the process ends however it
+  // ends, so a killed sweep leaves no stale lock.
+  int lock() {
+    const fs::path path = out_ / "sweep.lock";
+    lock_fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd_ < 0)
+      throw std::runtime_error("cannot open " + path.string() + ": " + std::strerror(errno));
+    if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      char pid[32] = {};
+      (void)!::pread(lock_fd_, pid, sizeof pid - 1, 0);
+      std::cerr << fmt::format(
+          "fragdem sweep: another sweep (pid {}) is working in {}; wait for it to finish, "
+          "or give this one another --out\n",
+          one_line(pid), out_.string());
+      return kExitBadInput;
+    }
+    const std::string me = std::to_string(getpid()) + "\n";
+    (void)!::ftruncate(lock_fd_, 0);
+    (void)!::pwrite(lock_fd_, me.data(), me.size(), 0);
+    return 0;
   }
 
-  // Marks runs already completed by an earlier `fragdem sweep` of the same scenario; notes
-  // interrupted ones to be resumed.  Clears the outputs of invalid runs.
+  // The completed runs in the sweep's folder by their identity (run.json scenario_identity),
+  // whoever ran them: this sweep, an earlier one with other values, or a user by hand.
+  std::map<std::string, fs::path> completed_by_identity() const {
+    std::map<std::string, fs::path> found;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(out_, ec)) {
+      if (!entry.is_directory()) continue;
+      const auto result = io::read_json(entry.path() / "run.json");
+      if (!result || !result->is_object() || result->value("status", std::string()) != "completed")
+        continue;
+      const std::string id = result->value("scenario_identity", std::string());
+      if (!id.empty()) found.emplace(id, entry.path());
+    }
+    return found;
+  }
+
+  // Marks the points already completed (in their folder or in any other of the sweep's);
+  // notes interrupted or stopped ones to be resumed.  Clears the outputs of invalid runs.
   int reuse_completed() {
     int skipped = 0;
+    const auto completed = completed_by_identity();
     for (std::size_t k = 0; k < runs_.size(); ++k) {
-      const fs::path dir = out_ / run_dir_name(runs_[k].index);
+      const fs::path dir = out_ / runs_[k].dir;
       Row& row = rows_[k];
       if (row.status == "invalid") {
         if (fs::exists(dir)) clear_run_outputs(dir);
+        fs::create_directories(dir);
         io::write_json_atomic((dir / "sweep.json").string(), sweep_record(k));
         continue;
       }
-      const auto record = io::read_json(dir / "sweep.json");
-      const auto result = io::read_json(dir / "run.json");
-      if (!record || !result || !record->is_object() || !result->is_object() ||
-          !same_run(k, *record))
-        continue;
-      const std::string status = result->value("status", std::string());
-      if (status == "completed") {
+      if (const auto it = completed.find(identity_[k]); it != completed.end()) {
+        const auto result = io::read_json(it->second / "run.json");
+        runs_[k].dir = it->second.filename().string();
         row.status = "completed";
-        row.exit_code = record->value("exit_code", 0);
-        if (record->contains("wall_seconds") && (*record)["wall_seconds"].is_number())
-          row.wall_seconds = (*record)["wall_seconds"].get<double>();
+        row.exit_code = 0;
+        if (result->contains("wall_seconds") && (*result)["wall_seconds"].is_number())
+          row.wall_seconds = (*result)["wall_seconds"].get<double>();
         if (result->contains("results") && (*result)["results"].is_object())
           row.results = (*result)["results"];
         ++skipped;
-      } else if (status == "interrupted" && fs::exists(dir / "checkpoint")) {
-        resume_.insert(k);
+        continue;
       }
+      const auto state = inspect_run_directory(dir);
+      const auto result = io::read_json(dir / "run.json");
+      const bool same = result && result->is_object() &&
+                        result->value("scenario_identity", std::string()) == identity_[k];
+      if (same && state.has_checkpoint && !state.alive && state.status != "failed")
+        resume_.insert(k);
     }
     return skipped;
   }
@@ -264,7 +316,7 @@ class Sweep {
 
   void write_summary() const {
     const auto results = result_columns();
-    std::vector<std::string> header{"run"};
+    std::vector<std::string> header{"run", "dir"};
     for (const auto& p : spec_.parameters) header.push_back(p.key);
     for (const char* c : {"seed", "status", "exit_code", "wall_seconds"}) header.emplace_back(c);
     header.insert(header.end(), results.begin(), results.end());
@@ -273,7 +325,7 @@ class Sweep {
     for (std::size_t k = 0; k < runs_.size(); ++k) {
       const SweepRun& run = runs_[k];
       const Row& row = rows_[k];
-      std::vector<std::string> f{std::to_string(run.index)};
+      std::vector<std::string> f{std::to_string(run.index), run.dir};
       f.insert(f.end(), run.values.begin(), run.values.end());
       f.push_back(std::to_string(run.seed));
       f.push_back(row.status);
@@ -297,7 +349,7 @@ class Sweep {
 
   std::optional<pid_t> spawn(std::size_t k) {
     const SweepRun& run = runs_[k];
-    const fs::path dir = out_ / run_dir_name(run.index);
+    const fs::path dir = out_ / run.dir;
     const bool resume = resume_.count(k) > 0;
     fs::create_directories(dir);
     if (!resume) clear_run_outputs(dir);
@@ -352,7 +404,7 @@ class Sweep {
   void collect(const Child& c, int wait_status) {
     const SweepRun& run = runs_[c.run];
     Row& row = rows_[c.run];
-    const fs::path dir = out_ / run_dir_name(run.index);
+    const fs::path dir = out_ / run.dir;
     row.wall_seconds = std::chrono::duration<double>(Clock::now() - c.started).count();
     const auto result = io::read_json(dir / "run.json");
     if (result && result->is_object() && result->contains("results") &&
@@ -391,9 +443,8 @@ class Sweep {
     io::write_json_atomic((dir / "sweep.json").string(), sweep_record(c.run));
     ++finished_;
     if (!request_.quiet) {
-      std::cout << fmt::format("[{}/{}] {} {} {:.2f} s  {}", finished_, to_run_,
-                               run_dir_name(run.index), row.status, *row.wall_seconds,
-                               describe_values(c.run));
+      std::cout << fmt::format("[{}/{}] {} {} {:.2f} s  {}", finished_, to_run_, run.dir,
+                               row.status, *row.wall_seconds, describe_values(c.run));
       if (!row.error.empty()) std::cout << "  " << row.error;
       std::cout << std::endl;
     }
@@ -407,8 +458,8 @@ class Sweep {
     if (!request_.quiet)
       for (std::size_t k = 0; k < runs_.size(); ++k)
         if (rows_[k].status == "invalid")
-          std::cout << run_dir_name(runs_[k].index) << " invalid (not run)  " << describe_values(k)
-                    << "  " << rows_[k].error << "\n";
+          std::cout << runs_[k].dir << " invalid (not run)  " << describe_values(k) << "  "
+                    << rows_[k].error << "\n";
     if (queue.empty()) return;
 
     int jobs = request_.jobs >= 0 ? request_.jobs : spec_.jobs;
@@ -503,6 +554,8 @@ class Sweep {
   std::vector<SweepRun> runs_;
   std::vector<Row> rows_;
   std::set<std::size_t> resume_;
+  std::vector<std::string> identity_;  // io::scenario_identity of each run's scenario
+  int lock_fd_ = -1;                   // DIR/sweep.lock, held (flock) while the sweep works
   std::size_t to_run_ = 0, finished_ = 0;
 };
 

@@ -4,11 +4,13 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "fragdem/core/digest.hpp"
 #include "fragdem/core/units.hpp"
 #include "fragdem/io/table_reader.hpp"
 #include "fragdem/io/toml_precheck.hpp"
@@ -58,15 +60,6 @@ std::string float_text(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   return fmt::format("{}", v);
-}
-
-std::string fnv1a(std::string_view s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return fmt::format("{:016x}", h);
 }
 
 // One element of a value list, or nullopt after reporting.
@@ -298,7 +291,7 @@ SweepSpec read_sweep_spec(const std::string& path) {
     rest.erase("sweep");
     std::ostringstream s;
     s << rest;
-    spec.scenario_digest = fnv1a(s.str());
+    spec.scenario_digest = digest_hex(s.str());
   }
   if (const auto* run = doc["run"].as_table())
     if (const auto* seed = run->get("seed");
@@ -483,6 +476,33 @@ std::vector<SweepRun> plan_sweep_runs(const SweepSpec& spec) {
     }
   }
   return runs;
+}
+
+std::string point_dir_name(const std::vector<std::string>& keys, const SweepRun& run,
+                           const std::string& identity) {
+  // Letters, digits and . = - survive; anything else (spaces, quotes, brackets, /) becomes _.
+  const auto clean = [](const std::string& text) {
+    std::string out;
+    for (char c : text) {
+      const bool keep =
+          std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '=' || c == '-';
+      if (c == ' ') continue;
+      out += keep ? c : '_';
+    }
+    return out;
+  };
+  constexpr std::size_t kMaxSlug = 60;
+  std::string slug;
+  for (std::size_t p = 0; p < keys.size() && p < run.values.size(); ++p) {
+    std::string key = keys[p];
+    if (key == kSeedKey) continue;
+    const auto dot = key.find_last_of('.');
+    if (dot != std::string::npos) key = key.substr(dot + 1);
+    slug += clean(key + "=" + run.values[p]) + "_";
+  }
+  slug += fmt::format("seed={}", run.seed);
+  if (slug.size() > kMaxSlug) slug.resize(kMaxSlug);
+  return slug + "_" + identity.substr(0, 8);
 }
 
 }  // namespace fragdem::run

@@ -57,7 +57,15 @@ struct SweepRun {
   std::uint64_t seed = 1;
   std::vector<std::string> overrides;   // KEY=VALUE, ..., run.seed=S (last)
   std::vector<int> override_parameter;  // parameter index of each override; -1 for the seed
+  // The point's folder: its values and seed, and a digest of the scenario it makes
+  // (point_dir_name), so that a changed range or list finds the points it shares.
+  std::string dir;
 };
+
+// "friction=0.2_seed=1_3fa9c1d2": the last segment of each swept key with its value, the seed,
+// and the first 8 digits of `identity` (io::scenario_identity), as a folder name.
+std::string point_dir_name(const std::vector<std::string>& keys, const SweepRun& run,
+                           const std::string& identity);
 
 // Reads the file's [sweep] table.  Throws ScenarioError (TOML syntax errors included).
 SweepSpec read_sweep_spec(const std::string& path);
