@@ -207,8 +207,8 @@ static int dispatch(int argc, char** argv) {
   swp->add_flag("--quiet,-q", quiet, "no line per finished run");
 
   run::PlotRequest plot_request;
-  auto* plt =
-      app.add_subcommand("plot", "draw PNG figures of a run or sweep directory with gnuplot");
+  auto* plt = app.add_subcommand(
+      "plot", "draw figures (PNG, SVG, PDF) of a run or sweep directory with gnuplot");
   plt->add_option("DIR", plot_request.dir,
                   "run directory (history.csv) or sweep directory (summary.csv)")
       ->required()
@@ -220,8 +220,9 @@ static int dispatch(int argc, char** argv) {
   plt->add_option("--fit", plot_request.fit,
                   "sweep fit: none, linear (default), power (log-log), quadratic")
       ->check(CLI::IsMember({"none", "linear", "power", "quadratic"}));
-  plt->add_option("--out,-o", plot_request.out,
-                  "PNG file, when one figure is drawn (default: in DIR)");
+  plt->add_option(
+      "--out,-o", plot_request.out,
+      "PNG file, when one figure is drawn; its SVG and PDF go beside it (default: in DIR)");
   plt->add_option("--x-unit", plot_request.x_unit,
                   "draw and fit x in this unit, e.g. mm (plain numbers are SI)");
   plt->add_option("--y-unit", plot_request.y_unit,
@@ -230,6 +231,10 @@ static int dispatch(int argc, char** argv) {
                 "start the y axis at 0 (not with --fit power)");
   plt->add_option("--title", plot_request.title,
                   "figure title (default: from the run or the columns)");
+  plt->add_option("--xlabel", plot_request.xlabel,
+                  "x axis label (default: the quantity and its unit)");
+  plt->add_option("--ylabel", plot_request.ylabel,
+                  "y axis label (default: the quantity and its unit)");
 
   run::BreakageModelRequest breakage_request;
   auto* bm = app.add_subcommand(

@@ -16,11 +16,13 @@
 #include "support/cli.hpp"
 #include "support/glass_material.hpp"
 #include "support/read_csv.hpp"
+#include "support/recording_gnuplot.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
 using fragdem::run::fit_curve;
 using fragdem::run::FitModel;
+using fragdem::test_support::recording_gnuplot;
 using fragdem::test_support::run_cli;
 using fragdem::test_support::slurp;
 
@@ -40,22 +42,7 @@ void expect_png(const fs::path& p) {
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << p;
 }
 
-#define SKIP_WITHOUT_GNUPLOT()       \
-  if (!fragdem::run::find_gnuplot()) \
-  GTEST_SKIP() << "gnuplot is not installed (scripts/setup installs gnuplot-nox)"
-
 const std::vector<double> kX{0.5, 1, 1.5, 2, 3, 4.5};
-
-// A gnuplot first on PATH that keeps the script it is fed in DIR/script.gp and passes it on to
-// the real one; returns the environment for run_cli.
-std::string recording_gnuplot(const fs::path& d) {
-  const fs::path bin = d / "bin";
-  fs::create_directories(bin);
-  std::ofstream(bin / "gnuplot") << "#!/bin/sh\ntee '" << (d / "script.gp").string() << "' | '"
-                                 << *fragdem::run::find_gnuplot() << "'\n";
-  fs::permissions(bin / "gnuplot", fs::perms::owner_all);
-  return "PATH=" + bin.string() + ":\"$PATH\"";
-}
 
 // The rows of the datablock $d in a recorded script.
 std::vector<std::pair<double, double>> datablock_rows(const std::string& script) {
@@ -265,8 +252,9 @@ TEST(Plot, LabRunGivesForceDisplacementAndBrokenBonds) {
   ASSERT_EQ(k.code, 0) << k.err;
   expect_png(d / "lab_platen_force_vs_lab_platen_displacement.png");
   const std::string script = slurp(d / "script.gp");
-  EXPECT_NE(script.find("set xlabel 'lab.platen_displacement [mm]'"), std::string::npos);
-  EXPECT_NE(script.find("set ylabel 'lab.platen_force [kN]'"), std::string::npos);
+  // Labelled by quantity, not by column name.
+  EXPECT_NE(script.find("set xlabel 'platen displacement [mm]'"), std::string::npos) << script;
+  EXPECT_NE(script.find("set ylabel 'platen force [kN]'"), std::string::npos) << script;
   EXPECT_NE(script.find("set yrange [0:*]"), std::string::npos);
   const auto rows = datablock_rows(script);
   ASSERT_EQ(rows.size(), 101u);
@@ -452,10 +440,12 @@ TEST(Plot, SweepResultsTakeTheirUnitsFromTheRunsRunJson) {
   const auto mpa = run_cli("plot " + d.string() + " --y strength --y-unit MPa", d);
   ASSERT_EQ(mpa.code, 0) << mpa.err;
   EXPECT_NE(mpa.out.find("b=300 r2=1 n=3 x_unit=m/s y_unit=MPa"), std::string::npos) << mpa.out;
-  // Without a unit asked for, the columns keep their plain labels and fit lines.
+  // Without a unit asked for, a result the quantity table knows as a stress is drawn (and
+  // fitted) in the unit that reads best, MPa here.
   const auto plain = run_cli("plot " + d.string() + " --y strength", d);
   ASSERT_EQ(plain.code, 0) << plain.err;
-  EXPECT_NE(plain.out.find("n=3 x_unit=m/s\n"), std::string::npos) << plain.out;
+  EXPECT_NE(plain.out.find("b=300 r2=1 n=3 x_unit=m/s y_unit=MPa\n"), std::string::npos)
+      << plain.out;
   // An x column is checked the same way.
   const auto x_bad =
       run_cli("plot " + d.string() + " --x strength --x-unit mm --y bonds_broken", d);

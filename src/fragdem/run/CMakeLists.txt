@@ -16,7 +16,7 @@ fragdem_module(run run_driver.cpp checkpoint.cpp run_units.cpp
   # fragdem sweep: parameter studies as child processes, summary.csv
   sweep.cpp sweep_plan.cpp sweep_csv.cpp
   # fragdem plot: gnuplot figures of runs and sweeps, least-squares fits
-  plot.cpp plot_fit.cpp plot_gnuplot.cpp
+  plot.cpp plot_fit.cpp plot_gnuplot.cpp plot_lab.cpp plot_quantities.cpp plot_render.cpp
   # fragdem breakage-model: the breakage mechanics material point (seed sec. 5.2)
   breakage_model_config.cpp breakage_model_command.cpp
   # fragdem energy: the energy estimation of seed sec. 5.3

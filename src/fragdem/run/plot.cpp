@@ -17,6 +17,10 @@
 #include "fragdem/io/near_miss.hpp"
 #include "fragdem/run/plot_fit.hpp"
 #include "fragdem/run/plot_gnuplot.hpp"
+#include "fragdem/run/plot_lab.hpp"
+#include "fragdem/run/plot_quantities.hpp"
+#include "fragdem/run/plot_render.hpp"
+#include "fragdem/run/run_directory.hpp"
 #include "fragdem/run/run_units.hpp"
 #include "fragdem/run/sweep_csv.hpp"
 
@@ -27,11 +31,6 @@ namespace fs = std::filesystem;
 
 constexpr int kOk = 0, kFailed = 1, kBadArguments = 2;
 constexpr std::size_t kMaxRows = 200000;  // longer histories are thinned to about this many rows
-
-struct Figure {
-  std::string path;
-  std::string body;  // gnuplot commands after the terminal is opened
-};
 
 std::optional<double> number(std::string_view s) {
   while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
@@ -57,30 +56,6 @@ std::vector<double> column_values(const CsvTable& t, int column) {
 
 std::string label(const std::string& name, const std::string& unit) {
   return unit.empty() || unit == "1" ? name : fmt::format("{} [{}]", name, unit);
-}
-
-// The factor that takes a column's values from `from` (its unit: empty for a column whose unit
-// is not known, read as SI of the unit asked for; "1" for a count or ratio) to the unit asked
-// for by `option` (--x-unit/--y-unit), or why it cannot.
-Parsed<double> unit_factor(const std::string& column, const std::string& from,
-                           const std::string& to, const char* option) {
-  const auto target = parse_unit(to);
-  if (!target) return Parsed<double>::failure(fmt::format("{} {}: {}", option, to, target.error()));
-  Quantity source{1.0, target.value().dimension};  // plain numbers: SI of the asked dimension
-  if (from == "1") {
-    source = Quantity{1.0, Dimension{}};
-  } else if (!from.empty()) {
-    const auto f = parse_unit(from);
-    if (!f)
-      return Parsed<double>::failure(
-          fmt::format("column `{}`: unit {}: {}", column, from, f.error()));
-    source = f.value();
-  }
-  if (source.dimension != target.value().dimension)
-    return Parsed<double>::failure(fmt::format("{} {}: column `{}` is {} ({}), not {}", option, to,
-                                               column, describe(source.dimension), from,
-                                               describe(target.value().dimension)));
-  return Parsed<double>::success(source.value / target.value().value);
 }
 
 // Converts `values` in place by unit_factor; false (after saying why) when it cannot.
@@ -124,13 +99,6 @@ int unknown_column(const std::string& name, const std::string& file,
   return kBadArguments;
 }
 
-std::string plot_commands(const std::string& title, const std::string& xlabel,
-                          const std::string& ylabel) {
-  return fmt::format(
-      "set title {}\nset xlabel {}\nset ylabel {}\nset grid\nset key top left box opaque\n",
-      gnuplot_quote(title), gnuplot_quote(xlabel), gnuplot_quote(ylabel));
-}
-
 // Range and tics of a log axis over `values`: gnuplot labels only whole decades, which a
 // narrow sweep (0.8 to 1 mm) may not reach.
 std::string log_axis(const std::string& axis, const std::vector<double>& values) {
@@ -157,52 +125,50 @@ std::string constant_axis(const std::string& axis, const std::vector<double>& va
   return fmt::format("set {}range [{:.17g}:{:.17g}]\n", axis, *lo - d, *lo + d);
 }
 
-// Draws the figures with one gnuplot process and checks that each PNG was written.
-int render(const std::vector<Figure>& figures, const std::string& gnuplot) {
-  std::string script;
-  for (const auto& f : figures) {
-    std::error_code ec;
-    fs::remove(f.path, ec);
-    if (const auto parent = fs::path(f.path).parent_path(); !parent.empty())
-      fs::create_directories(parent, ec);
-    script += "reset\n" + gnuplot_png(f.path) + f.body + "unset output\n";
-  }
-  if (const std::string err = run_gnuplot(gnuplot, script); !err.empty()) {
-    std::cerr << "fragdem plot: " << err << "\n";
-    return kFailed;
-  }
-  int code = kOk;
-  for (const auto& f : figures) {
-    std::error_code ec;
-    if (!fs::exists(f.path, ec) || fs::file_size(f.path, ec) == 0) {
-      std::cerr << "fragdem plot: gnuplot did not write " << f.path << "\n";
-      code = kFailed;
-    } else {
-      std::cout << "wrote " << f.path << "\n";
-    }
-  }
-  return code;
+// The figure's files: --out (its PNG's name) when it names the only figure, else DIR/NAME.
+std::string figure_path(const PlotRequest& r, const fs::path& dir, const std::string& name) {
+  return r.out.empty() ? (dir / name).string() : figure_stem(r.out);
 }
 
-// The figure path: --out when it names the only figure, else DIR/NAME.
-std::string figure_path(const PlotRequest& r, const fs::path& dir, const std::string& name) {
-  return r.out.empty() ? (dir / name).string() : r.out;
+// An axis label: --xlabel/--ylabel when given; the quantity and the unit asked for (--x-unit)
+// or found; the column's own name with its unit for a column the table does not know.
+std::string axis_label(const std::string& given, const std::string& column, const std::string& unit,
+                       const std::string& test = "") {
+  if (!given.empty()) return given;
+  const std::string name = quantity_name(column, test);
+  return unit.empty() || unit == "1" ? name : fmt::format("{} [{}]", name, unit);
+}
+
+// The SI values of a known column in the unit that reads best, when no unit was asked for.
+void auto_unit(std::vector<double>& values, std::string& unit, const std::string& column,
+               const std::string& asked, const std::string& test = "") {
+  if (!asked.empty() || quantity_si_unit(column).empty()) return;
+  if (!unit.empty() && unit != quantity_si_unit(column)) return;  // not SI: keep it
+  const auto a = display_axis(column, values, test);
+  for (double& v : values) v *= a.factor;
+  unit = a.unit;
 }
 
 int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnuplot) {
   const CsvTable t = read_csv((dir / "history.csv").string());
   const auto units = history_units(t.header);
   const auto unit = [&](const std::string& c) { return units.value(c, std::string()); };
-  const auto run_json = io::read_json(dir / "run.json");
+  const auto run_json = io::read_json(dir / "run.json").value_or(nlohmann::json::object());
   std::string name = dir.filename().string();
   if (name.empty() || name == ".") name = fs::absolute(dir).parent_path().filename().string();
-  if (run_json && run_json->is_object() && run_json->contains("name") &&
-      (*run_json)["name"].is_string() && !(*run_json)["name"].get<std::string>().empty())
-    name = (*run_json)["name"].get<std::string>() + " (" + name + ")";
+  if (run_json.is_object() && run_json.contains("name") && run_json["name"].is_string() &&
+      !run_json["name"].get<std::string>().empty())
+    name = run_json["name"].get<std::string>();
+  std::string test;
+  if (run_json.is_object() && run_json.contains("scenario") && run_json["scenario"].is_object() &&
+      run_json["scenario"].contains("lab") && run_json["scenario"]["lab"].is_object() &&
+      run_json["scenario"]["lab"].value("test", std::string()) != "none")
+    test = run_json["scenario"]["lab"].value("test", std::string());
   if (t.rows.empty()) {
     std::cerr << "fragdem plot: " << (dir / "history.csv").string() << " has no rows to plot\n";
     return kFailed;
   }
+  const std::string title = r.title.empty() ? name : r.title;
 
   std::vector<Figure> figures;
   if (!r.x.empty() || !r.y.empty()) {
@@ -217,93 +183,99 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
     std::string xu = unit(x), yu = unit(r.y);
     if (!convert(xv, xu, x, r.x_unit, "--x-unit") || !convert(yv, yu, r.y, r.y_unit, "--y-unit"))
       return kBadArguments;
-    Figure f{figure_path(r, dir, file_part(r.y) + "_vs_" + file_part(x) + ".png"), ""};
+    auto_unit(xv, xu, x, r.x_unit, test);
+    auto_unit(yv, yu, r.y, r.y_unit, test);
+    Figure f{figure_path(r, dir, file_part(r.y) + "_vs_" + file_part(x)), ""};
     f.body = gnuplot_datablock("d", {xv, yv}) +
-             plot_commands(r.title.empty() ? name : r.title, label(x, xu), label(r.y, yu)) +
+             plot_commands(title, axis_label(r.xlabel, x, xu, test),
+                           axis_label(r.ylabel, r.y, yu, test)) +
              (r.y_from_zero ? "set yrange [0:*]\n" : "") +
-             fmt::format("plot $d using 1:2 with lines lw 2 title {}\n", gnuplot_quote(r.y));
+             fmt::format("plot $d using 1:2 with lines lw 2 lc rgb '#1f4e9c' title {}\n",
+                         gnuplot_quote(quantity_name(r.y, test)));
     figures.push_back(std::move(f));
     return render(figures, gnuplot);
   }
 
-  // The default figures: --x-unit sets the displacement (default mm) or time axis, --y-unit the
-  // force or energy axis; the broken-bonds figure keeps its count.
-  if (!r.title.empty()) name = r.title;
-  const std::string y_range = r.y_from_zero ? "set yrange [0:*]\n" : "";
-  const int disp = t.column("lab.platen_displacement");
-  const int force = t.column("lab.platen_force");
-  const int broken = t.column("lab.broken_bonds");
-  if (disp >= 0 && force >= 0) {
-    std::vector<double> xv = column_values(t, disp), yv = column_values(t, force);
-    std::string xu = unit("lab.platen_displacement"), yu = unit("lab.platen_force");
-    // The peak marker goes through the same conversion as its curve (run.json is in SI).
-    // A crush test reports its first peak (seed ch. 3), a Brazilian or uniaxial test its peak.
-    std::vector<double> peak_x, peak_y;
-    std::string peak_name;
-    if (run_json && run_json->is_object() && run_json->contains("results")) {
-      const auto& res = (*run_json)["results"];
-      const std::string key = res.contains("first_peak_force") ? "first_peak_force" : "peak_force";
-      if (res.is_object() && res.contains(key) && res.contains("displacement_at_peak") &&
-          res[key].is_number() && res["displacement_at_peak"].is_number()) {
-        peak_x = {res["displacement_at_peak"].get<double>()};
-        peak_y = {res[key].get<double>()};
-        peak_name = key == "peak_force" ? "peak" : "first peak";
-      }
-    }
-    std::string pxu = xu, pyu = yu;
-    const std::string x_to = r.x_unit.empty() ? "mm" : r.x_unit;
-    if (!convert(xv, xu, "lab.platen_displacement", x_to, "--x-unit") ||
-        !convert(yv, yu, "lab.platen_force", r.y_unit, "--y-unit") ||
-        !convert(peak_x, pxu, "lab.platen_displacement", x_to, "--x-unit") ||
-        !convert(peak_y, pyu, "lab.platen_force", r.y_unit, "--y-unit"))
-      return kBadArguments;
-    const std::string xlabel = fmt::format("platen displacement [{}]", xu);
-    Figure f{(dir / "force_displacement.png").string(), ""};
-    f.body = gnuplot_datablock("d", {xv, yv}) +
-             plot_commands(name, xlabel, fmt::format("platen force [{}]", yu)) + y_range;
-    std::string plot = "plot $d using 1:2 with lines lw 2 title 'platen force'";
-    if (!peak_x.empty()) {
-      f.body += gnuplot_datablock("peak", {peak_x, peak_y});
-      plot += fmt::format(", $peak using 1:2 with points pt 7 ps 2 lc rgb 'red' title {}",
-                          gnuplot_quote(fmt::format("{}: {:.4g} {} at {:.4g} {}", peak_name,
-                                                    peak_y[0], yu, peak_x[0], xu)));
-    }
-    f.body += plot + "\n";
-    figures.push_back(std::move(f));
-    if (broken >= 0) {
-      Figure b{(dir / "broken_bonds.png").string(), ""};
-      b.body = gnuplot_datablock("d", {xv, column_values(t, broken)}) +
-               plot_commands(name, xlabel, "broken bonds") + y_range +
-               "plot $d using 1:2 with steps lw 2 title 'broken bonds'\n";
-      figures.push_back(std::move(b));
-    }
+  // A preset's figures; without a preset, the energy terms against time.
+  std::optional<std::vector<Figure>> lab;
+  try {
+    lab = lab_figures(dir, t, run_json, r);
+  } catch (const PlotUnitError& e) {
+    std::cerr << "fragdem plot: " << e.what() << "\n";
+    return kBadArguments;
+  }
+  if (lab) {
+    figures = std::move(*lab);
   } else {
     const int time = t.column("time");
     if (time < 0) return unknown_column("time", (dir / "history.csv").string(), t.header);
     std::vector<std::vector<double>> columns{column_values(t, time)};
-    std::string tu = unit("time"), eu = "J";
+    std::string tu = unit("time");
     if (!convert(columns[0], tu, "time", r.x_unit, "--x-unit")) return kBadArguments;
-    std::string plot;
-    for (const char* c : {"kinetic_energy", "strain_energy", "friction_dissipated",
-                          "damping_dissipated", "boundary_work"}) {
+    auto_unit(columns[0], tu, "time", r.x_unit);
+    std::vector<std::string> present;
+    for (const char* c :
+         {"kinetic_energy", "strain_energy", "friction_dissipated", "damping_dissipated",
+          "boundary_work", "gravity_work", "bond_strain_energy", "bond_breakage_energy"}) {
       const int k = t.column(c);
       if (k < 0) continue;
-      columns.push_back(column_values(t, k));
-      eu = unit(c);
-      if (!convert(columns.back(), eu, c, r.y_unit, "--y-unit")) return kBadArguments;
-      plot += fmt::format("{}$d using 1:{} with lines lw 2 title '{}'",
-                          plot.empty() ? "plot " : ", ", columns.size(), c);
+      const auto v = column_values(t, k);
+      if (std::all_of(v.begin(), v.end(), [](double e) { return e == 0 || !std::isfinite(e); }))
+        continue;
+      columns.push_back(v);
+      present.emplace_back(c);
     }
-    if (plot.empty()) {
+    if (present.empty()) {
       std::cerr << "fragdem plot: " << (dir / "history.csv").string()
-                << " has none of the energy columns (kinetic_energy, strain_energy, ...)\n";
+                << " has no non-zero energy column (kinetic_energy, strain_energy, ...)\n";
       return kFailed;
     }
-    Figure f{(dir / "energy.png").string(), ""};
+    // One unit for every curve: that of the largest.
+    std::vector<double> all;
+    for (std::size_t k = 1; k < columns.size(); ++k)
+      all.insert(all.end(), columns[k].begin(), columns[k].end());
+    std::string eu = "J";
+    double factor = 1;
+    if (!r.y_unit.empty()) {
+      const auto f = unit_factor("energy", "J", r.y_unit, "--y-unit");
+      if (!f) {
+        std::cerr << "fragdem plot: " << f.error() << "\n";
+        return kBadArguments;
+      }
+      factor = f.value();
+      eu = r.y_unit;
+    } else {
+      const auto a = display_axis("kinetic_energy", all);
+      factor = a.factor;
+      eu = a.unit;
+    }
+    std::string plot;
+    for (std::size_t k = 1; k < columns.size(); ++k) {
+      for (double& v : columns[k]) v *= factor;
+      plot += fmt::format("{}$d using 1:{} with lines lw 2 title {}", plot.empty() ? "plot " : ", ",
+                          k + 1, gnuplot_quote(quantity_name(present[k - 1])));
+    }
+    Figure f{(dir / "energy").string(), ""};
     f.body = gnuplot_datablock("d", columns) +
-             plot_commands(name, fmt::format("time [{}]", tu), fmt::format("energy [{}]", eu)) +
-             y_range + plot + "\n";
+             plot_commands(title, axis_label(r.xlabel, "time", tu),
+                           r.ylabel.empty() ? fmt::format("energy [{}]", eu) : r.ylabel) +
+             (r.y_from_zero ? "set yrange [0:*]\n" : "") + plot + "\n";
     figures.push_back(std::move(f));
+  }
+  if (figures.empty()) {
+    std::cerr << "fragdem plot: " << dir.string()
+              << ": the run has none of its preset's columns to plot\n";
+    return kFailed;
+  }
+  if (!r.xlabel.empty() || !r.ylabel.empty()) {
+    // --xlabel/--ylabel over a preset's labels: set just before its plot line.
+    for (auto& f : figures) {
+      const auto at = f.body.rfind("\nplot ");
+      std::string labels;
+      if (!r.xlabel.empty()) labels += "set xlabel " + gnuplot_quote(r.xlabel) + "\n";
+      if (!r.ylabel.empty()) labels += "set ylabel " + gnuplot_quote(r.ylabel) + "\n";
+      if (at != std::string::npos) f.body.insert(at + 1, labels);
+    }
   }
   if (!r.out.empty()) {
     if (figures.size() != 1) {
@@ -312,9 +284,18 @@ int plot_run(const PlotRequest& r, const fs::path& dir, const std::string& gnupl
           figures.size());
       return kBadArguments;
     }
-    figures.front().path = r.out;
+    figures.front().stem = figure_stem(r.out);
   }
-  return render(figures, gnuplot);
+  const int code = render(figures, gnuplot);
+  // Figures drawn into a run's folder are the run's outputs: `run --overwrite` removes them.
+  if (fs::exists(dir / kManifestName)) {
+    OutputManifest manifest(dir);
+    for (const auto& f : figures)
+      for (const char* ext : kFigureFormats)
+        if (fs::exists(f.stem + ext) && fs::path(f.stem).parent_path() == dir)
+          manifest.add(f.stem + ext);
+  }
+  return code;
 }
 
 // The values of a summary column as numbers to plot: plain numbers as they are; quantity
@@ -415,7 +396,8 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
     std::cerr << "fragdem plot: " << file << " is not a summary written by `fragdem sweep`\n";
     return kBadArguments;
   }
-  std::vector<std::string> xs(h.begin() + 1, h.begin() + seed);
+  const int first_swept = t.column("dir") == 1 ? 2 : 1;  // summaries before the dir column: 1
+  std::vector<std::string> xs(h.begin() + first_swept, h.begin() + seed);
   std::vector<std::string> ys(h.begin() + wall + 1, h.end() - 1);
   if (ys.empty()) ys = {"wall_seconds"};  // a sweep of plain scenarios: the cost of each run
   if (!r.x.empty()) {
@@ -469,6 +451,20 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
   std::vector<Figure> figures;
   nlohmann::json fits = nlohmann::json::array();
   const bool power = *model == FitModel::kPower;
+  // Without --x/--y, what varies against what varies: a swept key held at one value, or a
+  // result that every run shares (a constant such as kappa), makes no figure.
+  const auto varies = [&](const std::string& column) {
+    const auto v = cells(column);
+    return std::any_of(v.begin(), v.end(), [&](const std::string& c) { return c != v.front(); });
+  };
+  if (r.x.empty()) std::erase_if(xs, [&](const std::string& c) { return !varies(c); });
+  if (r.y.empty()) std::erase_if(ys, [&](const std::string& c) { return !varies(c); });
+  if (xs.empty() || ys.empty()) {
+    std::cerr << "fragdem plot: in " << file << " nothing varies "
+              << (xs.empty() ? "among the swept keys" : "in the results")
+              << "; name the columns with --x and --y\n";
+    return kFailed;
+  }
   for (const auto& x : xs) {
     Axis ax = axis_values(cells(x));
     if (!ax.ok) {
@@ -506,13 +502,22 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
         std::cerr << "fragdem plot: " << y << " vs " << x << ": no completed run has both values\n";
         continue;
       }
-      Figure f{(dir / (file_part(y) + "_vs_" + file_part(x) + ".png")).string(), ""};
+      if (ay.unit.empty() && r.y_unit.empty() && quantity_si_unit(y) != "" &&
+          quantity_si_unit(y) != "1") {
+        // a result in SI: drawn in the unit that reads best (the fit's coefficients follow)
+        const auto a = display_axis(y, ay.values);
+        for (double& v : ay.values) v *= a.factor;
+        for (double& v : py) v *= a.factor;
+        ay.unit = a.unit;
+      }
+      Figure f{(dir / (file_part(y) + "_vs_" + file_part(x))).string(), ""};
       f.body =
           gnuplot_datablock("d", {px, py}) +
-          plot_commands(r.title.empty() ? fmt::format("{} vs {} ({} completed run{})", y, x,
-                                                      px.size(), px.size() == 1 ? "" : "s")
-                                        : r.title,
-                        label(x, ax.unit), label(y, ay.unit)) +
+          plot_commands(r.title.empty()
+                            ? fmt::format("{} against {} ({} completed run{})", quantity_name(y),
+                                          quantity_name(x), px.size(), px.size() == 1 ? "" : "s")
+                            : r.title,
+                        axis_label(r.xlabel, x, ax.unit), axis_label(r.ylabel, y, ay.unit)) +
           "set samples 400\nset key tmargin center vertical nobox noopaque\nset autoscale fix\n" +
           fmt::format("set offsets graph 0.05, graph 0.05, graph 0.08, graph {}\n",
                       r.y_from_zero ? 0 : 0.08);  // no margin below a y axis that starts at 0
@@ -528,7 +533,7 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
                                {"y_unit", ay.unit},
                                {"model", fit_model_name(*model)},
                                {"points", px.size()},
-                               {"png", f.path}};
+                               {"figure", f.stem}};
       if (*model != FitModel::kNone) {
         const auto fit = fit_curve(*model, px, py);
         if (fit) {
@@ -574,11 +579,20 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
           figures.size());
       return kBadArguments;
     }
-    figures.front().path = r.out;
-    fits.front()["png"] = r.out;
+    figures.front().stem = figure_stem(r.out);
+    fits.front()["figure"] = figures.front().stem;
   }
-  io::write_json_atomic((dir / "fits.json").string(),
-                        {{"summary", file}, {"model", fit_model_name(*model)}, {"fits", fits}});
+  // Fits are kept per figure: this call's replace those of the same figure, the others stay.
+  nlohmann::json kept = nlohmann::json::array();
+  if (const auto old = io::read_json(dir / "fits.json");
+      old && old->contains("fits") && (*old)["fits"].is_array())
+    for (const auto& e : (*old)["fits"])
+      if (std::none_of(fits.begin(), fits.end(), [&](const nlohmann::json& n) {
+            return n.value("figure", std::string()) == e.value("figure", std::string("?"));
+          }))
+        kept.push_back(e);
+  for (auto& e : fits) kept.push_back(std::move(e));
+  io::write_json_atomic((dir / "fits.json").string(), {{"summary", file}, {"fits", kept}});
   return render(figures, gnuplot);
 }
 

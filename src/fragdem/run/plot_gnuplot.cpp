@@ -92,10 +92,28 @@ std::string gnuplot_quote(std::string_view text) {
   return out + "'";
 }
 
+std::string gnuplot_terminal(const std::string& path) {
+  const std::string ext = path.size() > 4 ? path.substr(path.size() - 4) : "";
+  // Sizes and fonts for a journal column: the PDF is 16 x 11.2 cm with 10 pt text and lines of
+  // at least 1 pt (most journals ask for >= 0.5 pt lines and 6-8 pt text at print size); the
+  // SVG the same at 96 dpi; the PNG for screens and slides.
+  if (ext == ".pdf")
+    return fmt::format(
+        "set terminal pdfcairo size 16cm,11.2cm font 'Helvetica,10' linewidth 1.5 rounded\n"
+        "set termoption noenhanced\nset output {}\n",
+        gnuplot_quote(path));
+  if (ext == ".svg")
+    return fmt::format(
+        "set terminal svg size 640,448 dynamic font 'Helvetica,13' linewidth 1.5 rounded\n"
+        "set termoption noenhanced\nset output {}\n",
+        gnuplot_quote(path));
+  return gnuplot_png(path);
+}
+
 std::string gnuplot_png(const std::string& path, int width, int height) {
   return fmt::format(
       "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {{\n"
-      "  set terminal pngcairo size {0},{1} font ',11'\n"
+      "  set terminal pngcairo size {0},{1} font ',14' linewidth 1.5\n"
       "}} else {{\n"
       "  set terminal png size {0},{1}\n"
       "}}\n"

@@ -22,6 +22,10 @@ std::string gnuplot_quote(std::string_view text);
 // so underscores in column names stay underscores).
 std::string gnuplot_png(const std::string& path, int width = 1000, int height = 700);
 
+// Commands that open `path` with the terminal its extension names: .pdf (pdfcairo, vector),
+// .svg (vector), else PNG (gnuplot_png).
+std::string gnuplot_terminal(const std::string& path);
+
 // A datablock `$name` holding the given columns, one row per index; rows with a non-finite
 // value are left out.
 std::string gnuplot_datablock(const std::string& name,
