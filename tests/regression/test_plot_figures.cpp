@@ -138,7 +138,7 @@ TEST(PlotFigures, TheOedometersCompressionPsdCurvesAndBreakageIndices) {
   for (const char* f : {"stress_strain", "void_ratio_log_stress", "psd", "breakage_indices"})
     EXPECT_TRUE(fs::exists(d / (std::string(f) + ".pdf"))) << f;
   const std::string s = slurp(d / "script.gp");
-  EXPECT_NE(s.find("'axial strain 5 %'"), std::string::npos) << s;
+  EXPECT_NE(s.find("'axial strain 5.00 %'"), std::string::npos) << s;
   EXPECT_NE(s.find("set ylabel 'void ratio e'"), std::string::npos);
   EXPECT_NE(s.find("set logscale x"), std::string::npos);
   EXPECT_NE(s.find("Hardin Br"), std::string::npos);

@@ -205,10 +205,10 @@ void oedometer_figures(Context& c) {
     add(*initial, 0, "before compression");
     for (std::size_t k = 0; k < snaps.size(); ++k)
       add(snaps[k], static_cast<int>(k) + 1,
-          fmt::format("axial strain {:.3g} %", 100 * snaps[k].strain));
+          fmt::format("axial strain {:.2f} %", 100 * snaps[k].strain));
     f.body += plot_commands(c.title, "particle size (volume-equivalent diameter) [mm]",
                             "mass passing [%]") +
-              "set logscale x\nset yrange [0:100]\nset key bottom right\n" + plot + "\n";
+              "set logscale x\nset yrange [0:100]\nset key top left\n" + plot + "\n";
     c.figures.push_back(std::move(f));
   }
   if (snaps.empty()) return;
