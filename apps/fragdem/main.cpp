@@ -158,7 +158,7 @@ static int dispatch(int argc, char** argv) {
   std::vector<std::string> overrides;
   int threads = 0;
   long long max_steps = -1;
-  bool quiet = false, keys = false, overwrite = false;
+  bool quiet = false, keys = false, overwrite = false, keep_going = false;
 
   auto* run = app.add_subcommand("run", "run a scenario file");
   run->add_option("FILE", file, "scenario file (TOML)")->required()->check(CLI::ExistingFile);
@@ -166,6 +166,9 @@ static int dispatch(int argc, char** argv) {
   run->add_flag(
       "--overwrite", overwrite,
       "replace a run already in the output directory (only the files fragdem wrote are removed)");
+  run->add_flag("--continue", keep_going,
+                "keep this scenario's completed run in the output directory, or resume it from its "
+                "checkpoint, instead of refusing");
   run->add_option("--threads,-t", threads, "threads (default: run.threads, 0 = all cores)")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--set", overrides, "override a scenario key, e.g. --set run.seed=3")->take_all();
@@ -325,7 +328,8 @@ static int dispatch(int argc, char** argv) {
   if (*run) {
     if (out.empty()) out = default_out(file);
     run::install_interrupt_handlers();
-    return run::run_scenario({file, overrides, out, threads, quiet, max_steps, overwrite, command});
+    return run::run_scenario(
+        {file, overrides, out, threads, quiet, max_steps, overwrite, command, keep_going});
   }
   if (*chk) return check(file, overrides);
   if (*res) {

@@ -277,3 +277,31 @@ until = { steps = 5 }
   const auto from_inside = run_cli("check s.toml", d, "cd " + (d / "sub").string() + " &&");
   EXPECT_EQ(from_inside.code, 0) << from_inside.err;
 }
+
+// `run --continue`, for study scripts run again: this scenario's completed run is kept, its
+// interrupted one resumed, and a folder of another scenario still refused.
+TEST(RunDirectory, ContinueKeepsACompletedRunResumesAnInterruptedOneAndRefusesAnother) {
+  const fs::path d = fresh_dir("continue");
+  const fs::path box = write(d / "box.toml", bead_box_scenario(200));
+  ASSERT_EQ(run_cli(quiet_run(box, d / "done"), d).code, 0);
+  const std::string history = slurp(d / "done" / "history.csv");
+  const auto kept = run_cli(quiet_run(box, d / "done", "--continue"), d);
+  EXPECT_EQ(kept.code, 0) << kept.err;
+  EXPECT_NE(kept.err.find("kept"), std::string::npos) << kept.err;
+  EXPECT_EQ(slurp(d / "done" / "history.csv"), history);
+  EXPECT_EQ(run_json(d / "done")["segments"].size(), 1u);
+
+  run::request_interrupt_at_step(900);
+  ASSERT_EQ(run::run_scenario({box.string(), {}, (d / "split").string(), 1, true}),
+            run::kExitInterrupted);
+  run::request_interrupt_at_step(-1);
+  const auto resumed = run_cli(quiet_run(box, d / "split", "--continue"), d);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(slurp(d / "split" / "history.csv"), history);
+  EXPECT_EQ(run_json(d / "split")["segments"].size(), 2u);
+
+  const auto other =
+      run_cli(quiet_run(box, d / "done", "--continue --set material[0].friction=0.1"), d);
+  EXPECT_EQ(other.code, 2) << other.err;
+  EXPECT_EQ(slurp(d / "done" / "history.csv"), history);
+}

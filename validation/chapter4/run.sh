@@ -51,7 +51,7 @@ for v in $variants; do
   dir="$out/$v"
   echo "== $v"
   # shellcheck disable=SC2046
-  "$bin" run "$root/examples/chapter4/oedometer.toml" --out "$dir" --threads "${THREADS:-2}" --quiet \
+  "$bin" run "$root/examples/chapter4/oedometer.toml" --continue --out "$dir" --threads "${THREADS:-2}" --quiet \
     "${size[@]}" $(overrides_of "$v") || echo "$v: run failed (see $dir/run.json)"
   [ -f "$dir/shape.csv" ] && "$root/validation/chapter4/plot.sh" "$dir" > /dev/null || true
 done

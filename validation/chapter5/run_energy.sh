@@ -36,7 +36,7 @@ if [ "$reduced" = 1 ]; then
        lab.cell_height=8e-3 lab.sample_height=3.2e-3 'generate[0].solid_fraction=0.22')
 fi
 mkdir -p "$out"
-"$bin" run "$root/examples/chapter4/oedometer.toml" --out "$out/oedometer" --threads "$threads" --quiet "${oed[@]}"
+"$bin" run "$root/examples/chapter4/oedometer.toml" --continue --out "$out/oedometer" --threads "$threads" --quiet "${oed[@]}"
 python3 "$here/energy_partition.py" "$out/oedometer" | tee "$out/partition.md"
 "$here/plot_energy.sh" "$out/oedometer" $figures
 "$bin" energy --run "$out/oedometer" --out "$out/estimate" --density "2180 kg/m^3" --r-t "0.1 mm" \

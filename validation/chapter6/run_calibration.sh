@@ -37,8 +37,8 @@ mkdir -p "$out"
 cache=(--set "generate[0].genesis_cache=$out/genesis_cache" --set run.dt_safety=0.4)
 pair() {  # pair NAME [--set ...]: the UCT and the round disc of one bond set, side by side
   local name=$1; shift
-  "$bin" run examples/chapter6/full/uniaxial_mortar.toml --out "$out/uct_$name" --threads 1 -q "${cache[@]}" "$@" &
-  "$bin" run examples/chapter6/full/brazilian_mortar.toml --out "$out/bt_round_$name" --threads 1 -q "${cache[@]}" \
+  "$bin" run examples/chapter6/full/uniaxial_mortar.toml --continue --out "$out/uct_$name" --threads 1 -q "${cache[@]}" "$@" &
+  "$bin" run examples/chapter6/full/brazilian_mortar.toml --continue --out "$out/bt_round_$name" --threads 1 -q "${cache[@]}" \
     --set "generate[0].flat_angle=0 deg" "$@"
   wait
 }
@@ -51,8 +51,8 @@ concrete_pair() {  # concrete_pair NAME TAU GF: the full-size concrete UCT and r
   for t in mortar itz; do set+=(--set "bond_type.$t.strength_ratio=$tau" --set "bond_type.$t.fracture_energy=$gf N/m"); done
   set+=(--set "bond_type.granite.strength_ratio=$tau" --set "bond_type.granite.ultimate_opening=$uf um")
   set+=(--set "generate[0].aggregates.itz_contact_ratio=${ALPHA:-0.8}")
-  "$bin" run examples/chapter6/full/uniaxial_concrete.toml --out "$out/cuct_$name" --threads 1 -q "${cache[@]}" "${set[@]}" &
-  "$bin" run examples/chapter6/full/brazilian_concrete.toml --out "$out/cbt_round_$name" --threads 1 -q "${cache[@]}" \
+  "$bin" run examples/chapter6/full/uniaxial_concrete.toml --continue --out "$out/cuct_$name" --threads 1 -q "${cache[@]}" "${set[@]}" &
+  "$bin" run examples/chapter6/full/brazilian_concrete.toml --continue --out "$out/cbt_round_$name" --threads 1 -q "${cache[@]}" \
     --set "generate[0].flat_angle=0 deg" "${set[@]}"
   wait
 }

@@ -29,7 +29,7 @@ for s in uniaxial_alpha uniaxial_sigma brazilian_alpha brazilian_sigma; do
   "$bin" sweep "$out/$s.toml" --out "$out/$s" || true   # a failed run is a row of summary.csv
 done
 # The BT that splits the concrete disc: R_min = 0.5 mm (about 10 minutes with its compaction).
-"$bin" run "$examples/brazilian_concrete.toml" --out "$out/brazilian_r050" --threads 2 -q \
+"$bin" run "$examples/brazilian_concrete.toml" --continue --out "$out/brazilian_r050" --threads 2 -q \
   --set "generate[0].min_radius=0.5 mm" || true
 for test in uniaxial brazilian; do
   "$bin" plot "$out/${test}_alpha" --x "generate[0].aggregates.itz_contact_ratio" --y strength --fit linear

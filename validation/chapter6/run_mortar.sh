@@ -10,7 +10,7 @@ cd "$(dirname "$0")/../.."
 out=${1:-out/chapter6}
 bin=build/fragdem
 [ -x "$bin" ] || { echo "run_mortar.sh: $bin not found; run scripts/setup first" >&2; exit 1; }
-run() { name=$1; file=$2; shift 2; "$bin" run "examples/chapter6/$file" --out "$out/$name" --threads 2 -q "$@"; }
+run() { name=$1; file=$2; shift 2; "$bin" run "examples/chapter6/$file" --continue --out "$out/$name" --threads 2 -q "$@"; }
 run uct_table uniaxial_mortar.toml
 run bt_table brazilian_mortar.toml
 run bt_round brazilian_mortar.toml --set "generate[0].flat_angle=0 deg"

@@ -19,7 +19,7 @@ mkdir -p "$out"
 cache="$out/genesis_cache"
 uct() {  # uct NAME D_MM [--set ...]
   local name=$1 d=$2; shift 2
-  "$bin" run examples/chapter6/uniaxial_mortar.toml --out "$out/$name" --threads 1 -q \
+  "$bin" run examples/chapter6/uniaxial_mortar.toml --continue --out "$out/$name" --threads 1 -q \
     --set "generate[0].diameter=$d mm" --set "generate[0].length=$((2 * d)) mm" \
     --set "generate[0].genesis_cache=$cache" "$@"
 }
@@ -36,7 +36,7 @@ series 20
 series 30
 uct d30_ratio10 30 --set "bond_type.mortar.strength_ratio=10"
 uct d30_ratio5 30 --set "bond_type.mortar.strength_ratio=5"
-bt() { "$bin" run examples/chapter6/brazilian_mortar.toml --out "$out/$1" --threads 1 -q --set "generate[0].genesis_cache=$cache" "${@:2}"; }
+bt() { "$bin" run examples/chapter6/brazilian_mortar.toml --continue --out "$out/$1" --threads 1 -q --set "generate[0].genesis_cache=$cache" "${@:2}"; }
 bt bt_table
 bt bt_shear_energy --set "bond_type.mortar.shear_softening=energy"
 wait

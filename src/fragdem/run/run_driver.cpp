@@ -694,6 +694,20 @@ int run_scenario(const RunRequest& r) {
     s.scenario = io::read_scenario_file(r.scenario_file, r.overrides);
     s.identity = io::scenario_identity(s.scenario);
     s.meta = {fs::absolute(r.scenario_file).string(), r.overrides, r.threads};
+    if (r.keep_going) {
+      const auto state = inspect_run_directory(r.out_dir);
+      const bool same = state.run_json.is_object() &&
+                        state.run_json.value("scenario_identity", std::string()) == s.identity;
+      if (same && state.status == "completed") {
+        std::cerr << "fragdem: " << r.out_dir << " holds this run, completed; kept (--continue)\n";
+        return kExitCompleted;
+      }
+      if (same && state.has_checkpoint && !state.alive) {
+        std::cerr << "fragdem: " << r.out_dir << " holds this run, "
+                  << (state.stale ? "stale" : state.status) << "; resuming it (--continue)\n";
+        return resume_run(r.out_dir, r.quiet, r.threads, {}, r.command);
+      }
+    }
     prepare_output_directory(r.out_dir, r.overwrite, r.scenario_file);
   } catch (const ScenarioError& e) {
     std::cerr << e.what();

@@ -22,6 +22,9 @@ struct RunRequest {
   long long max_steps = -1;  // --max-steps: stop early with status "stopped" (smoke tests)
   bool overwrite = false;    // --overwrite: replace a run already in out_dir
   std::string command;       // the command line, for run.json (default: a summary)
+  // --continue: a run of the same scenario already in out_dir is kept when completed and
+  // resumed when it has a checkpoint (study scripts rerun safely); another run is refused.
+  bool keep_going = false;
 };
 
 int run_scenario(const RunRequest& request);
