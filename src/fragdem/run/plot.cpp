@@ -116,6 +116,14 @@ std::string log_axis(const std::string& axis, const std::vector<double>& values)
                      axis, lo / pad, hi * pad, tics);
 }
 
+// Whether y rises with x: the y of the largest x above that of the smallest.
+bool rising(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() < 2) return true;
+  const auto lo = std::min_element(x.begin(), x.end()) - x.begin();
+  const auto hi = std::max_element(x.begin(), x.end()) - x.begin();
+  return y[static_cast<std::size_t>(hi)] >= y[static_cast<std::size_t>(lo)];
+}
+
 // A fixed range around a column whose values are all equal (gnuplot would warn of an empty
 // range); nothing otherwise.
 std::string constant_axis(const std::string& axis, const std::vector<double>& values) {
@@ -511,16 +519,18 @@ int plot_sweep(const PlotRequest& r, const fs::path& dir, const std::string& gnu
         ay.unit = a.unit;
       }
       Figure f{(dir / (file_part(y) + "_vs_" + file_part(x))).string(), ""};
-      f.body =
-          gnuplot_datablock("d", {px, py}) +
-          plot_commands(r.title.empty()
-                            ? fmt::format("{} against {} ({} completed run{})", quantity_name(y),
-                                          quantity_name(x), px.size(), px.size() == 1 ? "" : "s")
-                            : r.title,
-                        axis_label(r.xlabel, x, ax.unit), axis_label(r.ylabel, y, ay.unit)) +
-          "set samples 400\nset key tmargin center vertical nobox noopaque\nset autoscale fix\n" +
-          fmt::format("set offsets graph 0.05, graph 0.05, graph 0.08, graph {}\n",
-                      r.y_from_zero ? 0 : 0.08);  // no margin below a y axis that starts at 0
+      f.body = gnuplot_datablock("d", {px, py}) +
+               plot_commands(r.title.empty() ? fmt::format("{} against {} ({} completed run{})",
+                                                           quantity_name(y), quantity_name(x),
+                                                           px.size(), px.size() == 1 ? "" : "s")
+                                             : r.title,
+                             axis_label(r.xlabel, x, ax.unit), axis_label(r.ylabel, y, ay.unit)) +
+               // The key in the upper corner the points leave free: left for a rising trend.
+               fmt::format(
+                   "set samples 400\nset key top {} box opaque Left reverse\nset autoscale fix\n",
+                   rising(px, py) ? "left" : "right") +
+               fmt::format("set offsets graph 0.05, graph 0.05, graph 0.08, graph {}\n",
+                           r.y_from_zero ? 0 : 0.08);  // no margin below a y axis that starts at 0
       if (power)
         f.body += "set logscale xy\n" + log_axis("x", px) + log_axis("y", py);
       else
