@@ -9,6 +9,7 @@
 
 #include "support/cli.hpp"
 #include "support/glass_material.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using fragdem::test_support::run_cli;
@@ -16,10 +17,7 @@ using fragdem::test_support::run_cli;
 namespace {
 
 fs::path check_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fragdem_check_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return fragdem::test_support::fresh_temp_dir("check_" + name);
 }
 
 // A 4 x 4 x 3 lattice of 1 mm glass beads (centres from z = 1 mm, 2.1 mm apart) on a floor

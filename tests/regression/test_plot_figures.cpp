@@ -13,6 +13,7 @@
 #include "support/cli.hpp"
 #include "support/recording_gnuplot.hpp"
 #include "support/slurp.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using fragdem::test_support::recording_gnuplot;
@@ -22,10 +23,7 @@ using fragdem::test_support::slurp;
 namespace {
 
 fs::path figure_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fragdem_figures_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return fragdem::test_support::fresh_temp_dir("figures_" + name);
 }
 
 // A platen test's history: strain e (to 0.5 %) with stress 10 GPa x e up to 40 MPa, then a fall.

@@ -12,6 +12,7 @@
 
 #include "support/cli.hpp"
 #include "support/slurp.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using fragdem::test_support::run_cli;
@@ -20,9 +21,7 @@ using fragdem::test_support::slurp;
 TEST(RenderView, ACrushedGrainsFragmentsAndCracksAsPngs) {
   if (std::system("/usr/bin/python3 -c 'import vtk' > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "python3-vtk9 is not installed (scripts/setup installs it)";
-  const fs::path d = fs::temp_directory_path() / "fragdem_render_view";
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = fragdem::test_support::fresh_temp_dir("render_view");
   // A 0.3 mm grain crushed past its first peak in a fraction of a second.
   const auto r =
       run_cli("run " + std::string(FRAGDEM_SOURCE_DIR) +

@@ -19,6 +19,7 @@
 #include "support/glass_material.hpp"
 #include "support/read_csv.hpp"
 #include "support/slurp.hpp"
+#include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using fragdem::test_support::bead_box_scenario;
@@ -29,10 +30,7 @@ using namespace fragdem;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("fragdem_run_safety_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return fragdem::test_support::fresh_temp_dir("run_safety_" + name);
 }
 
 fs::path write(const fs::path& file, const std::string& text) {

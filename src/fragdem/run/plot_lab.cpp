@@ -78,8 +78,9 @@ void curve(Context& c, const std::string& file, const std::string& xcol, const s
     f.body += gnuplot_datablock("m", {{mark_x * ax.factor}, {mark_y * ay.factor}});
     plot += fmt::format(
         ", $m using 1:2 with points pt 7 ps 1.6 lc rgb '#c0392b' title {}",
-        gnuplot_quote(fmt::format("{}: {:.4g} {} at {:.4g} {}", mark_name, mark_y * ay.factor,
-                                  ay.unit, mark_x * ax.factor, ax.unit)));
+        gnuplot_quote(fmt::format("{}: {:.4g}{} at {:.4g}{}", mark_name, mark_y * ay.factor,
+                                  ay.unit.empty() ? "" : " " + ay.unit, mark_x * ax.factor,
+                                  ax.unit.empty() ? "" : " " + ax.unit)));
   }
   if (overlay) {
     f.body +=
