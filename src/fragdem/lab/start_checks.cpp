@@ -210,20 +210,20 @@ std::size_t particle_estimate(const io::Scenario& s) {
   return n > 1e18 ? std::size_t{1} << 60 : static_cast<std::size_t>(n);
 }
 
-std::size_t available_memory() {
+std::size_t machine_memory() {
   std::ifstream in("/proc/meminfo");
   std::string key;
   std::size_t kb = 0;
   std::string unit;
   while (in >> key >> kb >> unit)
-    if (key == "MemAvailable:") return kb * 1024;
+    if (key == "MemTotal:") return kb * 1024;
   return 0;
 }
 
 void check_memory(const io::Scenario& s, std::vector<ScenarioIssue>& issues) {
   const std::size_t n = particle_estimate(s);
   const std::size_t need = memory_estimate(n);
-  const std::size_t have = available_memory();
+  const std::size_t have = machine_memory();
   if (have == 0 || need <= have) return;
   SourcePosition where{s.file, 0, 0};
   for (const auto& g : s.generators) std::visit([&](const auto& gen) { where = gen.where; }, g);
@@ -232,7 +232,7 @@ void check_memory(const io::Scenario& s, std::vector<ScenarioIssue>& issues) {
       {where, "generate",
        fmt::format(
            "about {:.3g} particles need about {:.1f} GiB (1 kB each), more than the {:.1f} GiB "
-           "this machine has available: nothing was allocated. Make fewer or larger particles",
+           "this machine has: nothing was allocated. Make fewer or larger particles",
            static_cast<double>(n), need / gib, have / gib)});
 }
 

@@ -39,9 +39,10 @@ std::size_t memory_estimate(std::size_t particles);
 // Particles the scenario's explicit entries and generators will make (lattice: exact;
 // bonded specimen: its volume over the mean ball's; others: their count when given).
 std::size_t particle_estimate(const io::Scenario& s);
-// The machine's memory available to a new process (MemAvailable), in bytes; 0 if unknown.
-std::size_t available_memory();
-// An issue when the estimate exceeds the available memory.
+// The machine's memory (MemTotal: what a run could have at best, so that a busy machine never
+// refuses a run that fits), in bytes; 0 if unknown.
+std::size_t machine_memory();
+// An issue when the estimate exceeds the machine's memory.
 void check_memory(const io::Scenario& s, std::vector<ScenarioIssue>& issues);
 
 }  // namespace fragdem::lab
