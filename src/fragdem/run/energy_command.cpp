@@ -420,6 +420,9 @@ ElasticStep elastic_step(const EnergyRequest& r, const SamplePsd& final_psd, dou
     run.out_dir = (dir / fmt::format("seed_{}", seed)).string();
     run.threads = r.threads;
     run.quiet = true;
+    // A second `fragdem energy` into the same folder reuses the DEM runs it already completed
+    // (or resumes them), and is refused, as a run would be, where another scenario ran there.
+    run.keep_going = true;
     run.overrides = {fmt::format("generate[0].psd_file=\"{}\"", es.psd_file),
                      fmt::format("run.seed={}", seed)};
     for (const auto& o : r.elastic_overrides) run.overrides.push_back(o);
