@@ -31,6 +31,9 @@ std::string pattern_of(const std::string& key) {
 }
 
 bool resumable(const std::string& key) {
+  // material.<name>.friction: an entry by its name, as --set allows.
+  if (std::regex_match(key, std::regex(R"(material\.[^.\[\]]+\.(friction|local_damping))")))
+    return true;
   const std::string p = pattern_of(key);
   for (const auto& k : resumable_keys()) {
     if (k.ends_with(".*") ? p.starts_with(k.substr(0, k.size() - 1)) : p == k) return true;
@@ -42,7 +45,16 @@ bool resumable(const std::string& key) {
 std::string value_in_text(const std::string& text, const std::string& key) {
   try {
     const toml::table t = toml::parse(text);
-    const auto node = t.at_path(key);
+    std::string path = key;
+    // material.<name>.field: the array entry of that name, as --set finds it.
+    std::smatch m;
+    if (std::regex_match(key, m, std::regex(R"(material\.([^.\[\]]+)\.(.+))")))
+      if (const auto* list = t["material"].as_array())
+        for (std::size_t k = 0; k < list->size(); ++k)
+          if (const auto* entry = list->get(k)->as_table();
+              entry && (*entry)["name"].value<std::string>() == m[1].str())
+            path = "material[" + std::to_string(k) + "]." + m[2].str();
+    const auto node = t.at_path(path);
     if (!node) return "default";
     if (const auto* str = node.as_string()) return str->get();
     // As the user wrote it ("0.4", not the double's 17 digits): the node's source text.
@@ -63,10 +75,14 @@ std::string value_in_text(const std::string& text, const std::string& key) {
   }
 }
 
-int material_index_of(const std::string& key) {
+// The scenario material a friction or damping change names, by index or by name; -1 if none.
+int material_index_of(const std::string& key, const io::Scenario& scenario) {
   std::smatch m;
   if (std::regex_match(key, m, std::regex(R"(material\[([0-9]+)\]\.(friction|local_damping))")))
     return std::stoi(m[1]);
+  if (std::regex_match(key, m, std::regex(R"(material\.([^.\[\]]+)\.(friction|local_damping))")))
+    for (std::size_t k = 0; k < scenario.materials.size(); ++k)
+      if (scenario.materials[k].name == m[1].str()) return static_cast<int>(k);
   return -1;
 }
 
@@ -122,7 +138,7 @@ void apply_resume_changes(const ResumeChanges& changes, const io::Scenario& scen
                           world::World& world, engine::Engine& engine, CheckpointMeta& meta) {
   bool materials = false;
   for (const auto& c : changes.changes) {
-    const int k = material_index_of(c.key);
+    const int k = material_index_of(c.key, scenario);
     if (k >= 0 && static_cast<std::size_t>(k) < scenario.materials.size()) {
       const auto& m = scenario.materials[static_cast<std::size_t>(k)];
       auto& target = world.materials[static_cast<std::size_t>(world.material_index(m.name))];
