@@ -54,10 +54,6 @@ std::vector<double> column_values(const CsvTable& t, int column) {
   return v;
 }
 
-std::string label(const std::string& name, const std::string& unit) {
-  return unit.empty() || unit == "1" ? name : fmt::format("{} [{}]", name, unit);
-}
-
 // Converts `values` in place by unit_factor; false (after saying why) when it cannot.
 bool convert(std::vector<double>& values, std::string& unit, const std::string& column,
              const std::string& to, const char* option) {

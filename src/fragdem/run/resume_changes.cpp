@@ -116,12 +116,16 @@ ResumeChanges plan_resume_changes(const std::string& scenario_text,
   for (std::size_t i = 0; i < added.size(); ++i) {
     const auto [key, value] = split_override(added[i]);
     if (!resumable(key)) {
-      issues.push_back(
-          {{std::string(io::kCommandLine), static_cast<int>(i) + 1, 1},
-           key,
-           fmt::format("cannot change on resume: the checkpoint holds the state this key sets up, "
-                       "and would override it; keys that may change: {}",
-                       allowed)});
+      ScenarioIssue issue;
+      issue.where.file = io::kCommandLine;
+      issue.where.line = static_cast<int>(i) + 1;
+      issue.where.column = 1;
+      issue.key_path = key;
+      issue.message = fmt::format(
+          "cannot change on resume: the checkpoint holds the state this key sets up, and would "
+          "override it; keys that may change: {}",
+          allowed);
+      issues.push_back(std::move(issue));
       continue;
     }
     std::string old = value_in_text(scenario_text, key);
