@@ -153,6 +153,22 @@ TEST(RunDirectory, RunOnAnInterruptedFolderRefusesAndResumeGoesOn) {
   EXPECT_EQ(j["started_at"].get<std::string>().back(), 'Z');
   EXPECT_FALSE(j["commit"].get<std::string>().empty());
   EXPECT_FALSE(j["host"].get<std::string>().empty());
+  // A completed run keeps no checkpoint, and a resume says there is nothing to do.
+  EXPECT_FALSE(fs::exists(d / "out" / "checkpoint"));
+  const auto again = run_cli("resume " + (d / "out").string() + " --quiet", d);
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("nothing to resume"), std::string::npos) << again.err;
+}
+
+// Off a terminal (a batch job's log) each finished stage gets a line with its step count.
+TEST(RunDirectory, OffATerminalEachStageEndsWithItsStepCount) {
+  const fs::path d = fresh_dir("stage_lines");
+  const fs::path box = write(d / "box.toml", bead_box_scenario(500));
+  const auto r =
+      run_cli("run " + box.string() + " --out " + (d / "out").string() + " --threads 1", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("stage fall: 1500 steps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stage press: 500 steps"), std::string::npos) << r.err;
 }
 
 // A real SIGKILL mid-run (no handler runs): the folder says "running" though nothing runs,

@@ -29,6 +29,11 @@ class ProgressReporter {
   void begin_stage(const std::string& name);
   // Whether update() would draw now: the caller computes the fraction's detail only then.
   [[nodiscard]] bool due() const;
+  // The step counts alone, every step (the stage's summary line needs them), without drawing.
+  void count(long long steps_done, long long total_steps) {
+    steps_ = steps_done;
+    total_steps_ = total_steps;
+  }
   // fraction_done: of the stage's stop rule, in [0, 1] (or < 0 when unknown);
   // steps_done: steps of this stage so far; total_steps: steps of the run so far;
   // detail: what the fraction is made of ("F/Fpeak 0.93, travel 1.2 mm"), may be empty.

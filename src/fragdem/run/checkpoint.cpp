@@ -309,6 +309,12 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
   fs::remove_all(old);
 }
 
+void remove_checkpoints(const std::string& dir) {
+  std::error_code ec;
+  for (const char* name : {"checkpoint", "checkpoint.new", "checkpoint.old"})
+    fs::remove_all(fs::path(dir) / name, ec);
+}
+
 CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenario_text) {
   const fs::path cdir = readable_checkpoint(dir);
   std::ifstream in(cdir / "meta.json");

@@ -53,6 +53,9 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
                       const DriverState& driver, const CheckpointMeta& meta,
                       const std::string& scenario_text);
 
+// Removes DIR/checkpoint/ and the swap's checkpoint.new/ and checkpoint.old/.
+void remove_checkpoints(const std::string& dir);
+
 // Reads meta and scenario text only (to rebuild the configuration first).  Throws when the
 // scenario text does not match the checksum written with it (edited by hand).
 CheckpointMeta read_checkpoint_meta(const std::string& dir, std::string* scenario_text);

@@ -158,6 +158,9 @@ void check_resumable(const fs::path& dir) {
   if (state.alive)
     throw DirectoryRefused(fmt::format("{} is still running ({}); it cannot be resumed twice",
                                        dir.string(), state.detail));
+  if (state.status == "completed")
+    throw DirectoryRefused(
+        fmt::format("{} holds a completed run: there is nothing to resume", dir.string()));
   if (!state.has_checkpoint)
     throw DirectoryRefused(
         fmt::format("no checkpoint in {} (status {}); start the run again with "

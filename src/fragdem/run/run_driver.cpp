@@ -571,6 +571,7 @@ int drive(Session& s, bool mid_stage) {
       if (out_cfg.checkpoint_every_steps && world.step % *out_cfg.checkpoint_every_steps == 0)
         checkpoint(s);
       keep_safe(s);
+      progress.count(world.step - s.d.origin.step, world.step);
       if (progress.due()) {
         const auto view =
             lab::progress_view(stage.until, s.d.origin, world, *s.engine, f, first_ratio);
@@ -593,6 +594,9 @@ int drive(Session& s, bool mid_stage) {
   if (lab::is_concrete_test(s.scenario)) write_concrete_report(s, s.d.crush);
   s.history->flush();
   write_run_json(s, "completed");
+  // A completed run has nothing left to resume: its checkpoints (tens of MB at the seed's
+  // size) go, after run.json says completed.
+  remove_checkpoints(s.out);
   return kExitCompleted;
 }
 
