@@ -28,7 +28,8 @@ fs::path cli_dir(const std::string& name) {
 const std::string kTwoBalls = std::string(R"([run]
 name = "two"
 dt = "DT"
-)") + fragdem::test_support::kGlassMaterial + R"([[particle]]
+)") + fragdem::test_support::kGlassMaterial +
+                              R"([[particle]]
 material = "glass"
 radius = "1 cm"
 position = [0, 0, 0]
@@ -60,7 +61,7 @@ TEST(Cli, InvalidScenarioExitsNonZeroWithPositionAndWritesNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("bad.toml:8:11: error: material[0].poisson"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("poisson"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("did you mean"), std::string::npos) << r.err;      // friciton
+  EXPECT_NE(r.err.find("did you mean"), std::string::npos) << r.err;  // friciton
   EXPECT_FALSE(fs::exists(d / "out" / "run.json"));
   EXPECT_FALSE(fs::exists(d / "out" / "history.csv"));
   EXPECT_EQ(run_cli("check " + (d / "bad.toml").string(), d).code, 2);
@@ -70,7 +71,8 @@ TEST(Cli, ValidScenarioChecksAndCompletes) {
   const fs::path d = cli_dir("valid");
   std::ofstream(d / "ok.toml") << two_balls("auto", "1");
   EXPECT_EQ(run_cli("check " + (d / "ok.toml").string(), d).code, 0);
-  const auto r = run_cli("run " + (d / "ok.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
+  const auto r =
+      run_cli("run " + (d / "ok.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(d / "out" / "run.json");
   const auto j = nlohmann::json::parse(in);
@@ -86,7 +88,8 @@ TEST(Cli, InstabilityFailsWithCauseAndParticle) {
   // the likely cause.
   const fs::path d = cli_dir("unstable");
   std::ofstream(d / "boom.toml") << two_balls("auto", "5000");
-  const auto r = run_cli("run " + (d / "boom.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
+  const auto r = run_cli(
+      "run " + (d / "boom.toml").string() + " --out " + (d / "out").string() + " --quiet", d);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("time step"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("particle id"), std::string::npos) << r.err;

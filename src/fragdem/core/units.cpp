@@ -1,12 +1,12 @@
 #include "fragdem/core/units.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
-
-#include <fmt/format.h>
 
 namespace fragdem {
 namespace {

@@ -226,7 +226,7 @@ struct LabConfig {
   double force_drop = 0.3;      // first fragmentation: force below (1 - drop) x peak
   double split_fraction = 0.1;  // ... or the largest piece lost this fraction of the mass
   std::optional<double> post_peak_displacement;  // [m]; default 2 % of D
-  std::optional<double> max_displacement;  // [m]; default 25 % of D
+  std::optional<double> max_displacement;        // [m]; default 25 % of D
   double kappa = 0.9;                            // sigma = kappa F / d^2 (seed eq. 3.1)
   int settle_steps = 0;                          // steps under gravity before loading
   // shielding

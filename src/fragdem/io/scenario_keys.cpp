@@ -690,10 +690,10 @@ std::vector<KeySpec> build_keys() {
                    "Opposite wall; the gap is the sample height."));
   // Below 1e-12 the ratio is under the round-off of the force sums (about 1e-16 of each
   // force, times the square root of the contact count), so the stage would never end.
-  k.push_back(quantity("stage[].until.equilibrium", kDimensionless, Interval{1e-12, kInf, false, true},
-                       false, "",
-                       "Stop when the mean unbalanced force ratio falls below it (a target below 1e-12 "
-                       "is under the round-off of the force sums and is never met)."));
+  k.push_back(quantity(
+      "stage[].until.equilibrium", kDimensionless, Interval{1e-12, kInf, false, true}, false, "",
+      "Stop when the mean unbalanced force ratio falls below it (a target below 1e-12 "
+      "is under the round-off of the force sums and is never met)."));
   k.push_back(integer("stage[].until.bonds_broken", kAtLeastOne, "",
                       "Stop when this many bonds have failed since the stage start."));
   k.push_back(

@@ -18,7 +18,8 @@ std::string plot_commands(const std::string& title, const std::string& xlabel,
   // Okabe and Ito's colour-blind-safe colours, without their yellow (too pale on white paper).
   constexpr const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                       "#E69F00", "#56B4E9", "#000000", "#999999"};
-  for (int k = 0; k < 8; ++k) s += fmt::format("set linetype {} lc rgb '{}' lw 2\n", k + 1, kColours[k]);
+  for (int k = 0; k < 8; ++k)
+    s += fmt::format("set linetype {} lc rgb '{}' lw 2\n", k + 1, kColours[k]);
   // Outward tics, a light grid and a key that does not hide the data: what a journal's figure
   // check looks for besides labelled axes with units.
   return s + fmt::format(
