@@ -32,7 +32,7 @@ static int check(const std::string& file, const std::vector<std::string>& overri
     auto stages = lab::lab_stages(s, built.world);
     stages.insert(stages.end(), s.stages.begin(), s.stages.end());
     std::vector<ScenarioIssue> issues;
-    lab::check_stop_rules_reachable(s, stages, built.world, issues);
+    lab::check_stop_rules_reachable(stages, built.world, issues);
     engine::Engine e(built.world, built.options);
     e.refresh_materials();
     const double dt_critical = e.critical_time_step();

@@ -99,6 +99,14 @@ static double fragmentation_progress(const io::StopRule& rule, StageOrigin& o,
   return (m.displacement - m.fragmentation_displacement) / rule.then;
 }
 
+// The equilibrium rule's ratio.  Under gravity the resultant must also be small against the
+// weight: while grains are landing, the impacts make the mean contact force large and the first
+// ratio small although most grains are still falling (a deposit "ended" after 0.02 s without it).
+static double equilibrium_ratio(const engine::Engine& engine) {
+  const auto& d = engine.diagnostics();
+  return std::max(d.unbalanced_force_ratio(), d.unbalanced_to_weight_ratio());
+}
+
 double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::World& w,
                      const engine::Engine& engine) {
   double f = 0;
@@ -137,11 +145,7 @@ double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::Worl
       break;
     case io::StopKind::kEquilibrium: {
       if (w.step - o.step < 10) return 0.0;
-      // Under gravity the resultant must also be small against the weight: while grains are
-      // landing, the impacts make the mean contact force large and the first ratio small
-      // although most grains are still falling (a deposit "ended" after 0.02 s without it).
-      const auto& d = engine.diagnostics();
-      const double r = std::max(d.unbalanced_force_ratio(), d.unbalanced_to_weight_ratio());
+      const double r = equilibrium_ratio(engine);
       f = r <= rule.value ? 1.0 : rule.value / r;
       break;
     }
@@ -174,8 +178,7 @@ ProgressView progress_view(const io::StopRule& rule, const StageOrigin& o, const
   }
   if (rule.kind == io::StopKind::kEquilibrium) {
     if (w.step - o.step < 10) return {0.0, ""};
-    const auto& d = engine.diagnostics();
-    const double r = std::max(d.unbalanced_force_ratio(), d.unbalanced_to_weight_ratio());
+    const double r = equilibrium_ratio(engine);
     if (!(r > 0) || !std::isfinite(r)) return {-1, ""};
     if (first_ratio <= 0) first_ratio = r;
     v.fraction = first_ratio <= rule.value

@@ -87,8 +87,8 @@ void check_walls_clear_of_particles(const io::Scenario& s, const world::World& w
   }
 }
 
-void check_stop_rules_reachable(const io::Scenario& s, const std::vector<io::StageConfig>& stages,
-                                const world::World& w, std::vector<ScenarioIssue>& issues) {
+void check_stop_rules_reachable(const std::vector<io::StageConfig>& stages, const world::World& w,
+                                std::vector<ScenarioIssue>& issues) {
   std::vector<Drive> drive(w.walls.size());
   for (std::size_t k = 0; k < w.walls.size(); ++k) {
     drive[k].velocity = w.walls[k].velocity;
@@ -154,7 +154,6 @@ void check_stop_rules_reachable(const io::Scenario& s, const std::vector<io::Sta
                  rule.wall, rule.base_wall, opening)});
     }
   }
-  (void)s;
 }
 
 TimeStepCheck check_time_step(const io::Scenario& s, double dt_critical) {

@@ -24,7 +24,7 @@ void check_walls_clear_of_particles(const io::Scenario& s, const world::World& w
                                     std::vector<ScenarioIssue>& issues);
 
 // The stop rules of `stages` (a preset's and the file's) given the walls as built.
-void check_stop_rules_reachable(const io::Scenario& s, const std::vector<io::StageConfig>& stages,
+void check_stop_rules_reachable(const std::vector<io::StageConfig>& stages,
                                 const world::World& world, std::vector<ScenarioIssue>& issues);
 
 struct TimeStepCheck {

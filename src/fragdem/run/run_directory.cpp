@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fragdem/io/json_file.hpp"
+#include "fragdem/run/checkpoint.hpp"
 #include "fragdem/run/provenance.hpp"
 
 namespace fragdem::run {
@@ -208,9 +209,7 @@ void remove_run_outputs(const fs::path& dir) {
     }
   }
   fs::remove(dir / "run.json", ec);
-  for (const char* c : {"checkpoint", "checkpoint.new", "checkpoint.old"})
-    for (const char* f : {"state.bin", "state.bin.tmp", "meta.json", "scenario.toml"})
-      fs::remove(dir / c / f, ec);
+  remove_checkpoints(dir.string());
   remove_empty_folders(dir);
 }
 

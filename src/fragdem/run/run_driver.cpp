@@ -684,7 +684,7 @@ static void open_session(Session& s, bool resuming) {
   s.scenario.stages.insert(s.scenario.stages.begin(), stages.begin(), stages.end());
   if (!resuming) {
     std::vector<ScenarioIssue> issues;
-    lab::check_stop_rules_reachable(s.scenario, s.scenario.stages, s.built.world, issues);
+    lab::check_stop_rules_reachable(s.scenario.stages, s.built.world, issues);
     if (!issues.empty()) throw ScenarioError(issues);
   }
   s.engine = std::make_unique<engine::Engine>(s.built.world, s.built.options);
