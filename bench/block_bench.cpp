@@ -24,19 +24,18 @@
 //
 // Prints a `RESULT code=fragdem problem=block ...` line in the peers' style, the particle-steps
 // and bond-steps per second of the timed part and the platen forces at the end.
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/genesis/touching_pairs.hpp"
@@ -80,7 +79,8 @@ Spheres read_xyzr(const std::string& path) {
     std::istringstream ss(line);
     long long id = 0;
     double x = 0, y = 0, z = 0, r = 0;
-    if (!(ss >> id >> x >> y >> z >> r)) throw std::runtime_error("bad line in " + path + ": " + line);
+    if (!(ss >> id >> x >> y >> z >> r))
+      throw std::runtime_error("bad line in " + path + ": " + line);
     s.x.emplace_back(x, y, z);
     s.r.push_back(r);
   }
@@ -123,14 +123,21 @@ int main(int argc, char** argv) {
   app.add_option("--threads,-t", threads, "OpenMP threads")->capture_default_str();
   app.add_option("--dt", dt, "time step [s]")->capture_default_str();
   app.add_option("--skin", skin, "Verlet skin [m]")->capture_default_str();
-  app.add_option("--sort-every", sort_every, "spatial sort every N rebuilds (0 = never)")->capture_default_str();
-  app.add_option("--platen-speed", platen_speed, "speed of each platen toward the other [m/s]")->capture_default_str();
+  app.add_option("--sort-every", sort_every, "spatial sort every N rebuilds (0 = never)")
+      ->capture_default_str();
+  app.add_option("--platen-speed", platen_speed, "speed of each platen toward the other [m/s]")
+      ->capture_default_str();
   app.add_option("--bond-k", bond_k, "bond normal stiffness kn A [N/m]")->capture_default_str();
-  app.add_option("--shear-ratio", shear_ratio, "ks / kn of bonds and contacts")->capture_default_str();
-  app.add_option("--strength", strength, "bond tensile and shear strength [Pa]")->capture_default_str();
-  app.add_option("--gap", gap, "bond every pair with |x_i - x_j| <= r_i + r_j + gap [m]")->capture_default_str();
-  app.add_option("--contact-kn", contact_kn, "linear contact normal stiffness [N/m]")->capture_default_str();
-  app.add_option("--platen-kn", platen_kn, "ball-platen normal stiffness [N/m] (default: --contact-kn)");
+  app.add_option("--shear-ratio", shear_ratio, "ks / kn of bonds and contacts")
+      ->capture_default_str();
+  app.add_option("--strength", strength, "bond tensile and shear strength [Pa]")
+      ->capture_default_str();
+  app.add_option("--gap", gap, "bond every pair with |x_i - x_j| <= r_i + r_j + gap [m]")
+      ->capture_default_str();
+  app.add_option("--contact-kn", contact_kn, "linear contact normal stiffness [N/m]")
+      ->capture_default_str();
+  app.add_option("--platen-kn", platen_kn,
+                 "ball-platen normal stiffness [N/m] (default: --contact-kn)");
   app.add_option("--friction", friction, "contact friction coefficient")->capture_default_str();
   app.add_option("--json", json_path, "write the result as JSON to this file");
   CLI11_PARSE(app, argc, argv);
@@ -192,7 +199,8 @@ int main(int argc, char** argv) {
       bp.kn = bond_k / area;
       bp.ks = shear_ratio * bp.kn;
       bp.tensile_strength = bp.shear_strength = strength;
-      world.bonds.add(world.particles.id[a], world.particles.id[b], bp, spheres.x[b] - spheres.x[a]);
+      world.bonds.add(world.particles.id[a], world.particles.id[b], bp,
+                      spheres.x[b] - spheres.x[a]);
     }
     const std::size_t nbonds = world.bonds.size();
     spheres = Spheres{};  // the reader's copy must not count in the peak
@@ -228,28 +236,39 @@ int main(int argc, char** argv) {
     const double bot_f = world.walls[0].force.z();
     const long long hwm = proc_status_bytes("VmHWM");
 
-    std::printf("fragdem block: %zu particles, %zu bonds (%zu intact at end), %d threads (engine reports %d), "
-                "dt %.3g s, skin %.3g m\n",
-                n, nbonds, world.bonds.size(), threads, engine.threads(), engine.dt(), skin);
+    std::printf(
+        "fragdem block: %zu particles, %zu bonds (%zu intact at end), %d threads (engine reports "
+        "%d), "
+        "dt %.3g s, skin %.3g m\n",
+        n, nbonds, world.bonds.size(), threads, engine.threads(), engine.dt(), skin);
     std::printf("  untimed: %d steps in %.3f s (incl. initialise)\n", warm, warm_s);
-    std::printf("  timed:   %d steps in %.3f s  ->  %.3f M particle-steps/s, %.3f M bond-steps/s\n", steps, timed_s,
-                rate * 1e-6, bond_rate * 1e-6);
+    std::printf("  timed:   %d steps in %.3f s  ->  %.3f M particle-steps/s, %.3f M bond-steps/s\n",
+                steps, timed_s, rate * 1e-6, bond_rate * 1e-6);
     std::printf("  timed CPU time %.3f s (all threads; %.0f %% of wall x threads)\n", timed_cpu_s,
                 100.0 * timed_cpu_s / (timed_s * engine.threads()));
-    std::printf("  platen force at end: top %.6g N, bottom %.6g N (z components, force of the balls on the platen)\n",
-                top_f, bot_f);
-    std::printf("  contacts at end %zu (touching pairs incl. bonded ones, and platen contacts); verlet pairs %zu; "
-                "rebuilds %lld (%lld timed)\n",
-                d.contacts, engine.neighbors().pairs.size(), engine.neighbors().builds,
-                engine.neighbors().builds - builds_warm);
-    std::printf("  energy at end: kinetic %.6e J, contact strain %.6e J, bond strain %.6e J, boundary work %.6e J, "
-                "residual %.3e J\n",
-                e.kinetic(), e.strain, e.bond_strain, e.boundary_work, e.residual());
-    std::printf("  peak RSS (VmHWM, whole process): %.1f MB (RSS before the World: %.1f MB)\n", hwm / 1e6,
-                rss_start / 1e6);
-    std::printf("RESULT code=fragdem problem=block N=%zu bonds=%zu bonds_end=%zu nwarm=%d warm_s=%.3f nsteps=%d "
-                "timed_s=%.3f threads=%d cpu_s=%.3f topF=%.4g\n",
-                n, nbonds, world.bonds.size(), warm, warm_s, steps, timed_s, engine.threads(), timed_cpu_s, top_f);
+    std::printf(
+        "  platen force at end: top %.6g N, bottom %.6g N (z components, force of the balls on the "
+        "platen)\n",
+        top_f, bot_f);
+    std::printf(
+        "  contacts at end %zu (touching pairs incl. bonded ones, and platen contacts); verlet "
+        "pairs %zu; "
+        "rebuilds %lld (%lld timed)\n",
+        d.contacts, engine.neighbors().pairs.size(), engine.neighbors().builds,
+        engine.neighbors().builds - builds_warm);
+    std::printf(
+        "  energy at end: kinetic %.6e J, contact strain %.6e J, bond strain %.6e J, boundary work "
+        "%.6e J, "
+        "residual %.3e J\n",
+        e.kinetic(), e.strain, e.bond_strain, e.boundary_work, e.residual());
+    std::printf("  peak RSS (VmHWM, whole process): %.1f MB (RSS before the World: %.1f MB)\n",
+                hwm / 1e6, rss_start / 1e6);
+    std::printf(
+        "RESULT code=fragdem problem=block N=%zu bonds=%zu bonds_end=%zu nwarm=%d warm_s=%.3f "
+        "nsteps=%d "
+        "timed_s=%.3f threads=%d cpu_s=%.3f topF=%.4g\n",
+        n, nbonds, world.bonds.size(), warm, warm_s, steps, timed_s, engine.threads(), timed_cpu_s,
+        top_f);
 
     if (!json_path.empty()) {
       nlohmann::json j;

@@ -8,14 +8,13 @@
 //
 // Prints one line per run: particles, threads, wall seconds, steps, the stage counts and the
 // state reached (stresses, porosity, coordination, floaters).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <numbers>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "fragdem/lab/compacted_assembly.hpp"
 
@@ -39,8 +38,10 @@ int main(int argc, char** argv) {
 
   fragdem::lab::CompactionSpec s;
   const double ratio = 1.66, n0 = 0.35;
-  const double mean_cube = (std::pow(ratio * rmin, 4) - std::pow(rmin, 4)) / (4.0 * (ratio - 1.0) * rmin);
-  const double volume = static_cast<double>(particles) * 4.0 / 3.0 * std::numbers::pi * mean_cube / (1.0 - n0);
+  const double mean_cube =
+      (std::pow(ratio * rmin, 4) - std::pow(rmin, 4)) / (4.0 * (ratio - 1.0) * rmin);
+  const double volume =
+      static_cast<double>(particles) * 4.0 / 3.0 * std::numbers::pi * mean_cube / (1.0 - n0);
   const double unit = std::cbrt(volume / (160.0 * 160.0 * 110.0));
   s.box_lo = fragdem::Vec3::Zero();
   s.box_hi = fragdem::Vec3(160.0 * unit, 160.0 * unit, 110.0 * unit);
@@ -60,8 +61,9 @@ int main(int argc, char** argv) {
   if (trace > 0)
     s.progress = [&](const fragdem::lab::CompactionProgress& p) {
       if (reports++ % trace != 0) return;
-      std::cerr << "stage=" << static_cast<int>(p.stage) << " steps=" << p.steps << " sigma=" << p.mean_stress
-                << " worst=" << p.worst_wall_error << " ufr=" << p.unbalanced_ratio << " scale=" << p.radius_scale
+      std::cerr << "stage=" << static_cast<int>(p.stage) << " steps=" << p.steps
+                << " sigma=" << p.mean_stress << " worst=" << p.worst_wall_error
+                << " ufr=" << p.unbalanced_ratio << " scale=" << p.radius_scale
                 << " floaters=" << p.floaters << "\n";
     };
 
@@ -74,12 +76,14 @@ int main(int argc, char** argv) {
     smax = std::max(smax, v);
   }
   std::cout << "particles=" << r.centres.size() << " threads=" << threads << " wall_s=" << wall
-            << " steps=" << r.steps << " servo_steps=" << r.servo_steps << " cycles=" << r.scaling_cycles
-            << " floater_rounds=" << r.floater_rounds << " converged=" << r.converged
-            << " mean_stress=" << r.mean_stress << " wall_stress_min=" << smin << " wall_stress_max=" << smax
-            << " porosity=" << r.porosity << " coordination=" << r.coordination << " floaters=" << r.floaters
-            << " removed=" << r.removed_floaters << " ufr=" << r.unbalanced_ratio << " r_min=" << r.r_min
-            << " us_per_particle_step=" << 1e6 * wall / (static_cast<double>(r.steps) * r.centres.size()) << "\n";
+            << " steps=" << r.steps << " servo_steps=" << r.servo_steps
+            << " cycles=" << r.scaling_cycles << " floater_rounds=" << r.floater_rounds
+            << " converged=" << r.converged << " mean_stress=" << r.mean_stress
+            << " wall_stress_min=" << smin << " wall_stress_max=" << smax
+            << " porosity=" << r.porosity << " coordination=" << r.coordination
+            << " floaters=" << r.floaters << " removed=" << r.removed_floaters
+            << " ufr=" << r.unbalanced_ratio << " r_min=" << r.r_min << " us_per_particle_step="
+            << 1e6 * wall / (static_cast<double>(r.steps) * r.centres.size()) << "\n";
   if (!json_path.empty()) {
     nlohmann::json j;
     j["particles"] = r.centres.size();

@@ -6,16 +6,15 @@
 // `crush` stage, the bond-steps per second of that stage (initial bonds x crush steps / crush
 // wall seconds; bonds are only removed, and few break before the first peak) and the lab
 // results: first peak force, displacement at the peak, tensile strength (seed eq. 3.1).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "fragdem/run/run_driver.hpp"
 
@@ -31,9 +30,11 @@ int main(int argc, char** argv) {
   bool progress = false;
   app.add_option("scenario", scenario, "scenario file")->capture_default_str();
   app.add_option("--threads,-t", threads, "OpenMP threads")->capture_default_str();
-  app.add_option("--out", out, "output directory (default: a new temporary directory, removed at the end)");
+  app.add_option("--out", out,
+                 "output directory (default: a new temporary directory, removed at the end)");
   app.add_option("--set", overrides, "scenario override key=value (as for fragdem run)");
-  app.add_option("--max-steps", max_steps, "stop after N steps (a shortened run, e.g. for profiling)");
+  app.add_option("--max-steps", max_steps,
+                 "stop after N steps (a shortened run, e.g. for profiling)");
   app.add_flag("--progress", progress, "show the progress output of fragdem run");
   app.add_option("--json", json_path, "write the summary as JSON to this file");
   CLI11_PARSE(app, argc, argv);
@@ -58,15 +59,16 @@ int main(int argc, char** argv) {
   req.max_steps = max_steps;
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = fragdem::run::run_scenario(req);
-  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double total_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json run;
   try {
     std::ifstream in(fs::path(out) / "run.json");
     run = nlohmann::json::parse(in);
   } catch (const std::exception& ex) {
-    std::cerr << "fragdem_bench_crush: no readable run.json in " << out << " (exit code " << rc << "): " << ex.what()
-              << "\n";
+    std::cerr << "fragdem_bench_crush: no readable run.json in " << out << " (exit code " << rc
+              << "): " << ex.what() << "\n";
     return 1;
   }
 
@@ -75,8 +77,9 @@ int main(int argc, char** argv) {
   long long crush_steps = 0;
   double crush_s = 0, to_crush_end_s = 0;
   bool past_crush = false;  // stages after `crush` (none in the preset) do not count
-  std::printf("fragdem crush: %s, %d threads (engine %d), status %s, exit code %d\n", scenario.c_str(), threads,
-              run.value("threads", 0), run.value("status", std::string("?")).c_str(), rc);
+  std::printf("fragdem crush: %s, %d threads (engine %d), status %s, exit code %d\n",
+              scenario.c_str(), threads, run.value("threads", 0),
+              run.value("status", std::string("?")).c_str(), rc);
   std::printf("  particles %lld, bonds %.0f at start, %lld at end (%lld broken)\n",
               run["final"].value("particles", 0LL), bonds0, run["final"].value("bonds", 0LL),
               run["final"].value("bonds_broken", 0LL));
@@ -94,22 +97,31 @@ int main(int argc, char** argv) {
   }
   const double run_wall = run.value("wall_seconds", 0.0);
   const double bond_rate = crush_s > 0 ? bonds0 * static_cast<double>(crush_steps) / crush_s : 0.0;
-  std::printf("  wall: %.2f s total (run_scenario incl. genesis and outputs), %.2f s by run.json (wall_seconds), "
-              "%.2f s to the end of the crush stage\n",
-              total_s, run_wall, to_crush_end_s);
-  std::printf("  crush stage: %.3f M bond-steps/s (bonds at start x %lld steps / %.2f s), %.3f M particle-steps/s\n",
-              bond_rate * 1e-6, crush_steps, crush_s,
-              crush_s > 0 ? run["final"].value("particles", 0.0) * static_cast<double>(crush_steps) / crush_s * 1e-6
-                          : 0.0);
-  for (const char* k : {"fragmented", "first_peak_force", "displacement_at_peak", "broken_bonds_at_peak",
-                        "tensile_strength", "fragmentation_displacement", "largest_fragment_mass_fraction",
-                        "bonds_broken", "fragment_count", "fragments_of_10_balls_or_more"})
+  std::printf(
+      "  wall: %.2f s total (run_scenario incl. genesis and outputs), %.2f s by run.json "
+      "(wall_seconds), "
+      "%.2f s to the end of the crush stage\n",
+      total_s, run_wall, to_crush_end_s);
+  std::printf(
+      "  crush stage: %.3f M bond-steps/s (bonds at start x %lld steps / %.2f s), %.3f M "
+      "particle-steps/s\n",
+      bond_rate * 1e-6, crush_steps, crush_s,
+      crush_s > 0
+          ? run["final"].value("particles", 0.0) * static_cast<double>(crush_steps) / crush_s * 1e-6
+          : 0.0);
+  for (const char* k :
+       {"fragmented", "first_peak_force", "displacement_at_peak", "broken_bonds_at_peak",
+        "tensile_strength", "fragmentation_displacement", "largest_fragment_mass_fraction",
+        "bonds_broken", "fragment_count", "fragments_of_10_balls_or_more"})
     if (results.contains(k)) std::printf("  %-30s %.6g\n", k, results[k].get<double>());
-  std::printf("RESULT code=fragdem problem=crush threads=%d status=%s total_s=%.3f crush_steps=%lld crush_s=%.3f "
-              "bonds=%.0f bond_steps_per_s=%.4g first_peak_force=%.6g displacement_at_peak=%.6g tensile_strength=%.6g\n",
-              run.value("threads", 0), run.value("status", std::string("?")).c_str(), total_s, crush_steps, crush_s,
-              bonds0, bond_rate, results.value("first_peak_force", 0.0), results.value("displacement_at_peak", 0.0),
-              results.value("tensile_strength", 0.0));
+  std::printf(
+      "RESULT code=fragdem problem=crush threads=%d status=%s total_s=%.3f crush_steps=%lld "
+      "crush_s=%.3f "
+      "bonds=%.0f bond_steps_per_s=%.4g first_peak_force=%.6g displacement_at_peak=%.6g "
+      "tensile_strength=%.6g\n",
+      run.value("threads", 0), run.value("status", std::string("?")).c_str(), total_s, crush_steps,
+      crush_s, bonds0, bond_rate, results.value("first_peak_force", 0.0),
+      results.value("displacement_at_peak", 0.0), results.value("tensile_strength", 0.0));
 
   if (!json_path.empty()) {
     nlohmann::json j;

@@ -13,6 +13,7 @@
 // process lifetime -- reading the geometry, building the World, the first neighbour build and
 // the run -- which is what /usr/bin/time -v reports for the peers too; the resident set before
 // the World is built is printed alongside so the engine's own share can be told apart.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -20,12 +21,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/world/world.hpp"
@@ -68,7 +67,8 @@ std::vector<Sphere> read_xyzr(const std::string& path) {
     std::istringstream ss(line);
     long long id = 0;
     double x = 0, y = 0, z = 0, r = 0;
-    if (!(ss >> id >> x >> y >> z >> r)) throw std::runtime_error("bad line in " + path + ": " + line);
+    if (!(ss >> id >> x >> y >> z >> r))
+      throw std::runtime_error("bad line in " + path + ": " + line);
     s.push_back({Vec3(x, y, z), r});
   }
   return s;
@@ -109,11 +109,13 @@ int main(int argc, char** argv) {
   app.add_option("--threads,-t", threads, "OpenMP threads")->capture_default_str();
   app.add_option("--dt", dt, "time step [s]")->capture_default_str();
   app.add_option("--skin", skin, "Verlet skin [m]")->capture_default_str();
-  app.add_option("--sort-every", sort_every, "spatial sort every N rebuilds (0 = never)")->capture_default_str();
+  app.add_option("--sort-every", sort_every, "spatial sort every N rebuilds (0 = never)")
+      ->capture_default_str();
   app.add_option("--json", json_path, "write the result as JSON to this file");
   bool first_order_energy = false;
-  app.add_flag("--first-order-energy", first_order_energy,
-               "book dashpot dissipation at the half-step velocity (run.exact_dissipation = false)");
+  app.add_flag(
+      "--first-order-energy", first_order_energy,
+      "book dashpot dissipation at the half-step velocity (run.exact_dissipation = false)");
   CLI11_PARSE(app, argc, argv);
   if (xyzr.empty()) xyzr = geom + ".xyzr";
   if (box.empty()) box = geom + ".box";
@@ -188,24 +190,32 @@ int main(int argc, char** argv) {
     const long long builds_timed = engine.neighbors().builds - builds_settled;
     const long long hwm = proc_status_bytes("VmHWM");
     const double hwm_pp = hwm > 0 ? static_cast<double>(hwm) / static_cast<double>(n) : -1;
-    const double engine_pp = hwm > 0 && rss_start > 0 ? static_cast<double>(hwm - rss_start) / static_cast<double>(n) : -1;
+    const double engine_pp = hwm > 0 && rss_start > 0
+                                 ? static_cast<double>(hwm - rss_start) / static_cast<double>(n)
+                                 : -1;
 
-    std::printf("fragdem settle: %zu particles, %d threads (engine reports %d), dt %.3g s, skin %.3g m\n", n,
-                threads, engine.threads(), engine.dt(), skin);
+    std::printf(
+        "fragdem settle: %zu particles, %d threads (engine reports %d), dt %.3g s, skin %.3g m\n",
+        n, threads, engine.threads(), engine.dt(), skin);
     std::printf("  untimed: %d steps in %.3f s (incl. initialise)\n", settle, settle_s);
-    std::printf("  timed:   %d steps in %.3f s  ->  %.3f M particle-steps/s\n", steps, timed_s, rate * 1e-6);
-    std::printf("  contacts: %zu after settle, %zu at end (sphere-sphere + sphere-wall)\n", contacts_settled,
-                contacts_end);
-    std::printf("  verlet pairs: %zu after settle, %zu at end; wall pairs at end %zu\n", pairs_settled,
-                engine.neighbors().pairs.size(), engine.neighbors().wall_pairs.size());
-    std::printf("  neighbour rebuilds: %lld total, %lld in the timed part\n", engine.neighbors().builds,
-                builds_timed);
-    std::printf("  kinetic energy: %.6e J after settle, %.6e J at end (rot %.3e J); strain %.3e J\n", ke_settled,
-                e.kinetic(), e.kinetic_rotational, e.strain);
+    std::printf("  timed:   %d steps in %.3f s  ->  %.3f M particle-steps/s\n", steps, timed_s,
+                rate * 1e-6);
+    std::printf("  contacts: %zu after settle, %zu at end (sphere-sphere + sphere-wall)\n",
+                contacts_settled, contacts_end);
+    std::printf("  verlet pairs: %zu after settle, %zu at end; wall pairs at end %zu\n",
+                pairs_settled, engine.neighbors().pairs.size(),
+                engine.neighbors().wall_pairs.size());
+    std::printf("  neighbour rebuilds: %lld total, %lld in the timed part\n",
+                engine.neighbors().builds, builds_timed);
+    std::printf(
+        "  kinetic energy: %.6e J after settle, %.6e J at end (rot %.3e J); strain %.3e J\n",
+        ke_settled, e.kinetic(), e.kinetic_rotational, e.strain);
     std::printf("  energy residual %.3e J (gravity work %.6e J)\n", e.residual(), e.gravity_work);
-    std::printf("  peak RSS (VmHWM, whole process incl. startup and geometry read): %.1f MB = %.0f B/particle"
-                " (RSS before the World: %.1f MB; peak minus that: %.0f B/particle)\n",
-                hwm / 1e6, hwm_pp, rss_start / 1e6, engine_pp);
+    std::printf(
+        "  peak RSS (VmHWM, whole process incl. startup and geometry read): %.1f MB = %.0f "
+        "B/particle"
+        " (RSS before the World: %.1f MB; peak minus that: %.0f B/particle)\n",
+        hwm / 1e6, hwm_pp, rss_start / 1e6, engine_pp);
 
     if (!json_path.empty()) {
       nlohmann::json j;
@@ -234,7 +244,8 @@ int main(int argc, char** argv) {
       j["rss_before_world_bytes"] = rss_start;
       j["peak_rss_bytes_per_particle"] = hwm_pp;
       j["peak_minus_start_bytes_per_particle"] = engine_pp;
-      j["peak_rss_note"] = "VmHWM of the whole process: includes startup, geometry read and first build";
+      j["peak_rss_note"] =
+          "VmHWM of the whole process: includes startup, geometry read and first build";
       std::ofstream out(json_path);
       out << j.dump(2) << "\n";
     }

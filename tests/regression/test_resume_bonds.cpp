@@ -19,20 +19,27 @@ using namespace fragdem;
 TEST(ResumeBonds, InterruptedCrushResumesBitIdentically) {
   const fs::path base = fs::temp_directory_path() / "fragdem_test_resume_bonds";
   fs::remove_all(base);
-  const std::string file = std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter3/single_grain_crush.toml";
-  const std::vector<std::string> set = {"generate[0].diameter=0.2e-3", "generate[0].porosity=0.05",
-                                        "bond_type[0].strength_distribution=\"normal\"", "bond_type[0].strength_cv=0.2",
-                                        "output.history_every=50", "output.snapshot_every=1000000"};
+  const std::string file =
+      std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter3/single_grain_crush.toml";
+  const std::vector<std::string> set = {"generate[0].diameter=0.2e-3",
+                                        "generate[0].porosity=0.05",
+                                        "bond_type[0].strength_distribution=\"normal\"",
+                                        "bond_type[0].strength_cv=0.2",
+                                        "output.history_every=50",
+                                        "output.snapshot_every=1000000"};
   run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}), run::kExitCompleted);
+  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}),
+            run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   const long long steps = whole["steps"].get<long long>();
-  const long long peak_bonds = static_cast<long long>(whole["results"]["broken_bonds_at_peak"].get<double>());
+  const long long peak_bonds =
+      static_cast<long long>(whole["results"]["broken_bonds_at_peak"].get<double>());
   ASSERT_GT(whole["results"]["bonds_broken"].get<double>(), 50.0);
 
   // Interrupt close to the end, when bonds are failing and the monitor has seen its peak.
   run::request_interrupt_at_step(steps - 300);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}), run::kExitInterrupted);
+  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}),
+            run::kExitInterrupted);
   run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
 
@@ -41,5 +48,6 @@ TEST(ResumeBonds, InterruptedCrushResumesBitIdentically) {
   EXPECT_EQ(slurp(base / "whole" / "fragments.csv"), slurp(base / "split" / "fragments.csv"));
   const auto split = nlohmann::json::parse(slurp(base / "split" / "run.json"));
   EXPECT_EQ(split["results"], whole["results"]);
-  EXPECT_EQ(static_cast<long long>(split["results"]["broken_bonds_at_peak"].get<double>()), peak_bonds);
+  EXPECT_EQ(static_cast<long long>(split["results"]["broken_bonds_at_peak"].get<double>()),
+            peak_bonds);
 }

@@ -20,17 +20,20 @@ TEST(ResumeBreakage, InterruptedRunWithReplacementsResumesBitIdentically) {
   const fs::path base = fs::temp_directory_path() / "fragdem_test_resume_breakage";
   fs::remove_all(base);
   const std::string file = std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter4/grain_column.toml";
-  const std::vector<std::string> set = {"stage[0].until.axial_strain.value=0.025", "output.history_every=50",
-                                        "output.snapshot_every=1000000"};
+  const std::vector<std::string> set = {"stage[0].until.axial_strain.value=0.025",
+                                        "output.history_every=50", "output.snapshot_every=1000000"};
   run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}), run::kExitCompleted);
+  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}),
+            run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   const long long steps = whole["steps"].get<long long>();
-  ASSERT_GE(whole["breakage"]["grains_broken"].get<double>(), 2.0) << "the test must exercise replacement";
+  ASSERT_GE(whole["breakage"]["grains_broken"].get<double>(), 2.0)
+      << "the test must exercise replacement";
 
   // Interrupt after the grains were replaced (the first at step ~1800, the run ends at ~18,000).
   run::request_interrupt_at_step(steps - 2000);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}), run::kExitInterrupted);
+  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}),
+            run::kExitInterrupted);
   run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
 

@@ -21,12 +21,14 @@ using namespace fragdem;
 TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
   const fs::path base = fs::temp_directory_path() / "fragdem_test_resume_specimen";
   fs::remove_all(base);
-  const std::string file = std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter6/uniaxial_mortar.toml";
-  const std::vector<std::string> set = {"generate[0].diameter=8e-3", "generate[0].length=16e-3",
-                                        "generate[0].min_radius=0.5e-3", "generate[0].genesis_cache=\"\"",
-                                        "output.history_every=20"};
+  const std::string file =
+      std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter6/uniaxial_mortar.toml";
+  const std::vector<std::string> set = {
+      "generate[0].diameter=8e-3", "generate[0].length=16e-3", "generate[0].min_radius=0.5e-3",
+      "generate[0].genesis_cache=\"\"", "output.history_every=20"};
   run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}), run::kExitCompleted);
+  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}),
+            run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   ASSERT_EQ(whole["results"]["failed"].get<double>(), 1.0);
   const double broken = whole["results"]["bonds_broken"].get<double>();
@@ -36,7 +38,8 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
   // crack maps at 50, 90 and 100 % are final; the `end` map changes after the interrupt).
   const long long steps = whole["steps"].get<long long>();
   run::request_interrupt_at_step(steps - steps / 20);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}), run::kExitInterrupted);
+  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}),
+            run::kExitInterrupted);
   const auto interrupted = nlohmann::json::parse(slurp(base / "split" / "run.json"));
   ASSERT_LT(interrupted["final"]["bonds_broken"].get<double>(), broken);
   // The stopped run shows what it has so far: its peak (past, so the whole run's), the crack
@@ -49,7 +52,8 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
     const std::string log = slurp(base / "split" / "bond_breaks.csv");
     EXPECT_EQ(static_cast<double>(std::count(log.begin(), log.end(), '\n')) - 1.0, so_far);
     for (const char* map : {"cracks_50.vtk", "cracks_90.vtk", "cracks_100.vtk"})
-      EXPECT_EQ(slurp(base / "whole" / "cracks" / map), slurp(base / "split" / "cracks" / map)) << map;
+      EXPECT_EQ(slurp(base / "whole" / "cracks" / map), slurp(base / "split" / "cracks" / map))
+          << map;
   }
   run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
@@ -63,5 +67,6 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
   EXPECT_EQ(slurp(base / "whole" / "history.csv"), slurp(base / "split" / "history.csv"));
   EXPECT_EQ(slurp(base / "whole" / "bond_breaks.csv"), slurp(base / "split" / "bond_breaks.csv"));
   for (const char* map : {"cracks_50.vtk", "cracks_90.vtk", "cracks_100.vtk", "cracks_end.vtk"})
-    EXPECT_EQ(slurp(base / "whole" / "cracks" / map), slurp(base / "split" / "cracks" / map)) << map;
+    EXPECT_EQ(slurp(base / "whole" / "cracks" / map), slurp(base / "split" / "cracks" / map))
+        << map;
 }

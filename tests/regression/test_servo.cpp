@@ -40,7 +40,7 @@ until = { steps = 20000 }
   engine::Engine e(built.world, built.options);
   e.initialise();
   for (int k = 0; k < 20000; ++k) e.step(false);
-  const double target = 2e3 * 0.5e-4;              // 0.1 N
+  const double target = 2e3 * 0.5e-4;                      // 0.1 N
   const double measured = built.world.walls[0].force.z();  // the sphere pushes the platen up
   EXPECT_NEAR(measured, target, 0.01 * target);
 }
@@ -68,6 +68,8 @@ until = { steps = 10 }
     FAIL() << "a stress servo on a plane without area was accepted";
   } catch (const ScenarioError& err) {
     EXPECT_NE(std::string(err.what()).find("needs `area`"), std::string::npos) << err.what();
-    EXPECT_NE(std::string(err.what()).find("servo.toml:6:1: error: wall.top.servo"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("servo.toml:6:1: error: wall.top.servo"),
+              std::string::npos)
+        << err.what();
   }
 }

@@ -7,7 +7,8 @@
 
 namespace fragdem::test_support {
 
-inline std::string mortar_specimen_text(const std::string& geometry, const std::string& extra_generator_keys,
+inline std::string mortar_specimen_text(const std::string& geometry,
+                                        const std::string& extra_generator_keys,
                                         const std::string& after = "") {
   return R"(
 [[stage]]
@@ -35,10 +36,12 @@ kind = "bonded_specimen"
 material = "mortar"
 bond = "mortar"
 genesis_stress = "0.6 MPa"
-)" + geometry + extra_generator_keys + after;
+)" + geometry +
+         extra_generator_keys + after;
 }
 
-inline std::string mortar_cylinder_text(const std::string& extra_generator_keys, const std::string& after = "") {
+inline std::string mortar_cylinder_text(const std::string& extra_generator_keys,
+                                        const std::string& after = "") {
   return mortar_specimen_text("diameter = \"30 mm\"\nlength = \"60 mm\"\nmin_radius = \"1 mm\"\n",
                               extra_generator_keys, after);
 }

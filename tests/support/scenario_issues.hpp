@@ -1,11 +1,11 @@
 // What the scenario reader reports for invalid text, for the tests that check each mistake's
 // message, key path and FILE:LINE:COL.
 #pragma once
-#include <string>
-#include <vector>
-
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
 
 #include "fragdem/core/error.hpp"
 #include "fragdem/io/scenario_reader.hpp"

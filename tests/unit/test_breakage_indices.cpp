@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "fragdem/measure/breakage_indices.hpp"
-
 #include "support/units.hpp"
 
 namespace fragdem::measure {

@@ -15,7 +15,8 @@ namespace fragdem::theory {
 namespace {
 constexpr double kRb = 0.5e-3, kRm = 2e-3, kMass = 0.01, kRho = 2650;
 const double kSurface = 3 * kMass / (kRho * (kRm - kRb)) * std::log(kRm / kRb);
-const double kCount = 3 * kMass / (8 * std::numbers::pi * kRho * (kRm - kRb)) * (1 / (kRb * kRb) - 1 / (kRm * kRm));
+const double kCount =
+    3 * kMass / (8 * std::numbers::pi * kRho * (kRm - kRb)) * (1 / (kRb * kRb) - 1 / (kRm * kRm));
 }  // namespace
 
 TEST(ComminutionSurface, ConvergesToTheAnalyticSurfaceAsBinsGrow) {

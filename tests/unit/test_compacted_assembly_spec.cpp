@@ -52,8 +52,8 @@ TEST(CompactedAssemblySpec, ReportsEveryBadFieldTogether) {
   s.threads = 0;
   const auto keys = keys_of(s);
   for (const char* k : {"compaction.r_min", "compaction.radius_ratio", "compaction.porosity",
-                        "compaction.target_stress", "compaction.material.density", "compaction.local_damping",
-                        "compaction.threads"})
+                        "compaction.target_stress", "compaction.material.density",
+                        "compaction.local_damping", "compaction.threads"})
     EXPECT_TRUE(has(keys, k)) << k;
   EXPECT_THROW(compacted_assembly(s), ScenarioError);
 }

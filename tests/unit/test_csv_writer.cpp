@@ -79,8 +79,8 @@ TEST(CsvWriter, IntegersHaveNoExponent) {
   const fs::path path = temp_file("ints.csv");
   {
     CsvWriter csv(path.string(), {"step", "particles", "contacts", "nan"});
-    csv.write_row(std::vector<double>{1e6, 123456789012.0, 0.0,
-                                      std::numeric_limits<double>::quiet_NaN()});
+    csv.write_row(
+        std::vector<double>{1e6, 123456789012.0, 0.0, std::numeric_limits<double>::quiet_NaN()});
   }
   const auto lines = read_lines(path);
   ASSERT_EQ(lines.size(), 2u);

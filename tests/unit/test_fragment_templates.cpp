@@ -64,8 +64,8 @@ TEST(FragmentTemplates, AllSpheresInsideTheMother) {
 }
 
 TEST(FragmentTemplates, NoInternalOverlapExceptMcDowellsPublishedPair) {
-  for (const TemplateKind kind : {TemplateKind::kHybrid17, TemplateKind::kLoboGuerrero8,
-                                  TemplateKind::kCiantia14}) {
+  for (const TemplateKind kind :
+       {TemplateKind::kHybrid17, TemplateKind::kLoboGuerrero8, TemplateKind::kCiantia14}) {
     const auto& s = fragment_template(kind).spheres;
     for (size_t i = 0; i < s.size(); ++i) {
       for (size_t j = i + 1; j < s.size(); ++j) {
@@ -220,15 +220,15 @@ TEST(FragmentTemplates, HybridBondsJoinEveryTouchingPairOfOneHalf) {
 }
 
 TEST(FragmentTemplates, UnbondedTemplatesCountOneBodyPerSphere) {
-  for (const TemplateKind kind : {TemplateKind::kMcDowellDeBono2, TemplateKind::kLoboGuerrero8,
-                                  TemplateKind::kCiantia14}) {
+  for (const TemplateKind kind :
+       {TemplateKind::kMcDowellDeBono2, TemplateKind::kLoboGuerrero8, TemplateKind::kCiantia14}) {
     const FragmentTemplate& t = fragment_template(kind);
     EXPECT_FALSE(t.bonded) << t.name;
     EXPECT_TRUE(t.bonds.empty()) << t.name;
     EXPECT_EQ(t.fragments, static_cast<int>(t.spheres.size())) << t.name;
     for (const TemplateSphere& s : t.spheres) {
       // Half label: z sign, ties on the plane by x, then y.
-      const double key = s.centre.z() != 0 ? s.centre.z()
+      const double key = s.centre.z() != 0   ? s.centre.z()
                          : s.centre.x() != 0 ? s.centre.x()
                                              : s.centre.y();
       EXPECT_EQ(s.fragment, key > 0 ? 0 : 1) << t.name;
@@ -381,7 +381,8 @@ TEST(FragmentTemplates, PlaceTemplateRejectsDegenerateInput) {
   EXPECT_THROW(place_template(t, c, 1, Vec3::Zero(), Vec3(1, 0, 0)), std::invalid_argument);
   EXPECT_THROW(place_template(t, c, 0, Vec3(0, 0, 1), Vec3(1, 0, 0)), std::invalid_argument);
   EXPECT_THROW(place_template(t, c, -1, Vec3(0, 0, 1), Vec3(1, 0, 0)), std::invalid_argument);
-  EXPECT_THROW(place_template(t, Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0), 1, Vec3(0, 0, 1), Vec3(1, 0, 0)),
+  EXPECT_THROW(place_template(t, Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0), 1,
+                              Vec3(0, 0, 1), Vec3(1, 0, 0)),
                std::invalid_argument);
   EXPECT_NO_THROW(place_template(t, c, 1, Vec3(0, 0, 1), Vec3(1e-3, 0, 1)));
 }

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "fragdem/measure/fragments.hpp"
-
 #include "support/units.hpp"
 
 namespace fragdem::measure {

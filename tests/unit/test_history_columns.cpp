@@ -41,11 +41,20 @@ world::World small_world() {
 
 TEST(HistoryColumns, ContractColumnsComeFirstInOrder) {
   // The names and order of SCENARIO.md, "Outputs in DIR" (spelled out here on purpose).
-  const std::vector<std::string> contract = {
-      "time",           "step",          "dt",           "particles",
-      "contacts",       "bonds",         "kinetic_energy", "strain_energy",
-      "friction_dissipated", "damping_dissipated", "boundary_work", "gravity_work",
-      "energy_residual", "unbalanced_force_ratio"};
+  const std::vector<std::string> contract = {"time",
+                                             "step",
+                                             "dt",
+                                             "particles",
+                                             "contacts",
+                                             "bonds",
+                                             "kinetic_energy",
+                                             "strain_energy",
+                                             "friction_dissipated",
+                                             "damping_dissipated",
+                                             "boundary_work",
+                                             "gravity_work",
+                                             "energy_residual",
+                                             "unbalanced_force_ratio"};
   const world::World w = small_world();
   const std::vector<int> probes = {2, 0};
   const auto cols = io::history_columns(w, probes);

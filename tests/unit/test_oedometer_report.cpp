@@ -82,7 +82,8 @@ TEST(OedometerReport, ShapeHistogramsCountEachBondedComponentOnce) {
 TEST(OedometerReport, CoarserInitialPsdGivesPositiveBreakage) {
   const auto w = world_with_box_and_spheres();
   // Initially one grain of 2 mm holding all the mass: everything now finer.
-  const auto initial = measure::Psd::from_particles(std::vector<double>{2e-3}, std::vector<double>{1.0});
+  const auto initial =
+      measure::Psd::from_particles(std::vector<double>{2e-3}, std::vector<double>{1.0});
   const auto m = as_map(lab::oedometer_report(w, initial, 0.0));
   EXPECT_GT(m.at("hardin_breakage"), 0.0);
   EXPECT_LE(m.at("hardin_breakage"), 1.0);

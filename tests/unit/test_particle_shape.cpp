@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "fragdem/measure/particle_shape.hpp"
-
 #include "support/units.hpp"
 
 namespace fragdem::measure {

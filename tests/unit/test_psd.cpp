@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "fragdem/measure/psd.hpp"
-
 #include "support/units.hpp"
 
 namespace fragdem::measure {

@@ -91,7 +91,8 @@ TEST(Replacement, FragmentsInheritTheRigidMotionAndGenerationPlusOne) {
 }
 
 TEST(Replacement, ConserveRuleKeepsMassAndLoseRuleOfUnbondedTemplates) {
-  for (auto kind : {TemplateKind::kMcDowellDeBono2, TemplateKind::kLoboGuerrero8, TemplateKind::kCiantia14}) {
+  for (auto kind :
+       {TemplateKind::kMcDowellDeBono2, TemplateKind::kLoboGuerrero8, TemplateKind::kCiantia14}) {
     for (auto rule : {MassRule::kLose, MassRule::kConserve}) {
       auto world = one_grain(Vec3::Zero(), Vec3::Zero());
       const double m0 = world.particles.mass[0];
@@ -167,7 +168,8 @@ TEST(Replacement, ReportsOverlapsWithNeighboursAndRejectsBadRequests) {
   ReplacementOptions bonded;
   bonded.fragments = &fragment_template(TemplateKind::kHybrid17);
   auto rq1 = request_for(1, {0, 0, 1}, {1, 0, 0});
-  EXPECT_THROW(replace_grains(world, std::span(&rq1, 1), bonded, next_cluster), std::invalid_argument)
+  EXPECT_THROW(replace_grains(world, std::span(&rq1, 1), bonded, next_cluster),
+               std::invalid_argument)
       << "a bonded template without make_bond";
 }
 

@@ -15,16 +15,19 @@ using namespace fragdem::test_support;
 namespace scenario_aggregates_test {
 
 std::string base(const std::string& aggregates) {
-  return mortar_cylinder_text("", std::string("[generate.aggregates]\ntemplates = \"") + FRAGDEM_SOURCE_DIR +
-                                      "/examples/chapter6/aggregates\"\n" + aggregates);
+  return mortar_cylinder_text("", std::string("[generate.aggregates]\ntemplates = \"") +
+                                      FRAGDEM_SOURCE_DIR + "/examples/chapter6/aggregates\"\n" +
+                                      aggregates);
 }
 
-const std::string kGood = "sieve = [\"4.75 mm\", \"6.3 mm\", 9.5e-3]\npercent_passing = [0, 40, 100]\nbond = \"granite\"\n";
-
+const std::string kGood =
+    "sieve = [\"4.75 mm\", \"6.3 mm\", 9.5e-3]\npercent_passing = [0, 40, 100]\nbond = "
+    "\"granite\"\n";
 
 TEST(ScenarioAggregates, ReadsTheGradingInSIAndTheDefaults) {
   const auto s = io::read_scenario_string(
-      base(kGood + "itz_contact_ratio = 0.6\nseed = 7\nvoid_clearance = \"4.5 mm\"\n"), kScenarioFile);
+      base(kGood + "itz_contact_ratio = 0.6\nseed = 7\nvoid_clearance = \"4.5 mm\"\n"),
+      kScenarioFile);
   const auto& g = std::get<io::BondedSpecimenGenerator>(s.generators.at(0));
   ASSERT_TRUE(g.aggregates.has_value());
   const auto& a = *g.aggregates;
@@ -34,7 +37,7 @@ TEST(ScenarioAggregates, ReadsTheGradingInSIAndTheDefaults) {
   EXPECT_DOUBLE_EQ(a.grading.sieve[2], 9.5e-3);
   EXPECT_EQ(a.grading.percent_passing, (std::vector<double>{0, 40, 100}));
   EXPECT_DOUBLE_EQ(a.itz_contact_ratio, 0.6);
-  EXPECT_DOUBLE_EQ(a.fraction, 0.45);   // seed sec. 6.5.2
+  EXPECT_DOUBLE_EQ(a.fraction, 0.45);    // seed sec. 6.5.2
   EXPECT_DOUBLE_EQ(a.void_ratio, 0.04);  // seed step 6
   EXPECT_DOUBLE_EQ(a.void_clearance, 4.5e-3);
   EXPECT_EQ(a.bond, "granite");
@@ -46,19 +49,24 @@ TEST(ScenarioAggregates, ReadsTheGradingInSIAndTheDefaults) {
 TEST(ScenarioAggregates, EachMistakeIsReportedAtItsLineAndKey) {
   const std::string p = "generate[0].aggregates.";
   {
-    const std::string t = base("sieve = [\"4.75 mm\", \"6 kg\"]\npercent_passing = [0, 100]\nbond = \"granite\"\n");
+    const std::string t =
+        base("sieve = [\"4.75 mm\", \"6 kg\"]\npercent_passing = [0, 100]\nbond = \"granite\"\n");
     expect_issue(issues_of(t), at(t, "\"6 kg\""), p + "sieve[1]", "length");
   }
   {
-    const std::string t = base("sieve = [\"4.75 mm\", \"9.5 mm\"]\npercent_passing = [0, 40, 100]\nbond = \"granite\"\n");
-    expect_issue(issues_of(t), at(t, "[0, 40, 100]"), p + "percent_passing", "3 values for 2 sieves");
+    const std::string t = base(
+        "sieve = [\"4.75 mm\", \"9.5 mm\"]\npercent_passing = [0, 40, 100]\nbond = \"granite\"\n");
+    expect_issue(issues_of(t), at(t, "[0, 40, 100]"), p + "percent_passing",
+                 "3 values for 2 sieves");
   }
   {
-    const std::string t = base("sieve = [\"9.5 mm\", \"4.75 mm\"]\npercent_passing = [0, 100]\nbond = \"granite\"\n");
+    const std::string t =
+        base("sieve = [\"9.5 mm\", \"4.75 mm\"]\npercent_passing = [0, 100]\nbond = \"granite\"\n");
     expect_issue(issues_of(t), at(t, "[\"9.5 mm\""), p + "sieve", "expected sieves increasing");
   }
   {
-    const std::string t = base("sieve = [\"4.75 mm\", \"9.5 mm\"]\npercent_passing = [0, 90]\nbond = \"granite\"\n");
+    const std::string t =
+        base("sieve = [\"4.75 mm\", \"9.5 mm\"]\npercent_passing = [0, 90]\nbond = \"granite\"\n");
     expect_issue(issues_of(t), at(t, "[\"4.75 mm\""), p + "sieve", "100");
   }
   {
@@ -81,7 +89,8 @@ TEST(ScenarioAggregates, EachMistakeIsReportedAtItsLineAndKey) {
   }
   {
     const std::string t = base("percent_passing = [0, 100]\nbond = \"granite\"\n");
-    expect_issue(issues_of(t), at(t, "[generate.aggregates]", 0), p + "sieve", "missing required key");
+    expect_issue(issues_of(t), at(t, "[generate.aggregates]", 0), p + "sieve",
+                 "missing required key");
   }
 }
 

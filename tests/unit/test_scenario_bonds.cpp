@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include "fragdem/io/scenario_reader.hpp"
-
 #include "support/scenario_issues.hpp"
 
 namespace fragdem::io {
@@ -60,11 +59,14 @@ TEST(ScenarioBonds, GrainAndLabReadToSiValues) {
 TEST(ScenarioBonds, BondStiffnessMustBeGivenOneWay) {
   std::string none = kGrain;
   none.replace(none.find("normal_stiffness = \"1.6e13 N/m^3\"\n"), 34, "");
-  EXPECT_NE(issue_lines(none + kLab).find("bond_type[0]: no bond stiffness; expected normal_stiffness"), std::string::npos)
+  EXPECT_NE(
+      issue_lines(none + kLab).find("bond_type[0]: no bond stiffness; expected normal_stiffness"),
+      std::string::npos)
       << issue_lines(none + kLab);
   std::string both = kGrain;
   both.insert(both.find("tensile_strength"), "young = \"10 GPa\"\n");
-  EXPECT_NE(issue_lines(both + kLab).find("bond_type[0].young: both normal_stiffness and young"), std::string::npos);
+  EXPECT_NE(issue_lines(both + kLab).find("bond_type[0].young: both normal_stiffness and young"),
+            std::string::npos);
 }
 
 TEST(ScenarioBonds, WrongUnitsAndUnknownNamesAreReported) {
@@ -75,12 +77,14 @@ TEST(ScenarioBonds, WrongUnitsAndUnknownNamesAreReported) {
   name.replace(name.find("bond = \"cement\""), 15, "bond = \"cemnet\"");
   const auto text = issue_lines(name + kLab);
   EXPECT_NE(text.find("generate[0].bond"), std::string::npos) << text;
-  EXPECT_NE(text.find("cement"), std::string::npos) << "a near miss names the defined type: " << text;
+  EXPECT_NE(text.find("cement"), std::string::npos)
+      << "a near miss names the defined type: " << text;
 }
 
 TEST(ScenarioBonds, FlawsAreOneKindAtATime) {
   std::string both = kGrain + "porosity = 0.1\nflaw_count = 10\n" + kLab;
-  EXPECT_NE(issue_lines(both).find("generate[0].flaw_count: both porosity and flaw_count"), std::string::npos);
+  EXPECT_NE(issue_lines(both).find("generate[0].flaw_count: both porosity and flaw_count"),
+            std::string::npos);
   std::string out_of_range = kGrain + "porosity = 1.2\n" + kLab;
   EXPECT_NE(issue_lines(out_of_range).find("generate[0].porosity"), std::string::npos);
 }
@@ -117,12 +121,15 @@ position = [0.002, 0, 0]
 until = { steps = 1 }
 )toml";
   EXPECT_EQ(issue_lines(base + "[[bond]]\nparticles = [0, 1]\ntype = \"b\"\n"), "(valid)");
-  EXPECT_NE(issue_lines(base + "[[bond]]\nparticles = [0, 2]\ntype = \"b\"\n").find("particle 2 does not exist"),
+  EXPECT_NE(issue_lines(base + "[[bond]]\nparticles = [0, 2]\ntype = \"b\"\n")
+                .find("particle 2 does not exist"),
             std::string::npos);
-  EXPECT_NE(issue_lines(base + "[[bond]]\nparticles = [1, 1]\ntype = \"b\"\n").find("two different particles"),
+  EXPECT_NE(issue_lines(base + "[[bond]]\nparticles = [1, 1]\ntype = \"b\"\n")
+                .find("two different particles"),
             std::string::npos);
-  EXPECT_NE(issue_lines(base + "[[bond]]\nparticles = [0]\ntype = \"b\"\n").find("expected exactly two"),
-            std::string::npos);
+  EXPECT_NE(
+      issue_lines(base + "[[bond]]\nparticles = [0]\ntype = \"b\"\n").find("expected exactly two"),
+      std::string::npos);
 }
 
 TEST(ScenarioBonds, LabPresetsCheckTheirInputs) {
@@ -135,19 +142,26 @@ young = 1e9
 test = "single_grain_crush"
 platen_velocity = 0.01
 )toml";
-  EXPECT_NE(issue_lines(no_grain).find("expected a [[generate]] entry with kind = \"hcp_cluster\""), std::string::npos);
+  EXPECT_NE(issue_lines(no_grain).find("expected a [[generate]] entry with kind = \"hcp_cluster\""),
+            std::string::npos);
   const std::string shield = kGrain + "[lab]\ntest = \"shielding\"\nplaten_velocity = 0.01\n";
-  EXPECT_NE(issue_lines(shield).find("lab.shield_layout: missing required key"), std::string::npos) << issue_lines(shield);
-  EXPECT_NE(issue_lines(shield + "shield_layout = \"10x4\"\n").find("expected 1, 3, 5 or 7"), std::string::npos);
-  EXPECT_NE(issue_lines(shield + "shield_layout = \"ten\"\n").find("expected \"N1xN2\""), std::string::npos);
-  EXPECT_NE(issue_lines(shield + "shield_layout = \"random\"\n").find("needs shield_count"), std::string::npos);
+  EXPECT_NE(issue_lines(shield).find("lab.shield_layout: missing required key"), std::string::npos)
+      << issue_lines(shield);
+  EXPECT_NE(issue_lines(shield + "shield_layout = \"10x4\"\n").find("expected 1, 3, 5 or 7"),
+            std::string::npos);
+  EXPECT_NE(issue_lines(shield + "shield_layout = \"ten\"\n").find("expected \"N1xN2\""),
+            std::string::npos);
+  EXPECT_NE(issue_lines(shield + "shield_layout = \"random\"\n").find("needs shield_count"),
+            std::string::npos);
   EXPECT_EQ(issue_lines(shield + "shield_layout = \"10x3\"\n"), "(valid)");
   // shield keys belong to the shielding test only
-  EXPECT_NE(issue_lines(kGrain + kLab + "shield_layout = \"10x3\"\n").find("lab.shield_layout"), std::string::npos);
+  EXPECT_NE(issue_lines(kGrain + kLab + "shield_layout = \"10x3\"\n").find("lab.shield_layout"),
+            std::string::npos);
 }
 
 TEST(ScenarioBonds, WithoutLabAStageIsRequired) {
-  EXPECT_NE(issue_lines(kGrain).find("stage: missing required key `stage`"), std::string::npos) << issue_lines(kGrain);
+  EXPECT_NE(issue_lines(kGrain).find("stage: missing required key `stage`"), std::string::npos)
+      << issue_lines(kGrain);
 }
 
 }  // namespace

@@ -9,7 +9,6 @@
 #include "fragdem/breakage/strength.hpp"
 #include "fragdem/io/scenario_keys.hpp"
 #include "fragdem/io/scenario_reader.hpp"
-
 #include "support/scenario_issues.hpp"
 
 namespace fragdem::io {
@@ -52,7 +51,8 @@ check_every = 10
 max_generations = 4
 fragment_bond = "fragment"
 materials = ["zeolite"]
-)toml", "t.toml");
+)toml",
+                                      "t.toml");
   const auto& b = s.breakage;
   EXPECT_TRUE(b.enabled);
   EXPECT_DOUBLE_EQ(b.sigma0, 12e6);
@@ -76,22 +76,29 @@ check_every = 0
 fragments = "hybrid17"
 materials = ["sand"]
 )toml");
-  EXPECT_NE(bad.find("breakage.sigma0"), std::string::npos) << bad;        // required
-  EXPECT_NE(bad.find("breakage.criterion"), std::string::npos) << bad;     // not a choice
-  EXPECT_NE(bad.find("breakage.check_every"), std::string::npos) << bad;   // >= 1
-  EXPECT_NE(bad.find("breakage.fragment_bond"), std::string::npos) << bad; // bonded template
-  EXPECT_NE(bad.find("breakage.materials"), std::string::npos) << bad;     // unknown material
-  const std::string bond = issue_lines(kBreakageBase + "[breakage]\nsigma0 = \"12 MPa\"\nfragment_bond = \"glue\"\n");
+  EXPECT_NE(bad.find("breakage.sigma0"), std::string::npos) << bad;         // required
+  EXPECT_NE(bad.find("breakage.criterion"), std::string::npos) << bad;      // not a choice
+  EXPECT_NE(bad.find("breakage.check_every"), std::string::npos) << bad;    // >= 1
+  EXPECT_NE(bad.find("breakage.fragment_bond"), std::string::npos) << bad;  // bonded template
+  EXPECT_NE(bad.find("breakage.materials"), std::string::npos) << bad;      // unknown material
+  const std::string bond =
+      issue_lines(kBreakageBase + "[breakage]\nsigma0 = \"12 MPa\"\nfragment_bond = \"glue\"\n");
   EXPECT_NE(bond.find("breakage.fragment_bond"), std::string::npos) << bond;
-  EXPECT_EQ(issue_lines(kBreakageBase + "[breakage]\nsigma0 = \"12 MPa\"\nfragments = \"ciantia14\"\n"), "(valid)")
+  EXPECT_EQ(
+      issue_lines(kBreakageBase + "[breakage]\nsigma0 = \"12 MPa\"\nfragments = \"ciantia14\"\n"),
+      "(valid)")
       << "an unbonded template needs no fragment bond";
 }
 
 TEST(ScenarioBreakage, EveryDocumentedNameIsAcceptedByTheBreakageModule) {
-  for (const auto& c : key("breakage.criterion").choices) EXPECT_TRUE(breakage::parse_criterion(c)) << c;
-  for (const auto& c : key("breakage.strength").choices) EXPECT_TRUE(breakage::parse_strength_kind(c)) << c;
-  for (const auto& c : key("breakage.fragments").choices) EXPECT_TRUE(breakage::parse_template_kind(c)) << c;
-  for (const auto& c : key("breakage.plane").choices) EXPECT_NO_THROW(breakage::parse_plane_rule(c)) << c;
+  for (const auto& c : key("breakage.criterion").choices)
+    EXPECT_TRUE(breakage::parse_criterion(c)) << c;
+  for (const auto& c : key("breakage.strength").choices)
+    EXPECT_TRUE(breakage::parse_strength_kind(c)) << c;
+  for (const auto& c : key("breakage.fragments").choices)
+    EXPECT_TRUE(breakage::parse_template_kind(c)) << c;
+  for (const auto& c : key("breakage.plane").choices)
+    EXPECT_NO_THROW(breakage::parse_plane_rule(c)) << c;
   // ... and the other way round: nothing the module offers is missing from the page.
   EXPECT_EQ(key("breakage.plane").choices.size(), breakage::kPlaneRuleCount);
   EXPECT_EQ(key("breakage.fragments").choices.size(), 4u);

@@ -1,6 +1,9 @@
 // [[generate]] kind = "random_fill": reading (SI values, every error at its file position and
 // key), and the world it builds for the seed's oedometer fill (sec. 4.5.1: a 15 mm x 30 mm
 // cylinder, normal grading with Cu = 1.07 and D50 = 1.36 mm), checked pair by pair.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,15 +12,11 @@
 #include <numbers>
 #include <set>
 
-#include <fmt/format.h>
-#include <gtest/gtest.h>
-
 #include "fragdem/genesis/size_distribution.hpp"
 #include "fragdem/io/scenario_json.hpp"
 #include "fragdem/io/scenario_keys.hpp"
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/lab/world_builder.hpp"
-
 #include "support/scenario_issues.hpp"
 
 namespace fragdem::io {
@@ -59,8 +58,7 @@ solid_fraction = 0.2266
 // A scratch folder for scenario and CSV files, removed afterwards.
 struct TempDir {
   std::filesystem::path path;
-  explicit TempDir(const std::string& name)
-      : path(std::filesystem::temp_directory_path() / name) {
+  explicit TempDir(const std::string& name) : path(std::filesystem::temp_directory_path() / name) {
     std::filesystem::create_directories(path);
   }
   ~TempDir() { std::filesystem::remove_all(path); }
@@ -141,8 +139,8 @@ count = 10
   EXPECT_DOUBLE_EQ(u.min, 0.8e-3);
   EXPECT_DOUBLE_EQ(u.max, 1.6e-3);
   EXPECT_EQ(std::get<genesis::GrainCount>(box.target).count, 50u);
-  EXPECT_EQ(box.options.min_gap, 0.0);           // documented default
-  EXPECT_EQ(box.options.max_attempts, 1000u);    // documented default
+  EXPECT_EQ(box.options.min_gap, 0.0);         // documented default
+  EXPECT_EQ(box.options.max_attempts, 1000u);  // documented default
   EXPECT_EQ(box.velocity, Vec3::Zero());
   EXPECT_FALSE(box.uniformity.has_value());
 
@@ -158,9 +156,9 @@ count = 10
 TEST(ScenarioRandomFill, TableSizesReadTheCsvNextToTheScenario) {
   TempDir dir("fragdem_random_fill_table");
   std::ofstream(dir.path / "grading.csv") << "diameter,percent_passing\n"
-                                              "0.0008, 0\n"
-                                              "0.0012, 40\n\n"
-                                              "0.0016, 100\n";
+                                             "0.0008, 0\n"
+                                             "0.0012, 40\n\n"
+                                             "0.0016, 100\n";
   const std::string text = kFillBase + R"toml(
 [[generate]]
 kind = "random_fill"
@@ -184,10 +182,10 @@ TEST(ScenarioRandomFill, PsdFileErrorsNameTheCsvLine) {
   TempDir dir("fragdem_random_fill_bad_table");
   // Line 4 of the CSV lowers the percent passing.
   std::ofstream(dir.path / "bad.csv") << "diameter,percent_passing\n"
-                                          "0.0008,0\n"
-                                          "0.0012,40\n"
-                                          "0.0014,30\n"
-                                          "0.0016,100\n";
+                                         "0.0008,0\n"
+                                         "0.0012,40\n"
+                                         "0.0014,30\n"
+                                         "0.0016,100\n";
   std::ofstream(dir.path / "text.csv") << "diameter,percent_passing\n0.0008,0\n0.0012,forty\n";
   const std::string entry = R"toml(
 [[generate]]
@@ -219,7 +217,8 @@ TEST(ScenarioRandomFill, EachErrorHasItsPositionAndKey) {
   // One broken entry per [[generate]]; the rest of each entry is valid.
   const std::string fill = "kind = \"random_fill\"\nmaterial = \"zeolite\"\n";
   const std::string cyl = "region = \"cylinder\"\nradius = \"7.5 mm\"\nheight = \"30 mm\"\n";
-  const std::string normal = "sizes = \"normal\"\nmean_diameter = \"1.35 mm\"\nsd_diameter = \"0.06 mm\"\n";
+  const std::string normal =
+      "sizes = \"normal\"\nmean_diameter = \"1.35 mm\"\nsd_diameter = \"0.06 mm\"\n";
   const std::string n100 = "count = 100\n";
   const std::vector<std::string> entries = {
       /*0*/ fill + "region = \"sphere\"\n" + normal + n100,
@@ -232,15 +231,20 @@ TEST(ScenarioRandomFill, EachErrorHasItsPositionAndKey) {
       /*7*/ fill + cyl + normal,
       /*8*/ fill + cyl + "sizes = \"normal\"\nuniformity = 3.0\nd50 = \"1 mm\"\n" + n100,
       /*9*/ fill + cyl + normal + "solid_fraction = 1.5\n",
-      /*10*/ fill + "region = \"cylinder\"\nradius = \"0.5 mm\"\nheight = \"30 mm\"\n" + normal + n100,
+      /*10*/ fill + "region = \"cylinder\"\nradius = \"0.5 mm\"\nheight = \"30 mm\"\n" + normal +
+          n100,
       /*11*/ fill + cyl + normal + "count = [1, 2, 3]\n",
       /*12*/ fill + cyl + normal + n100 + "spacing = \"1 mm\"\n",
-      /*13*/ "kind = \"lattice\"\nmaterial = \"zeolite\"\nradius = \"1 mm\"\nspacing = \"2 mm\"\n"
-             "count = [1, 1, 1]\nsizes = \"normal\"\n",
-      /*14*/ "kind = \"lattice\"\nmaterial = \"zeolite\"\nradius = \"1 mm\"\nspacing = \"2 mm\"\n"
-             "count = 5\n",
-      /*15*/ fill + cyl + "sizes = \"uniform\"\nmin_diameter = \"1 mm\"\nmax_diameter = \"2 mm\"\n"
-             "sd_diameter = \"0.1 mm\"\n" + n100,
+      /*13*/
+      "kind = \"lattice\"\nmaterial = \"zeolite\"\nradius = \"1 mm\"\nspacing = \"2 mm\"\n"
+      "count = [1, 1, 1]\nsizes = \"normal\"\n",
+      /*14*/
+      "kind = \"lattice\"\nmaterial = \"zeolite\"\nradius = \"1 mm\"\nspacing = \"2 mm\"\n"
+      "count = 5\n",
+      /*15*/ fill + cyl +
+          "sizes = \"uniform\"\nmin_diameter = \"1 mm\"\nmax_diameter = \"2 mm\"\n"
+          "sd_diameter = \"0.1 mm\"\n" +
+          n100,
       /*16*/ fill + cyl + normal + "min_diameter = \"1.4 mm\"\nmax_diameter = \"1.3 mm\"\n" + n100,
       /*17*/ fill + cyl + normal + n100 + "max_attempts = 0\n",
   };
@@ -335,8 +339,8 @@ TEST(ScenarioRandomFill, SeedOedometerWorldHasEveryGrainInsideAndNoOverlap) {
   // fitted normal, E[d^3] ~ mu^3 + 3 mu s^2 = 2.4876 mm^3 (mu = 1.3524, s = 0.0590 mm):
   // 0.2266 x 5301.4 / 1.3025 = 922 grains.
   ASSERT_NEAR(static_cast<double>(p.size()), 922.0, 0.03 * 922.0);
-  const auto& n = std::get<genesis::NormalSizes>(
-      std::get<RandomFillGenerator>(s.generators[0]).sizes.kind);
+  const auto& n =
+      std::get<genesis::NormalSizes>(std::get<RandomFillGenerator>(s.generators[0]).sizes.kind);
   double volume = 0, v_max = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.radius[i];
@@ -368,7 +372,8 @@ TEST(ScenarioRandomFill, SeedOedometerWorldHasEveryGrainInsideAndNoOverlap) {
   const auto again = lab::build_world(s);
   ASSERT_EQ(again.world.particles.size(), p.size());
   EXPECT_EQ(again.world.particles.x, p.x);
-  const auto other = lab::build_world(read_scenario_string(text + "[run]\nseed = 2\n", kScenarioFile));
+  const auto other =
+      lab::build_world(read_scenario_string(text + "[run]\nseed = 2\n", kScenarioFile));
   EXPECT_NE(other.world.particles.x.front(), p.x.front());
 }
 
@@ -383,8 +388,8 @@ min_diameter = "1 mm"
 max_diameter = "1 mm"
 count = 5
 )toml";
-  const std::string text = kFillBase + entry + "min = \"0 0 0 mm\"\nmax = \"10 10 10 mm\"\n" + entry +
-                           "min = \"20 0 0 mm\"\nmax = \"30 10 10 mm\"\n";
+  const std::string text = kFillBase + entry + "min = \"0 0 0 mm\"\nmax = \"10 10 10 mm\"\n" +
+                           entry + "min = \"20 0 0 mm\"\nmax = \"30 10 10 mm\"\n";
   const auto& p = lab::build_world(read_scenario_string(text, kScenarioFile)).world.particles;
   ASSERT_EQ(p.size(), 10u);
   // Equal boxes 20 mm apart: identical streams would repeat the first fill shifted by 20 mm.
@@ -431,7 +436,8 @@ max_attempts = 50
     // and never more solid than the box holds.
     EXPECT_LT(placed * sphere_volume(0.5), 64.0);
     EXPECT_GT(failed, 0u);
-    EXPECT_NE(issue.message.find("make the region taller, ask for fewer grains"), std::string::npos);
+    EXPECT_NE(issue.message.find("make the region taller, ask for fewer grains"),
+              std::string::npos);
   }
 }
 

@@ -1,15 +1,13 @@
-#include "fragdem/io/scenario_reader.hpp"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include <fmt/format.h>
-#include <gtest/gtest.h>
-
 #include "fragdem/io/scenario_json.hpp"
-
+#include "fragdem/io/scenario_reader.hpp"
 #include "support/scenario_issues.hpp"
 
 namespace fragdem::io {
@@ -275,17 +273,21 @@ TEST(ScenarioReader, DefaultsWhenOptionalKeysAreAbsent) {
 // Guards and checkpoints in the units a user types; a ratio key takes a percentage.
 TEST(ScenarioReader, GuardsCheckpointsAndRatiosInTheUnitsPeopleType) {
   const Scenario s = read_scenario_string(
-      kBase + "[run]\nmax_wall_time = \"2 h\"\nmax_steps = 5000\n[output]\ncheckpoint_interval = \"15 min\"\n"
-              "[[material]]\nname = \"steel\"\ndensity = \"7800 kg/m^3\"\nyoung = \"29e6 psi\"\n",
+      kBase +
+          "[run]\nmax_wall_time = \"2 h\"\nmax_steps = 5000\n[output]\ncheckpoint_interval = \"15 "
+          "min\"\n"
+          "[[material]]\nname = \"steel\"\ndensity = \"7800 kg/m^3\"\nyoung = \"29e6 psi\"\n",
       kScenarioFile);
   EXPECT_DOUBLE_EQ(*s.run.max_wall_time, 7200);
   EXPECT_EQ(*s.run.max_steps, 5000);
   EXPECT_DOUBLE_EQ(s.output.checkpoint_interval, 900);
   EXPECT_NEAR(*s.materials[1].young, 29e6 * 6894.757293168361, 1);  // 200 GPa
-  EXPECT_DOUBLE_EQ(read_scenario_string(kBase, kScenarioFile).output.checkpoint_interval, 600);  // 10 min
-  EXPECT_DOUBLE_EQ(read_scenario_string(kBase + "[run]\noverlap_tolerance = \"2 %\"\n", kScenarioFile)
-                       .run.overlap_tolerance,
-                   0.02);
+  EXPECT_DOUBLE_EQ(read_scenario_string(kBase, kScenarioFile).output.checkpoint_interval,
+                   600);  // 10 min
+  EXPECT_DOUBLE_EQ(
+      read_scenario_string(kBase + "[run]\noverlap_tolerance = \"2 %\"\n", kScenarioFile)
+          .run.overlap_tolerance,
+      0.02);
 }
 
 TEST(ScenarioReader, SyntaxErrorHasTomlPosition) {
@@ -889,7 +891,8 @@ TEST(ScenarioReader, OutputKeys) {
       "[[generate]]\nkind = \"lattice\"\nmaterial = \"glass\"\nradius = 1\nspacing = 2\ncount = "
       "[2, 2, 2]\n";
   const Scenario s = read_scenario_string(
-      kBase + particle + lattice + "[output]\nprobes = [0, 8]\nsnapshot_every = 100\n", kScenarioFile);
+      kBase + particle + lattice + "[output]\nprobes = [0, 8]\nsnapshot_every = 100\n",
+      kScenarioFile);
   EXPECT_EQ(s.output.probes, (std::vector<int>{0, 8}));
   EXPECT_EQ(*s.output.snapshot_every_steps, 100);
   EXPECT_FALSE(s.output.snapshot_every_time.has_value());

@@ -1,12 +1,12 @@
 // docs/scenario-reference.md must show exactly the keys the reader accepts: the part between
 // the markers is scenario_reference_markdown().  To regenerate it after changing
 // io/scenario_keys.cpp, run this test with FRAGDEM_REGENERATE_DOCS=1.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "fragdem/io/scenario_keys.hpp"
 

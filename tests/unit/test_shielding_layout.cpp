@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "fragdem/measure/shielding_layout.hpp"
-
 #include "support/units.hpp"
 
 namespace fragdem::measure {

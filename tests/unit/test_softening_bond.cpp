@@ -292,7 +292,8 @@ ShearPull pull_in_shear(const Mortar& m, const world::BondParams& p, double us_f
   return r;
 }
 
-io::BondTypeConfig mortar_type(const Mortar& m, io::ShearSoftening mode, double ratio_k, double ratio_s) {
+io::BondTypeConfig mortar_type(const Mortar& m, io::ShearSoftening mode, double ratio_k,
+                               double ratio_s) {
   io::BondTypeConfig t;
   t.name = "mortar";
   t.model = world::BondModel::kSoftening;

@@ -26,16 +26,15 @@ io::BondedSpecimenGenerator disc(double flat_angle) {
   return g;
 }
 
-
 TEST(SpecimenShape, DiscAndCylinderAxes) {
   const auto d = disc(0);
-  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0, 0.0099, 0.0199)));   // axis y: |y| <= t/2
+  EXPECT_TRUE(lab::inside_specimen(d, Vec3(0, 0.0099, 0.0199)));  // axis y: |y| <= t/2
   EXPECT_FALSE(lab::inside_specimen(d, Vec3(0, 0.0101, 0)));
-  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0.015, 0, 0.015)));    // outside the circle
+  EXPECT_FALSE(lab::inside_specimen(d, Vec3(0.015, 0, 0.015)));  // outside the circle
   auto c = d;
   c.shape = io::SpecimenShape::kCylinder;
   c.length = 0.08;
-  EXPECT_TRUE(lab::inside_specimen(c, Vec3(0.0199, 0, 0.0399)));   // axis z: |z| <= L/2
+  EXPECT_TRUE(lab::inside_specimen(c, Vec3(0.0199, 0, 0.0399)));  // axis z: |z| <= L/2
   EXPECT_FALSE(lab::inside_specimen(c, Vec3(0, 0, 0.0401)));
 }
 
@@ -77,8 +76,8 @@ TEST(SpecimenShape, FlatsEndTheDiscAMeanRadiusBeyondTheChordOfHalfWidthRSinAlpha
 TEST(SpecimenShape, SurfaceDistanceIsTheNearestFacesAndAgreesWithTheInsideTest) {
   const double r = 0.02, t = 0.02;
   const auto d = disc(0);
-  EXPECT_NEAR(lab::surface_distance(d, Vec3(0, 0, 0)), 0.5 * t, 1e-15);          // the faces, |y| <= t/2
-  EXPECT_NEAR(lab::surface_distance(d, Vec3(0.012, 0, 0.016)), 0.0, 1e-15);      // on the round face
+  EXPECT_NEAR(lab::surface_distance(d, Vec3(0, 0, 0)), 0.5 * t, 1e-15);  // the faces, |y| <= t/2
+  EXPECT_NEAR(lab::surface_distance(d, Vec3(0.012, 0, 0.016)), 0.0, 1e-15);  // on the round face
   EXPECT_NEAR(lab::surface_distance(d, Vec3(0, 0.001, 0.017)), r - 0.017, 1e-15);  // under a platen
   auto c = d;
   c.shape = io::SpecimenShape::kCylinder;
@@ -108,7 +107,8 @@ TEST(SpecimenShape, SurfaceDistanceIsTheNearestFacesAndAgreesWithTheInsideTest) 
 }
 
 TEST(SpecimenShape, FlatsAreForDiscsOnly) {
-  const std::string text = test_support::mortar_cylinder_text("shape = \"cylinder\"\nflat_angle = \"12 deg\"\n");
+  const std::string text =
+      test_support::mortar_cylinder_text("shape = \"cylinder\"\nflat_angle = \"12 deg\"\n");
   test_support::expect_issue(test_support::issues_of(text), test_support::at(text, "\"12 deg\""),
                              "generate[0].flat_angle", "a cylinder has no flats");
 }
@@ -118,7 +118,8 @@ TEST(SpecimenShape, FlatsAreForDiscsOnly) {
 TEST(SpecimenShape, GenesisThreadsBeyondTheLimitAreRefused) {
   const std::string text = test_support::mortar_cylinder_text("genesis_threads = 5000\n");
   test_support::expect_issue(test_support::issues_of(text), test_support::at(text, "5000"),
-                             "generate[0].genesis_threads", "expected at most 4096 threads, got 5000");
+                             "generate[0].genesis_threads",
+                             "expected at most 4096 threads, got 5000");
 }
 
 }  // namespace specimen_shape_test

@@ -1,9 +1,9 @@
-#include "fragdem/core/units.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include <gtest/gtest.h>
+#include "fragdem/core/units.hpp"
 
 namespace fragdem {
 namespace {

@@ -19,7 +19,8 @@ world::ParticleStore line_of_spheres(const std::vector<double>& xs, const std::v
   return p;
 }
 
-bool listed(const VerletList& l, const world::ParticleStore& p, std::uint32_t id_a, std::uint32_t id_b) {
+bool listed(const VerletList& l, const world::ParticleStore& p, std::uint32_t id_a,
+            std::uint32_t id_b) {
   for (std::size_t i = 0; i + 1 < l.pairs.offset.size(); ++i)
     for (std::uint32_t k = l.pairs.offset[i]; k < l.pairs.offset[i + 1]; ++k)
       if (pair_key(p.id[i], p.id[l.pairs.partner[k]]) == pair_key(id_a, id_b)) return true;
@@ -29,7 +30,8 @@ bool listed(const VerletList& l, const world::ParticleStore& p, std::uint32_t id
 TEST(VerletList, PairsWithinSkinAcrossRadiusRatio) {
   // A big sphere (R = 1) and small ones (R = 0.1) at gaps just inside / outside the skin.
   const double skin = 0.02;
-  auto p = line_of_spheres({0.0, 1.1 + 0.019, -1.1 - 0.021, 5.0, 5.2 + 0.0199}, {1.0, 0.1, 0.1, 0.1, 0.1});
+  auto p = line_of_spheres({0.0, 1.1 + 0.019, -1.1 - 0.021, 5.0, 5.2 + 0.0199},
+                           {1.0, 0.1, 0.1, 0.1, 0.1});
   VerletList l;
   l.skin = skin;
   l.rebuild(p, {}, false, 1);

@@ -13,12 +13,11 @@
 #include <vector>
 
 #include "fragdem/io/vtk_writer.hpp"
-
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
-using fragdem::test_support::slurp;
 using fragdem::Vec3;
+using fragdem::test_support::slurp;
 namespace io = fragdem::io;
 namespace world = fragdem::world;
 
@@ -114,9 +113,9 @@ TEST(VtkWriter, ParticlesVtuIsWellFormedWithAllArrays) {
   EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
   EXPECT_NE(xml.find("NumberOfPoints=\"3\""), std::string::npos);
   EXPECT_NE(xml.find("type=\"UnstructuredGrid\""), std::string::npos);
-  for (const char* name : {"id", "radius", "velocity", "angular_velocity", "force", "material",
-                           "cluster", "generation", "fixed", "position", "connectivity",
-                           "offsets", "types"}) {
+  for (const char* name :
+       {"id", "radius", "velocity", "angular_velocity", "force", "material", "cluster",
+        "generation", "fixed", "position", "connectivity", "offsets", "types"}) {
     EXPECT_EQ(count(xml, std::string("Name=\"") + name + "\""), 1) << name;
   }
   EXPECT_EQ(count(xml, "<DataArray"), 13);

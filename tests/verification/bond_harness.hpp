@@ -12,17 +12,21 @@
 namespace fragdem::verification {
 
 struct BondCase {
-  double radius = 1e-3;        // ball radius [m]
-  double density = 2500;       // [kg/m^3]
-  double contact_kn = 1e5;     // ball contact stiffness [N/m]
+  double radius = 1e-3;     // ball radius [m]
+  double density = 2500;    // [kg/m^3]
+  double contact_kn = 1e5;  // ball contact stiffness [N/m]
   double friction = 0.5;
   double local_damping = 0.0;
   world::BondParams bond{1e-3, 5e12, 2e12, 100e6, 100e6, 0};
 
   [[nodiscard]] double area() const { return std::numbers::pi * std::pow(bond.radius, 2); }
-  [[nodiscard]] double inertia() const { return 0.25 * std::numbers::pi * std::pow(bond.radius, 4); }
+  [[nodiscard]] double inertia() const {
+    return 0.25 * std::numbers::pi * std::pow(bond.radius, 4);
+  }
   [[nodiscard]] double polar() const { return 0.5 * std::numbers::pi * std::pow(bond.radius, 4); }
-  [[nodiscard]] double mass() const { return density * 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3); }
+  [[nodiscard]] double mass() const {
+    return density * 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3);
+  }
 
   world::Material material() const {
     world::Material m;

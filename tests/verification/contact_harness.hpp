@@ -70,10 +70,10 @@ struct Body {
 
 // One sample per step while the bodies overlap.
 struct ContactSample {
-  double time;          // [s]
-  double overlap;       // delta from the geometry [m]
-  double normal_force;  // contact force on body 1 (sphere) or body 0 (wall) along the normal [N]
-  Vec3 tangential_force;// the rest of that contact force [N]
+  double time;            // [s]
+  double overlap;         // delta from the geometry [m]
+  double normal_force;    // contact force on body 1 (sphere) or body 0 (wall) along the normal [N]
+  Vec3 tangential_force;  // the rest of that contact force [N]
 };
 
 struct ContactRun {
@@ -83,11 +83,13 @@ struct ContactRun {
   double max_overlap = 0;         // [m]
   double peak_force = 0;          // largest normal force [N]
   std::vector<ContactSample> samples;
-  Vec3 v0_before = Vec3::Zero(), w0_before = Vec3::Zero(), v1_before = Vec3::Zero(), w1_before = Vec3::Zero();
-  Vec3 v0_after = Vec3::Zero(), w0_after = Vec3::Zero(), v1_after = Vec3::Zero(), w1_after = Vec3::Zero();
-  double initial_energy = 0;      // ledger.initial [J]
-  double max_abs_residual = 0;    // max over steps of |ledger residual| [J]
-  engine::EnergyLedger ledger;    // at the end
+  Vec3 v0_before = Vec3::Zero(), w0_before = Vec3::Zero(), v1_before = Vec3::Zero(),
+       w1_before = Vec3::Zero();
+  Vec3 v0_after = Vec3::Zero(), w0_after = Vec3::Zero(), v1_after = Vec3::Zero(),
+       w1_after = Vec3::Zero();
+  double initial_energy = 0;    // ledger.initial [J]
+  double max_abs_residual = 0;  // max over steps of |ledger residual| [J]
+  engine::EnergyLedger ledger;  // at the end
   long long steps = 0;
 };
 

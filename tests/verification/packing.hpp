@@ -10,12 +10,12 @@
 namespace fragdem::verification {
 
 struct BoxPackingSpec {
-  int nx = 8, ny = 8, nz = 8;      // lattice sites
+  int nx = 8, ny = 8, nz = 8;             // lattice sites
   double r_min = 0.8e-3, r_max = 1.0e-3;  // uniform radii [m]
-  double spacing = 2.2e-3;         // lattice pitch [m]; < 2 r gives initial overlaps
-  double jitter = 0.05e-3;         // random offset of each site, per axis [m]
-  double speed = 0.0;              // random velocity components in [-speed, speed] [m/s]
-  double spin = 0.0;               // random angular velocity components [rad/s]
+  double spacing = 2.2e-3;                // lattice pitch [m]; < 2 r gives initial overlaps
+  double jitter = 0.05e-3;                // random offset of each site, per axis [m]
+  double speed = 0.0;                     // random velocity components in [-speed, speed] [m/s]
+  double spin = 0.0;                      // random angular velocity components [rad/s]
   unsigned seed = 1;
   // Materials (index 0 particles, 1 floor, 2 side walls).
   world::Material particle = hertz_material("grain", 1e7, 0.3, 2500, 0.5, 0.3);
@@ -64,7 +64,8 @@ inline void add_box_walls(world::World& w, const BoxPackingSpec& s) {
 
 // The World with particles inserted in the order `order` (order[k] = site of the k-th insert;
 // empty: natural order).  ids[site] receives the stable id of the sphere at each site.
-inline world::World make_box_packing(const BoxPackingSpec& s, const std::vector<std::size_t>& order = {},
+inline world::World make_box_packing(const BoxPackingSpec& s,
+                                     const std::vector<std::size_t>& order = {},
                                      std::vector<std::uint32_t>* ids = nullptr) {
   world::World w;
   w.materials = {s.particle, s.floor, s.side};

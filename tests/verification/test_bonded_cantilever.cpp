@@ -18,7 +18,8 @@ TEST(BondedCantilever, TipDeflectionUnderOwnWeightMatchesBeamTheory) {
   const int n = 20;  // bonds; 21 balls
   const double l = 2 * c.radius;
   std::vector<std::uint32_t> ids;
-  for (int k = 0; k <= n; ++k) ids.push_back(verification::add_ball(w, c, Vec3(k * l, 0, 0), k == 0));
+  for (int k = 0; k <= n; ++k)
+    ids.push_back(verification::add_ball(w, c, Vec3(k * l, 0, 0), k == 0));
   for (int k = 0; k < n; ++k) verification::bond(w, c, ids[k], ids[k + 1]);
   const double g = 100.0;  // [m/s^2]: a deflection of ~1e-3 L keeps the beam linear
   w.gravity = Vec3(0, 0, -g);
@@ -42,6 +43,7 @@ TEST(BondedCantilever, TipDeflectionUnderOwnWeightMatchesBeamTheory) {
     expected += load * (x * x * (3 * length - x) / (6 * ei) + x / kga);
   }
   const double tip = -w.particles.x[w.particles.slot_of(ids[n])].z();
-  EXPECT_NEAR(tip, expected, 0.05 * expected) << "Euler-Bernoulli part alone: " << load * n * std::pow(length, 3) / (8 * ei);
+  EXPECT_NEAR(tip, expected, 0.05 * expected)
+      << "Euler-Bernoulli part alone: " << load * n * std::pow(length, 3) / (8 * ei);
   EXPECT_EQ(w.bonds.size(), static_cast<std::size_t>(n));
 }

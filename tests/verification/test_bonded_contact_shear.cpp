@@ -26,12 +26,16 @@ constexpr double kDt = 1e-7;          // [s]: 1 nm of shear per step
 struct ShearRun {
   world::World w;
   std::unique_ptr<engine::Engine> e;
-  std::uint32_t a = 0, b = 0;  // stable ids of the fixed ball and the spun one
-  double k_sl = 0, fs_max = 0;  // the bond's shear spring [N/m] and peak [N]
+  std::uint32_t a = 0, b = 0;     // stable ids of the fixed ball and the spun one
+  double k_sl = 0, fs_max = 0;    // the bond's shear spring [N/m] and peak [N]
   double kn = 0, kt = 0, mu = 0;  // the contact's
 
-  [[nodiscard]] double shear_force() const { return -w.particles.f_contact[w.particles.slot_of(b)].y(); }
-  [[nodiscard]] double normal_force() const { return w.particles.f_contact[w.particles.slot_of(b)].x(); }
+  [[nodiscard]] double shear_force() const {
+    return -w.particles.f_contact[w.particles.slot_of(b)].y();
+  }
+  [[nodiscard]] double normal_force() const {
+    return w.particles.f_contact[w.particles.slot_of(b)].x();
+  }
   [[nodiscard]] double offset() const { return kSlideSpeed * static_cast<double>(w.step) * kDt; }
   void step_to(double u_s) {
     while (offset() < u_s - 0.5 * kSlideSpeed * kDt) e->step();
@@ -90,7 +94,7 @@ ShearRun make_run(bool contact_shear, bool fast_ball = true) {
 
 TEST(SofteningBondContactShear, ParallelAddsTheSlidingContactToTheBondsShearSpring) {
   auto r = make_run(true);
-  const double fn = r.kn * kOverlap;  // the bond carries no compression
+  const double fn = r.kn * kOverlap;         // the bond carries no compression
   const double u = 0.5 * r.fs_max / r.k_sl;  // the contact's spring has slid long before
   ASSERT_GT(u, 3.0 * r.mu * fn / r.kt);
   r.step_to(u);

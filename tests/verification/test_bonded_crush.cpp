@@ -73,7 +73,8 @@ TEST(BondedCrush, EnergyLedgerClosesThroughBreakage) {
   r.quiet = true;
   ASSERT_EQ(run::run_scenario(r), run::kExitCompleted);
   const auto j = nlohmann::json::parse(std::ifstream(dir / "out" / "run.json"));
-  fragdem::test_support::expect_known_units(j, dir / "out");  // every result and column has its unit listed
+  fragdem::test_support::expect_known_units(
+      j, dir / "out");  // every result and column has its unit listed
   const auto& f = j.at("final");
   const double work = f.at("boundary_work").get<double>();
   ASSERT_GT(work, 0);
@@ -85,8 +86,9 @@ TEST(BondedCrush, EnergyLedgerClosesThroughBreakage) {
   EXPECT_EQ(res.at("fragmented").get<double>(), 1.0);
   EXPECT_GT(res.at("first_peak_force").get<double>(), 0.0);
   EXPECT_LT(res.at("largest_fragment_mass_fraction").get<double>(), 1.0);
-  EXPECT_DOUBLE_EQ(res.at("tensile_strength").get<double>(),
-                   0.9 * res.at("first_peak_force").get<double>() / (0.8e-3 * 0.8e-3));  // seed eq. 3.1
+  EXPECT_DOUBLE_EQ(
+      res.at("tensile_strength").get<double>(),
+      0.9 * res.at("first_peak_force").get<double>() / (0.8e-3 * 0.8e-3));  // seed eq. 3.1
   EXPECT_TRUE(fs::exists(dir / "out" / "fragments.csv"));
 }
 
@@ -112,6 +114,7 @@ TEST(BondedCrush, TwoThreadsGiveTheSameLoadingCurveAsOne) {
   const auto [f2, b2] = run(2);
   ASSERT_EQ(f1.size(), f2.size());
   // Summation order differs between thread counts, so agreement is to round-off, not bits.
-  for (std::size_t k = 0; k < f1.size(); ++k) EXPECT_NEAR(f2[k], f1[k], 1e-9 * std::abs(f1[k]) + 1e-15) << k;
+  for (std::size_t k = 0; k < f1.size(); ++k)
+    EXPECT_NEAR(f2[k], f1[k], 1e-9 * std::abs(f1[k]) + 1e-15) << k;
   EXPECT_EQ(b1, b2);
 }

@@ -28,7 +28,8 @@ nlohmann::json crush(const std::string& name, std::vector<std::string> overrides
   r.out_dir = out.string();
   r.quiet = true;
   r.threads = 1;
-  r.overrides = {"generate[0].diameter=0.2e-3", "output.history_every=1000", "output.snapshot_every=1000000"};
+  r.overrides = {"generate[0].diameter=0.2e-3", "output.history_every=1000",
+                 "output.snapshot_every=1000000"};
   r.overrides.insert(r.overrides.end(), overrides.begin(), overrides.end());
   EXPECT_EQ(run::run_scenario(r), run::kExitCompleted) << name;
   const auto run = nlohmann::json::parse(std::ifstream(out / "run.json"));
@@ -43,10 +44,11 @@ double peak(const nlohmann::json& r) { return r.at("first_peak_force").get<doubl
 TEST(Chapter3Reduced, PiTheoremKeepsStrengthAndScalesForceWithSizeSquared) {
   const auto base = crush("pi_1", {});
   const double s = 2.0;  // all lengths x2: kn x2, bond stiffness per area / 2, loading per step x2
-  const auto scaled = crush("pi_2", {"generate[0].diameter=0.4e-3", "generate[0].radius=0.028e-3",
-                                     "material[0].kn=2e5", "material[0].ks=2e5",
-                                     "bond_type[0].normal_stiffness=0.8e13", "bond_type[0].shear_stiffness=0.8e13",
-                                     "lab.platen_velocity=1e-8", "lab.post_peak_displacement=1e-5"});
+  const auto scaled =
+      crush("pi_2", {"generate[0].diameter=0.4e-3", "generate[0].radius=0.028e-3",
+                     "material[0].kn=2e5", "material[0].ks=2e5",
+                     "bond_type[0].normal_stiffness=0.8e13", "bond_type[0].shear_stiffness=0.8e13",
+                     "lab.platen_velocity=1e-8", "lab.post_peak_displacement=1e-5"});
   ASSERT_EQ(base.at("fragmented").get<double>(), 1.0);
   const double strength = base.at("tensile_strength").get<double>();
   EXPECT_NEAR(scaled.at("tensile_strength").get<double>(), strength, 0.05 * strength);
@@ -66,7 +68,9 @@ TEST(Chapter3Reduced, ShieldingWallsRaiseTheFirstPeak) {
 TEST(Chapter3Reduced, PorosityWeakensTheGrain) {
   const auto solid = crush("porosity_0", {});
   const auto porous = crush("porosity_20", {"generate[0].porosity=0.2"});
-  EXPECT_LT(porous.at("tensile_strength").get<double>(), 0.7 * solid.at("tensile_strength").get<double>());
+  EXPECT_LT(porous.at("tensile_strength").get<double>(),
+            0.7 * solid.at("tensile_strength").get<double>());
   // 20 % of the balls are gone, and with them their bonds.
-  EXPECT_LT(porous.at("bonds_initial").get<double>(), 0.8 * solid.at("bonds_initial").get<double>());
+  EXPECT_LT(porous.at("bonds_initial").get<double>(),
+            0.8 * solid.at("bonds_initial").get<double>());
 }

@@ -46,13 +46,22 @@ LabRun uniaxial(const std::string& name, double stress_scale, double velocity_sc
   r.out_dir = out.string();
   r.quiet = true;
   r.threads = 1;
-  auto pa = [&](const char* key, double v) { return std::string(key) + "=" + std::to_string(v * stress_scale); };
-  r.overrides = {"generate[0].diameter=8e-3", "generate[0].length=16e-3", "generate[0].min_radius=0.5e-3",
-                 "output.history_every=20", "generate[0].genesis_cache=\"\"",  // none: nothing written next to the example
-                 pa("material[0].young", 36.8e9), pa("material[0].shear_modulus", 30.7e9),
-                 pa("material[1].young", 36.8e9), pa("material[1].shear_modulus", 30.7e9),
-                 pa("bond_type[0].young", 36.8e9), pa("bond_type[0].tensile_strength", 3.85e6),
-                 pa("bond_type[0].fracture_energy", 80.0), pa("generate[0].genesis_stress", 0.614e6),
+  auto pa = [&](const char* key, double v) {
+    return std::string(key) + "=" + std::to_string(v * stress_scale);
+  };
+  r.overrides = {"generate[0].diameter=8e-3",
+                 "generate[0].length=16e-3",
+                 "generate[0].min_radius=0.5e-3",
+                 "output.history_every=20",
+                 "generate[0].genesis_cache=\"\"",  // none: nothing written next to the example
+                 pa("material[0].young", 36.8e9),
+                 pa("material[0].shear_modulus", 30.7e9),
+                 pa("material[1].young", 36.8e9),
+                 pa("material[1].shear_modulus", 30.7e9),
+                 pa("bond_type[0].young", 36.8e9),
+                 pa("bond_type[0].tensile_strength", 3.85e6),
+                 pa("bond_type[0].fracture_energy", 80.0),
+                 pa("generate[0].genesis_stress", 0.614e6),
                  "lab.platen_velocity=" + std::to_string(0.05 * velocity_scale)};
   EXPECT_EQ(run::run_scenario(r), run::kExitCompleted) << name;
   const auto run = nlohmann::json::parse(std::ifstream(out / "run.json"));
@@ -67,7 +76,6 @@ const LabRun& base() {
 
 double value(const LabRun& r, const char* key) { return r.results.at(key).get<double>(); }
 
-
 void ScalingStressesAndStiffnessesScalesTheStrength() {
   const LabRun& a = base();
   const LabRun b = uniaxial("scaled", 4.0, 2.0);
@@ -75,7 +83,8 @@ void ScalingStressesAndStiffnessesScalesTheStrength() {
   ASSERT_GT(value(a, "bonds_broken"), 0.0);
   EXPECT_NEAR(value(b, "compressive_strength") / value(a, "compressive_strength"), 4.0, 4e-6);
   EXPECT_NEAR(value(b, "young_modulus") / value(a, "young_modulus"), 4.0, 4e-6);
-  EXPECT_NEAR(value(b, "strain_at_peak"), value(a, "strain_at_peak"), 1e-6 * value(a, "strain_at_peak"));
+  EXPECT_NEAR(value(b, "strain_at_peak"), value(a, "strain_at_peak"),
+              1e-6 * value(a, "strain_at_peak"));
   EXPECT_EQ(value(b, "bonds_broken"), value(a, "bonds_broken"));
 }
 

@@ -38,10 +38,11 @@ void check_elastic(const ElasticCase& c, const ContactRun& r, double r_star, dou
     const double ref = s.overlap > 0.05 * c.delta_max ? hertz : c.f_max;
     err_law = std::max(err_law, std::abs(s.normal_force - hertz) / ref);
   }
-  std::printf("[%s] t_c %.6e (err %.2e)  delta_max %.6e (err %.2e)  F_max %.6e (err %.2e)  "
-              "force-law err %.2e  samples %zu\n",
-              c.name, r.duration, err_t, r.max_overlap, err_d, r.peak_force, err_f, err_law,
-              r.samples.size());
+  std::printf(
+      "[%s] t_c %.6e (err %.2e)  delta_max %.6e (err %.2e)  F_max %.6e (err %.2e)  "
+      "force-law err %.2e  samples %zu\n",
+      c.name, r.duration, err_t, r.max_overlap, err_d, r.peak_force, err_f, err_law,
+      r.samples.size());
   EXPECT_LT(err_t, 0.01) << c.name;
   EXPECT_LT(err_d, 0.01) << c.name;
   EXPECT_LT(err_f, 0.01) << c.name;
@@ -58,9 +59,12 @@ TEST(ChungOoi, Test1ElasticSphereSphere) {
   for (const auto& c : cases) {
     const double dt = c.t_c / 400;  // REFERENCES: t_H/100 or finer; the brief asks <= t_c/200
     const double gap = 0.3 * 2 * c.speed * dt;
-    Body a{c.radius, Vec3(-c.radius - gap / 2, 0, 0), Vec3(c.speed, 0, 0), Vec3::Zero(), 0, c.density};
-    Body b{c.radius, Vec3(c.radius + gap / 2, 0, 0), Vec3(-c.speed, 0, 0), Vec3::Zero(), 0, c.density};
-    auto h = ContactHarness::sphere_sphere({hertz_material(c.name, c.young, c.poisson, c.density, 0.35, 1.0)}, a, b);
+    Body a{c.radius, Vec3(-c.radius - gap / 2, 0, 0), Vec3(c.speed, 0, 0), Vec3::Zero(), 0,
+           c.density};
+    Body b{c.radius, Vec3(c.radius + gap / 2, 0, 0), Vec3(-c.speed, 0, 0), Vec3::Zero(), 0,
+           c.density};
+    auto h = ContactHarness::sphere_sphere(
+        {hertz_material(c.name, c.young, c.poisson, c.density, 0.35, 1.0)}, a, b);
     // Independent check of the mixing rule against the table value of E*.
     const double e_star = 1.0 / (2 * (1 - c.poisson * c.poisson) / c.young);
     EXPECT_LT(rel(e_star, c.e_star), 2e-4) << c.name;
@@ -153,17 +157,20 @@ TEST(ChungOoi, Test3RestitutionLinear) {
     worst_fine = std::max(worst_fine, de_fine);
     worst_t = std::max(worst_t, dtc);
     worst_extrap = std::max(worst_extrap, extrap);
-    std::printf("[linear] e_in %.2f  e_out(t_c/400) %.6f rel err %.2e | e_out(t_c/800) %.6f |de| %.2e"
-                "  t_c err %.2e | extrapolated |de| %.2e, t_c err %.2e\n",
-                e_in, coarse.e_out, de / e_in, fine.e_out, de_fine, dtc, extrap, dtc_extrap);
-    EXPECT_LT(de / e_in, 0.01) << "e_in " << e_in;  // the brief, dt = t_c/400
-    EXPECT_LT(de_fine, 5e-4) << "e_in " << e_in;    // REFERENCES: linear law |de| <= 5e-4
-    EXPECT_LT(dtc, 1e-3) << "e_in " << e_in;        // O(dt): ~0.6 dt/t_c at t_c/800
-    EXPECT_LT(dtc_extrap, 5e-5) << "e_in " << e_in; // REFERENCES: t_c to 0.05 % (converged)
-    EXPECT_LT(extrap, 2e-5) << "e_in " << e_in;     // first-order convergence to the closed form
+    std::printf(
+        "[linear] e_in %.2f  e_out(t_c/400) %.6f rel err %.2e | e_out(t_c/800) %.6f |de| %.2e"
+        "  t_c err %.2e | extrapolated |de| %.2e, t_c err %.2e\n",
+        e_in, coarse.e_out, de / e_in, fine.e_out, de_fine, dtc, extrap, dtc_extrap);
+    EXPECT_LT(de / e_in, 0.01) << "e_in " << e_in;   // the brief, dt = t_c/400
+    EXPECT_LT(de_fine, 5e-4) << "e_in " << e_in;     // REFERENCES: linear law |de| <= 5e-4
+    EXPECT_LT(dtc, 1e-3) << "e_in " << e_in;         // O(dt): ~0.6 dt/t_c at t_c/800
+    EXPECT_LT(dtc_extrap, 5e-5) << "e_in " << e_in;  // REFERENCES: t_c to 0.05 % (converged)
+    EXPECT_LT(extrap, 2e-5) << "e_in " << e_in;      // first-order convergence to the closed form
   }
-  std::printf("[linear] worst rel e err (t_c/400) %.2e, worst |de| (t_c/800) %.2e, worst t_c err %.2e,"
-              " worst extrapolated |de| %.2e\n", worst, worst_fine, worst_t, worst_extrap);
+  std::printf(
+      "[linear] worst rel e err (t_c/400) %.2e, worst |de| (t_c/800) %.2e, worst t_c err %.2e,"
+      " worst extrapolated |de| %.2e\n",
+      worst, worst_fine, worst_t, worst_extrap);
 }
 
 TEST(ChungOoi, Test3RestitutionHertz) {

@@ -32,13 +32,18 @@ struct ObliqueSetup {
   double radius;
 };
 
-Oblique oblique_impact(const ObliqueSetup& s, double v_n, double v_t, double omega0, double dt_div) {
+Oblique oblique_impact(const ObliqueSetup& s, double v_n, double v_t, double omega0,
+                       double dt_div) {
   // t_c at this normal speed (Hertz, rigid wall): dt = t_c / dt_div.
   const double e_star = s.sphere.young / (1 - s.sphere.poisson * s.sphere.poisson);
   const HertzImpact hz{e_star, s.radius, sphere_mass(s.radius, s.sphere.density), v_n};
   const double dt = hz.duration() / dt_div;
-  Body a{s.radius, Vec3(0, 0, s.radius + ContactHarness::wall_gap(v_n, dt)), Vec3(v_t, 0, -v_n),
-         Vec3(0, omega0, 0), 0, s.sphere.density};
+  Body a{s.radius,
+         Vec3(0, 0, s.radius + ContactHarness::wall_gap(v_n, dt)),
+         Vec3(v_t, 0, -v_n),
+         Vec3(0, omega0, 0),
+         0,
+         s.sphere.density};
   auto h = ContactHarness::sphere_wall({s.sphere, rigid_material()}, a, 1);
   const auto r = h.run(dt);
   EXPECT_TRUE(r.separated);
@@ -54,9 +59,10 @@ TEST(ChungOoi, Test4GrossSliding) {
   const auto s = al_oxide();
   const double mu = 0.092, e = 0.98, V = 3.9, R = s.radius;
   // REFERENCES table (rigid-body theory), theta -> omega', e_t.
-  const struct { double theta, omega, e_t; } table[] = {
-      {35, 581.9, 0.7398}, {40, 544.2, 0.7829}, {50, 456.7, 0.8471},
-      {60, 355.2, 0.8948}, {70, 243.0, 0.9337}, {80, 123.4, 0.9679}};
+  const struct {
+    double theta, omega, e_t;
+  } table[] = {{35, 581.9, 0.7398}, {40, 544.2, 0.7829}, {50, 456.7, 0.8471},
+               {60, 355.2, 0.8948}, {70, 243.0, 0.9337}, {80, 123.4, 0.9679}};
   double worst_w = 0, worst_t = 0, worst_n = 0;
   for (const auto& row : table) {
     const double th = row.theta * kDeg;
@@ -73,14 +79,17 @@ TEST(ChungOoi, Test4GrossSliding) {
     worst_w = std::max(worst_w, ew);
     worst_t = std::max(worst_t, et);
     worst_n = std::max(worst_n, std::abs(e_n - e));
-    std::printf("[test4] theta %4.1f  omega' %8.3f (formula %8.3f, err %.2e)  e_t %.5f (formula %.5f, err %.2e)"
-                "  e_n %.5f\n", row.theta, o.omega, w_formula, ew, e_t, et_formula, et, e_n);
+    std::printf(
+        "[test4] theta %4.1f  omega' %8.3f (formula %8.3f, err %.2e)  e_t %.5f (formula %.5f, err "
+        "%.2e)"
+        "  e_n %.5f\n",
+        row.theta, o.omega, w_formula, ew, e_t, et_formula, et, e_n);
     EXPECT_LT(ew, 0.01) << row.theta;
     EXPECT_LT(et, 0.01) << row.theta;
     EXPECT_NEAR(e_n, e, 0.002) << row.theta;  // REFERENCES: normal restitution 0.98 +- 0.002
   }
-  std::printf("[test4] gross sliding worst errors: omega' %.2e  e_t %.2e  |e_n - e| %.2e\n", worst_w,
-              worst_t, worst_n);
+  std::printf("[test4] gross sliding worst errors: omega' %.2e  e_t %.2e  |e_n - e| %.2e\n",
+              worst_w, worst_t, worst_n);
 }
 
 // Sliding onset and the micro-slip range (Maw, Barber & Fawcett 1976 trends).
@@ -117,8 +126,10 @@ TEST(ChungOoi, Test4SlidingOnsetAndMicroSlip) {
     const double e_t = o.v_t_out / v_t;
     const double et_rigid = 1 - mu * (1 + e) * v_n / v_t;  // the gross-sliding formula
     const double w_norm = o.omega * R / V;
-    std::printf("[test4] theta %4.1f  omega'R/V %.5f  e_t %.5f (sliding formula %.5f, ratio %.4f)"
-                "  J_t/(mu J_n) %.5f\n", theta, w_norm, e_t, et_rigid, e_t / et_rigid, impulse_ratio);
+    std::printf(
+        "[test4] theta %4.1f  omega'R/V %.5f  e_t %.5f (sliding formula %.5f, ratio %.4f)"
+        "  J_t/(mu J_n) %.5f\n",
+        theta, w_norm, e_t, et_rigid, e_t / et_rigid, impulse_ratio);
     if (w_norm > best_w) best_w = w_norm, best_w_theta = theta;
     if (e_t < min_et) min_et = e_t, min_et_theta = theta;
     if (theta >= 32.5) {
@@ -147,9 +158,10 @@ TEST(ChungOoi, Test4SlidingOnsetAndMicroSlip) {
     (impulse_ratio_at(s, mid, mu, V) > 0.999 ? hi : lo) = mid;
   }
   const double onset = 0.5 * (lo + hi);
-  std::printf("[test4] sliding onset %.2f deg (compliant prediction %.2f, rigid-body %.2f);"
-              " omega'R/V max %.4f at %.1f deg; e_t min %.4f at %.1f deg\n", onset, onset_compliant,
-              onset_rigid, best_w, best_w_theta, min_et, min_et_theta);
+  std::printf(
+      "[test4] sliding onset %.2f deg (compliant prediction %.2f, rigid-body %.2f);"
+      " omega'R/V max %.4f at %.1f deg; e_t min %.4f at %.1f deg\n",
+      onset, onset_compliant, onset_rigid, best_w, best_w_theta, min_et, min_et_theta);
   EXPECT_NEAR(onset, onset_compliant, 0.5);
   EXPECT_LT(onset, onset_rigid);
 }
@@ -173,8 +185,10 @@ TEST(ChungOoi, Test5Plateau) {
     const double er = std::abs(recoil - (psi - 7)) / (psi - 7);
     worst_w = std::max(worst_w, ew);
     worst_r = std::max(worst_r, er);
-    std::printf("[test5] psi %4.1f  R w'/(mu v_n) %.6f (err %.2e)  V'_st/(mu V'_cn) %.5f (psi-7 = %.1f, err %.2e)\n",
-                psi, w_norm, ew, recoil, psi - 7, er);
+    std::printf(
+        "[test5] psi %4.1f  R w'/(mu v_n) %.6f (err %.2e)  V'_st/(mu V'_cn) %.5f (psi-7 = %.1f, "
+        "err %.2e)\n",
+        psi, w_norm, ew, recoil, psi - 7, er);
     EXPECT_LT(ew, 0.01) << psi;
     if (psi >= 10) {
       EXPECT_LT(er, 0.01) << psi;
@@ -228,37 +242,42 @@ TEST(ChungOoi, Test6SpinGrossSliding) {
   const auto ref = damped_hertz_impulse(contact::hertz_damping_ratio(e));
   EXPECT_NEAR(ref.restitution, e, 1e-5);
   const double k = ref.positive_impulse;  // J+ / J_n
-  std::printf("[test6] damped Hertz (e = %.2f): J+/J_n = %.5f, so rigid-body theory is off by %.2f %%\n",
-              e, k, 100 * (k - 1));
+  std::printf(
+      "[test6] damped Hertz (e = %.2f): J+/J_n = %.5f, so rigid-body theory is off by %.2f %%\n", e,
+      k, 100 * (k - 1));
   double worst = 0, worst_rigid = 0;
   for (double omega0 : {6.0, 8.0, 12.0, 16.0, 21.0}) {
     // omega0 about +y: the contact point moves at -omega0 R in x; friction pushes +x.
     const auto o = oblique_impact(s, v_n, 0.0, omega0, 400);
-    const double dv = o.v_t_out;                 // rigid body: mu (1+e) v_n = 0.12 m/s
-    const double dw = omega0 - o.omega;          // rigid body: 2.5 mu (1+e) v_n / R = 3.0 rad/s
-    const double vs = omega0 * R;                // initial slip
+    const double dv = o.v_t_out;                    // rigid body: mu (1+e) v_n = 0.12 m/s
+    const double dw = omega0 - o.omega;             // rigid body: 2.5 mu (1+e) v_n / R = 3.0 rad/s
+    const double vs = omega0 * R;                   // initial slip
     const double vs_out = R * o.omega - o.v_t_out;  // slip after: vs - 0.42 (rigid body)
-    const double beta = -vs_out / vs;            // rigid body: X - 1, X = 0.42 / vs
-    const double j = mu * (1 + e) * v_n;         // 0.12 m/s
+    const double beta = -vs_out / vs;               // rigid body: X - 1, X = 0.42 / vs
+    const double j = mu * (1 + e) * v_n;            // 0.12 m/s
     const double x = 3.5 * j / vs;
     const double rigid[] = {std::abs(dv - j) / j, std::abs(dw - 2.5 * j / R) / (2.5 * j / R),
                             std::abs(vs_out - (vs - 3.5 * j)) / (vs - 3.5 * j),
                             std::abs(beta - (x - 1)) / std::abs(x - 1)};
     // The same relations with the friction impulse mu J+ = k mu J_n.
     const double xk = 3.5 * k * j / vs;
-    const double errs[] = {std::abs(dv - k * j) / (k * j), std::abs(dw - 2.5 * k * j / R) / (2.5 * k * j / R),
-                           std::abs(vs_out - (vs - 3.5 * k * j)) / (vs - 3.5 * k * j),
-                           std::abs(beta - (xk - 1)) / std::abs(xk - 1), std::abs(o.v_n_out / v_n - e) / e};
-    std::printf("[test6] omega0 %5.1f  dv_t %.6f  domega %.5f  V_s' %.5f  beta %.5f  e_n %.5f | errors vs"
-                " rigid body %.2e %.2e %.2e %.2e | vs mu J+ %.2e %.2e %.2e %.2e\n", omega0, dv, dw, vs_out,
-                beta, o.v_n_out / v_n, rigid[0], rigid[1], rigid[2], rigid[3], errs[0], errs[1], errs[2], errs[3]);
+    const double errs[] = {
+        std::abs(dv - k * j) / (k * j), std::abs(dw - 2.5 * k * j / R) / (2.5 * k * j / R),
+        std::abs(vs_out - (vs - 3.5 * k * j)) / (vs - 3.5 * k * j),
+        std::abs(beta - (xk - 1)) / std::abs(xk - 1), std::abs(o.v_n_out / v_n - e) / e};
+    std::printf(
+        "[test6] omega0 %5.1f  dv_t %.6f  domega %.5f  V_s' %.5f  beta %.5f  e_n %.5f | errors vs"
+        " rigid body %.2e %.2e %.2e %.2e | vs mu J+ %.2e %.2e %.2e %.2e\n",
+        omega0, dv, dw, vs_out, beta, o.v_n_out / v_n, rigid[0], rigid[1], rigid[2], rigid[3],
+        errs[0], errs[1], errs[2], errs[3]);
     for (double err : errs) {
       worst = std::max(worst, err);
       EXPECT_LT(err, 0.01) << omega0;
     }
     for (double err : rigid) worst_rigid = std::max(worst_rigid, err);
   }
-  std::printf("[test6] worst relative error %.2e (vs the rigid-body formulas: %.2e)\n", worst, worst_rigid);
+  std::printf("[test6] worst relative error %.2e (vs the rigid-body formulas: %.2e)\n", worst,
+              worst_rigid);
 }
 
 }  // namespace

@@ -140,7 +140,8 @@ void ADenseContactNetwork() {
   // A dense frictionless packing: about 6 contacts per sphere (isostatic), fewer by the box.
   std::size_t pairs2 = 0;
   for (int v : c) pairs2 += static_cast<std::size_t>(v);
-  const double z = (static_cast<double>(pairs2) - static_cast<double>(a.wall_contacts)) / static_cast<double>(c.size());
+  const double z = (static_cast<double>(pairs2) - static_cast<double>(a.wall_contacts)) /
+                   static_cast<double>(c.size());
   EXPECT_NEAR(z, a.coordination, 1e-12);
   EXPECT_GT(z, 4.5);
   EXPECT_LT(z, 7.0);

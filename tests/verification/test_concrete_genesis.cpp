@@ -22,12 +22,12 @@
 //    re-typing keeps each bond's state.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
-#include <array>
 #include <map>
+#include <numbers>
 
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/lab/world_builder.hpp"
@@ -43,26 +43,33 @@ constexpr double kDiameter = 10e-3, kLength = 20e-3, kMinRadius = 0.5e-3, kRatio
 constexpr double kTarget = 0.30, kVoid = 0.04, kAlpha = 0.8;
 
 // A softening bond type of table 6.2's stiffnesses and ratios.
-std::string bond_type(const std::string& name, const std::string& strength, const std::string& energy) {
-  return "[[bond_type]]\nname = \"" + name + "\"\nmodel = \"softening\"\nyoung = \"36.8 GPa\"\n"
-         "tensile_strength = \"" + strength + "\"\n" + energy + "\nstiffness_ratio = 6.0\nstrength_ratio = 20.0\n";
+std::string bond_type(const std::string& name, const std::string& strength,
+                      const std::string& energy) {
+  return "[[bond_type]]\nname = \"" + name +
+         "\"\nmodel = \"softening\"\nyoung = \"36.8 GPa\"\n"
+         "tensile_strength = \"" +
+         strength + "\"\n" + energy + "\nstiffness_ratio = 6.0\nstrength_ratio = 20.0\n";
 }
 
 std::string material(const std::string& name) {
-  return "[[material]]\nname = \"" + name + "\"\nlaw = \"linear\"\nyoung = \"36.8 GPa\"\n"
+  return "[[material]]\nname = \"" + name +
+         "\"\nlaw = \"linear\"\nyoung = \"36.8 GPa\"\n"
          "shear_modulus = \"30.7 GPa\"\ndensity = \"2400 kg/m^3\"\nfriction = 0.5\n";
 }
 
 // The concrete is built for a uniaxial test, whose platens and their friction are set up with
 // the world; the others run one step of a plain stage.
-constexpr const char* kLab = "[lab]\ntest = \"uniaxial\"\nplaten_material = \"platen\"\nplaten_velocity = 0.05\nwall_friction = 5.0\n";
+constexpr const char* kLab =
+    "[lab]\ntest = \"uniaxial\"\nplaten_material = \"platen\"\nplaten_velocity = "
+    "0.05\nwall_friction = 5.0\n";
 constexpr const char* kStage = "[[stage]]\nname = \"none\"\nuntil = { steps = 1 }\n";
 
 std::string scenario_text(const fs::path& cache, const std::string& aggregates) {
   // "itz" is the mortar bond under another name, so that interface bonds can be told apart.
   const bool lab = aggregates.find("granite") != std::string::npos;
-  return "[run]\nseed = 3\n" + std::string(lab ? kLab : kStage) + material("mortar") + material("granite") +
-         material("platen") + bond_type("mortar", "3.85 MPa", "fracture_energy = \"80 N/m\"") +
+  return "[run]\nseed = 3\n" + std::string(lab ? kLab : kStage) + material("mortar") +
+         material("granite") + material("platen") +
+         bond_type("mortar", "3.85 MPa", "fracture_energy = \"80 N/m\"") +
          bond_type("itz", "3.85 MPa", "fracture_energy = \"80 N/m\"") +
          bond_type("aggregate", "3.5 MPa", "ultimate_opening = \"41.56 um\"") + R"(
 [[generate]]
@@ -74,23 +81,26 @@ diameter = "10 mm"
 length = "20 mm"
 min_radius = "0.5 mm"
 genesis_stress = "0.614 MPa"
-genesis_cache = ")" + cache.string() + "\"\n" + aggregates;
+genesis_cache = ")" +
+         cache.string() + "\"\n" + aggregates;
 }
 
-std::string aggregates_table(const std::string& bond, const std::string& interface, double alpha, double voids,
-                             const std::string& material) {
+std::string aggregates_table(const std::string& bond, const std::string& interface, double alpha,
+                             double voids, const std::string& material) {
   return "[generate.aggregates]\ntemplates = \"" + std::string(FRAGDEM_SOURCE_DIR) +
          "/examples/chapter6/aggregates\"\n"
          "sieve = [\"2.5 mm\", \"3.2 mm\", \"4 mm\"]\npercent_passing = [0, 40, 100]\n"
-         "fraction = " + std::to_string(kTarget) + "\nitz_contact_ratio = " + std::to_string(alpha) +
-         "\nvoid_ratio = " + std::to_string(voids) + "\nmaterial = \"" + material + "\"\nbond = \"" + bond +
-         "\"\ninterface_bond = \"" + interface + "\"\n";
+         "fraction = " +
+         std::to_string(kTarget) + "\nitz_contact_ratio = " + std::to_string(alpha) +
+         "\nvoid_ratio = " + std::to_string(voids) + "\nmaterial = \"" + material +
+         "\"\nbond = \"" + bond + "\"\ninterface_bond = \"" + interface + "\"\n";
 }
 
 lab::BuiltWorld build(const std::string& aggregates) {
   const fs::path dir = fs::temp_directory_path() / "fragdem_concrete_genesis";
   fs::create_directories(dir);
-  const auto s = io::read_scenario_string(scenario_text(dir / "cache", aggregates), (dir / "concrete.toml").string());
+  const auto s = io::read_scenario_string(scenario_text(dir / "cache", aggregates),
+                                          (dir / "concrete.toml").string());
   return lab::build_world(s, 1);
 }
 
@@ -103,10 +113,10 @@ double value(const lab::BuiltWorld& b, const std::string& key) {
   return 0;
 }
 
-
 TEST(ConcreteGenesis, AggregatesItzAndVoidsOnABondedCylinder) {
   const lab::BuiltWorld mortar = build("");
-  const lab::BuiltWorld concrete = build(aggregates_table("aggregate", "itz", kAlpha, kVoid, "granite"));
+  const lab::BuiltWorld concrete =
+      build(aggregates_table("aggregate", "itz", kAlpha, kVoid, "granite"));
   const auto& m = mortar.world;
   const auto& c = concrete.world;
   const int granite = c.material_index("granite");
@@ -169,7 +179,8 @@ TEST(ConcreteGenesis, AggregatesItzAndVoidsOnABondedCylinder) {
   }
   ASSERT_GT(mixed_contacts, 200u);
   EXPECT_NEAR(static_cast<double>(mixed_bonds) / static_cast<double>(mixed_contacts), kAlpha, 0.02);
-  EXPECT_NEAR(value(concrete, "itz_contact_ratio"), kAlpha, 0.5 / value(concrete, "bonds_interface_zone"));
+  EXPECT_NEAR(value(concrete, "itz_contact_ratio"), kAlpha,
+              0.5 / value(concrete, "bonds_interface_zone"));
 
   // Platens and their friction, for the balls of both materials.
   const auto& bottom = c.walls.at(static_cast<std::size_t>(c.wall_index("bottom")));
@@ -185,7 +196,8 @@ TEST(ConcreteGenesis, AggregatesItzAndVoidsOnABondedCylinder) {
   for (const int mat : {c.material_index("mortar"), granite}) {
     bool found = false;
     for (const auto& o : c.overrides)
-      found |= ((o.material_a == mat && o.material_b == platen) || (o.material_a == platen && o.material_b == mat)) &&
+      found |= ((o.material_a == mat && o.material_b == platen) ||
+                (o.material_a == platen && o.material_b == mat)) &&
                o.friction == 5.0;
     EXPECT_TRUE(found) << "no platen friction for material " << mat;
   }
@@ -218,7 +230,8 @@ TEST(ConcreteGenesis, VoidClearanceKeepsTheVoidsOffTheSurface) {
   constexpr double kClearance = 2e-3;
   const lab::BuiltWorld mortar = build("");
   const lab::BuiltWorld concrete =
-      build(aggregates_table("aggregate", "itz", kAlpha, kVoid, "granite") + "void_clearance = \"2 mm\"\n");
+      build(aggregates_table("aggregate", "itz", kAlpha, kVoid, "granite") +
+            "void_clearance = \"2 mm\"\n");
   const auto& m = mortar.world;
   const auto& c = concrete.world;
   std::map<std::array<double, 3>, int> in_concrete;
@@ -229,7 +242,8 @@ TEST(ConcreteGenesis, VoidClearanceKeepsTheVoidsOffTheSurface) {
   for (std::size_t i = 0; i < m.particles.size(); ++i) {
     const Vec3& x = m.particles.x[i];
     const double v = ball_volume(m.particles.radius[i]);
-    const double depth = std::min(0.5 * kDiameter - std::hypot(x.x(), x.y()), 0.5 * kLength - std::abs(x.z()));
+    const double depth =
+        std::min(0.5 * kDiameter - std::hypot(x.x(), x.y()), 0.5 * kLength - std::abs(x.z()));
     all += v;
     skin += depth < kClearance;
     if (in_concrete.count({x.x(), x.y(), x.z()})) continue;

@@ -22,7 +22,8 @@ struct TangentialTrace {
 TangentialTrace drag(bool shuffle) {
   const double R = 1e-3, delta0 = 1e-6, v = 1e-3;  // overlap 1e-3 R; drag at 1 mm/s
   world::World w;
-  w.materials = {hertz_material("grain", 1e8, 0.3, 2500, 0.5, 0.7), hertz_material("floor", 1e8, 0.3, 2500, 0.5, 0.7)};
+  w.materials = {hertz_material("grain", 1e8, 0.3, 2500, 0.5, 0.7),
+                 hertz_material("floor", 1e8, 0.3, 2500, 0.5, 0.7)};
   auto add = [&](Vec3 x, Vec3 vel, bool fixed) {
     world::ParticleInit p;
     p.radius = R;
@@ -85,9 +86,10 @@ TEST(ContactHistory, SurvivesRebuildAndReorder) {
     worst_wall = std::max(worst_wall, (ref.wall[k] - got.wall[k]).norm() / fmax_wall);
     if (k > 0) max_jump = std::max(max_jump, (got.pair[k] - got.pair[k - 1]).norm() / fmax_pair);
   }
-  std::printf("[history] %lld rebuilds, %d slot changes of the dragged sphere; peak |F_t| pair %.4e N,"
-              " wall %.4e N; max rel difference pair %.2e, wall %.2e; largest step-to-step change %.2e\n",
-              got.builds, got.slot_changes, fmax_pair, fmax_wall, worst_pair, worst_wall, max_jump);
+  std::printf(
+      "[history] %lld rebuilds, %d slot changes of the dragged sphere; peak |F_t| pair %.4e N,"
+      " wall %.4e N; max rel difference pair %.2e, wall %.2e; largest step-to-step change %.2e\n",
+      got.builds, got.slot_changes, fmax_pair, fmax_wall, worst_pair, worst_wall, max_jump);
   EXPECT_GE(got.builds, 4000);
   EXPECT_GE(got.slot_changes, 10);
   EXPECT_GT(fmax_pair, 0.0);

@@ -22,7 +22,8 @@ TEST(DensityScaling, ColumnCompressionIsStableAndQuasiStatic) {
   const int n = 8;
   const double r = 1e-3;
   for (int k = 0; k < n; ++k)
-    w.particles.add({r, Vec3(0, 0, r + 2 * r * k), Vec3::Zero(), Vec3::Zero(), 0, false, m.density});
+    w.particles.add(
+        {r, Vec3(0, 0, r + 2 * r * k), Vec3::Zero(), Vec3::Zero(), 0, false, m.density});
   world::Wall floor;
   floor.name = "floor";
   floor.point = Vec3::Zero();
@@ -45,10 +46,10 @@ TEST(DensityScaling, ColumnCompressionIsStableAndQuasiStatic) {
   const int steps = 20000;
   for (int s = 0; s < steps; ++s) e.step();
 
-  const double compression = speed * steps;              // total shortening [m]
+  const double compression = speed * steps;  // total shortening [m]
   const double k_pair = m.kn / 2;
   const double expected = k_pair * compression / (n + 1);  // N + 1 equal springs in series
-  const double measured = w.walls[1].force.z();           // particles push the top wall up (+z)
+  const double measured = w.walls[1].force.z();            // particles push the top wall up (+z)
   EXPECT_NEAR(measured, expected, 0.01 * expected);
   EXPECT_NEAR(-w.walls[0].force.z(), expected, 0.01 * expected);
 }

@@ -22,7 +22,8 @@ TEST(EnergyLedger, ElasticHertzCollisionClosesEveryStep) {
   const double gap = 0.3 * 2 * v * dt;
   Body a{R, Vec3(-R - gap / 2, 0, 0), Vec3(v, 0, 0), Vec3::Zero(), 0, rho};
   Body b{R, Vec3(R + gap / 2, 0, 0), Vec3(-v, 0, 0), Vec3::Zero(), 0, rho};
-  auto h = ContactHarness::sphere_sphere({hertz_material("glass", 4.8e10, 0.2, rho, 0.35, 1.0)}, a, b);
+  auto h =
+      ContactHarness::sphere_sphere({hertz_material("glass", 4.8e10, 0.2, rho, 0.35, 1.0)}, a, b);
   double peak_strain = 0, worst = 0;
   h.on_step = [&](engine::Engine& e) {
     peak_strain = std::max(peak_strain, e.energy().strain);
@@ -31,8 +32,9 @@ TEST(EnergyLedger, ElasticHertzCollisionClosesEveryStep) {
   const auto r = h.run(dt);
   const double ke0 = 2 * 0.5 * sphere_mass(R, rho) * v * v;
   EXPECT_NEAR(r.initial_energy, ke0, 1e-12 * ke0);
-  std::printf("[energy] elastic: max |residual| / KE0 = %.2e (peak strain / KE0 = %.4f), final %.2e\n",
-              worst / ke0, peak_strain / ke0, std::abs(r.ledger.residual()) / ke0);
+  std::printf(
+      "[energy] elastic: max |residual| / KE0 = %.2e (peak strain / KE0 = %.4f), final %.2e\n",
+      worst / ke0, peak_strain / ke0, std::abs(r.ledger.residual()) / ke0);
   EXPECT_GT(peak_strain, 0.99 * ke0);  // the energy really passed through the contact
   EXPECT_LT(worst, 1e-4 * ke0);
   EXPECT_LT(r.ledger.dissipated(), 1e-12 * ke0);
@@ -53,8 +55,11 @@ TEST(EnergyLedger, DampedFrictionalImpactResidual) {
     const double th = theta * std::numbers::pi / 180;
     const double v_n = V * std::cos(th), v_t = V * std::sin(th);
     const double dt = 6.1045e-6 / 400;
-    Body a{R, Vec3(0, 0, R + ContactHarness::wall_gap(v_n, dt)), Vec3(v_t, 0, -v_n), Vec3::Zero(), 0, rho};
-    auto h = ContactHarness::sphere_wall({hertz_material("Al oxide", E, nu, rho, 0.3, 0.5), rigid_material()}, a, 1);
+    Body a{
+        R,  Vec3(0, 0, R + ContactHarness::wall_gap(v_n, dt)), Vec3(v_t, 0, -v_n), Vec3::Zero(), 0,
+        rho};
+    auto h = ContactHarness::sphere_wall(
+        {hertz_material("Al oxide", E, nu, rho, 0.3, 0.5), rigid_material()}, a, 1);
     double phantom = 0, kt_prev = 0, s2_prev = 0, booked = 0;
     h.on_step = [&](engine::Engine& e) {
       const auto& p = e.world().particles;
@@ -70,13 +75,14 @@ TEST(EnergyLedger, DampedFrictionalImpactResidual) {
     ASSERT_TRUE(r.separated);
     const double ke0 = r.initial_energy;
     const auto& l = r.ledger;
-    std::printf("[energy] theta %.0f: lost %.4f KE0 (viscous %.4f, friction %.4f); max |residual| %.2e KE0,"
-                " k_t stiffening energy %.3e KE0 (booked %.3e KE0)\n", theta,
-                (ke0 - l.kinetic()) / ke0, l.viscous / ke0, l.friction / ke0, r.max_abs_residual / ke0,
-                phantom / ke0, booked / ke0);
+    std::printf(
+        "[energy] theta %.0f: lost %.4f KE0 (viscous %.4f, friction %.4f); max |residual| %.2e KE0,"
+        " k_t stiffening energy %.3e KE0 (booked %.3e KE0)\n",
+        theta, (ke0 - l.kinetic()) / ke0, l.viscous / ke0, l.friction / ke0,
+        r.max_abs_residual / ke0, phantom / ke0, booked / ke0);
     EXPECT_GT(l.viscous, 0.1 * ke0);  // both mechanisms were active
     EXPECT_GT(l.friction, 0.0);
-    EXPECT_GT(phantom, 1e-3 * ke0);   // the term matters at this level
+    EXPECT_GT(phantom, 1e-3 * ke0);  // the term matters at this level
     EXPECT_NEAR(booked, phantom, 1e-2 * phantom) << theta;
     EXPECT_LT(r.max_abs_residual, 1e-3 * ke0) << theta;
   }

@@ -32,21 +32,24 @@ constexpr double kTwoAlpha = 40 * std::numbers::pi / 180;
 
 std::string scenario_text(const fs::path& cache) {
   return test_support::mortar_specimen_text(
-      "shape = \"disc\"\ndiameter = \"14 mm\"\nlength = \"8 mm\"\nflat_angle = \"40 deg\"\nmin_radius = \"0.5 mm\"\n",
+      "shape = \"disc\"\ndiameter = \"14 mm\"\nlength = \"8 mm\"\nflat_angle = \"40 "
+      "deg\"\nmin_radius = \"0.5 mm\"\n",
       "genesis_cache = \"" + cache.string() + "\"\n", "[run]\nseed = 5\n");
 }
 
 TEST(FlattenedDisc, FlatsAreWallMadeFacesLikeTheEndFaces) {
   const fs::path dir = fs::temp_directory_path() / "fragdem_flattened_disc";
   fs::create_directories(dir);
-  const auto s = io::read_scenario_string(scenario_text(dir / "cache"), (dir / "disc.toml").string());
+  const auto s =
+      io::read_scenario_string(scenario_text(dir / "cache"), (dir / "disc.toml").string());
   const lab::BuiltWorld built = lab::build_world(s, 1);
   const auto& p = built.world.particles;
   ASSERT_GT(p.size(), 300u);
 
   const double r = 0.5 * kDiameter, h = 0.5 * kThickness;
   const double mean = 0.5 * (1 + 1.66) * kMinRadius;
-  const double z_flat = r * std::cos(0.5 * kTwoAlpha) + mean, half_width = r * std::sin(0.5 * kTwoAlpha);
+  const double z_flat = r * std::cos(0.5 * kTwoAlpha) + mean,
+               half_width = r * std::sin(0.5 * kTwoAlpha);
   // A ball touches a face when its surface is within 2 % of R_min of the face's plane, which
   // is where the outermost ball reaches (the walls' servo leaves the faces some 1e-2 R_min
   // inside the box they were asked for; their overlaps at the genesis stress are ~1e-4 R_min).

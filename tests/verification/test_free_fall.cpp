@@ -38,8 +38,8 @@ TEST(FreeFall, ExactParabola) {
   }
   const auto& l = e.energy();
   const double res = std::abs(l.residual()) / l.kinetic();
-  std::printf("[free fall] t = 0.5 s: max rel error x %.2e, v %.2e; ledger residual / KE %.2e\n", worst_x,
-              worst_v, res);
+  std::printf("[free fall] t = 0.5 s: max rel error x %.2e, v %.2e; ledger residual / KE %.2e\n",
+              worst_x, worst_v, res);
   EXPECT_LT(worst_x, 1e-10);
   EXPECT_LT(worst_v, 1e-10);
   EXPECT_LT(res, 1e-10);

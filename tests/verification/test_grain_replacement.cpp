@@ -21,8 +21,8 @@ constexpr double kR = 0.68e-3;            // grain radius [m] (D50 = 1.36 mm, se
 constexpr double kG = 2.2e9, kNu = 0.25;  // seed table 4.2
 constexpr double kE = 2 * kG * (1 + kNu);
 constexpr double kZeoliteDensity = 2180;
-constexpr double kStrength = 12e6;        // sigma_t0 [Pa]
-constexpr double kSideOverlap = 8e-6;     // side walls pressed in by this much [m]
+constexpr double kStrength = 12e6;     // sigma_t0 [Pa]
+constexpr double kSideOverlap = 8e-6;  // side walls pressed in by this much [m]
 
 world::Material zeolite() {
   world::Material m;
@@ -157,7 +157,8 @@ TEST(GrainReplacement, SplitsWhenMaxForceOverDSquaredReachesStrengthOnTheSeedPla
     // Energy: the ledger books the jump, so the work-energy residual does not move.
     const double stored_after = rig.engine->energy().kinetic() + rig.engine->energy().stored();
     EXPECT_NEAR(ev.energy_change, stored_after - stored_before, 1e-9 * std::abs(stored_before));
-    EXPECT_NEAR(rig.engine->energy().residual(), residual_before, 1e-9 * rig.engine->energy().boundary_work);
+    EXPECT_NEAR(rig.engine->energy().residual(), residual_before,
+                1e-9 * rig.engine->energy().boundary_work);
   }
   ASSERT_EQ(gb.events().size(), 1u) << "the grain never broke";
 }

@@ -16,7 +16,8 @@ namespace {
 TEST(NeighborSearch, PolydisperseListHoldsEveryTouchingPair) {
   const double r_big = 1.0e-3, r_small = 1.0e-4, box = 8e-3;
   world::World w;
-  w.materials = {hertz_material("soft", 1e5, 0.3, 1000, 0.3, 0.5), hertz_material("wall", 1e5, 0.3, 1000, 0.3, 0.5)};
+  w.materials = {hertz_material("soft", 1e5, 0.3, 1000, 0.3, 0.5),
+                 hertz_material("wall", 1e5, 0.3, 1000, 0.3, 0.5)};
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Vec3> xs;
@@ -103,17 +104,21 @@ TEST(NeighborSearch, PolydisperseListHoldsEveryTouchingPair) {
         if ((p.x[i] - p.x[j]).squaredNorm() >= rsum * rsum) continue;
         ++touching;
         ++checked;
-        if (std::max(p.radius[i], p.radius[j]) > 5 * std::min(p.radius[i], p.radius[j])) ++big_small;
-        if (!std::binary_search(keys.begin(), keys.end(), neighbor::pair_key(p.id[i], p.id[j]))) ++missing;
+        if (std::max(p.radius[i], p.radius[j]) > 5 * std::min(p.radius[i], p.radius[j]))
+          ++big_small;
+        if (!std::binary_search(keys.begin(), keys.end(), neighbor::pair_key(p.id[i], p.id[j])))
+          ++missing;
       }
     for (std::size_t i = 0; i < n; ++i)
       for (const auto& wall : w.walls)
         if (auto g = wall.probe(p.x[i], p.radius[i], 0.0); g && g->overlap > 0) ++touching;
     if (touching != e.diagnostics().contacts) ++count_mismatch;
   }
-  std::printf("[neighbor] %zu spheres (R 1 mm and 0.1 mm), %lld rebuilds, %d reorders; touching pairs checked %lld"
-              " (large-small %lld), missing %lld, contact-count mismatches %lld\n",
-              n, e.neighbors().builds, sorts_seen, checked, big_small, missing, count_mismatch);
+  std::printf(
+      "[neighbor] %zu spheres (R 1 mm and 0.1 mm), %lld rebuilds, %d reorders; touching pairs "
+      "checked %lld"
+      " (large-small %lld), missing %lld, contact-count mismatches %lld\n",
+      n, e.neighbors().builds, sorts_seen, checked, big_small, missing, count_mismatch);
   EXPECT_EQ(missing, 0);
   EXPECT_EQ(count_mismatch, 0);
   EXPECT_GE(e.neighbors().builds, 5);

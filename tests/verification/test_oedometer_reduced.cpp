@@ -53,14 +53,21 @@ struct ReducedOedometer {
     r.out_dir = out.string();
     r.quiet = true;
     r.threads = 1;
-    r.overrides = {"generate[0].radius=3e-3",     "generate[0].height=8e-3",   "lab.cell_diameter=6e-3",
-                   "lab.cell_height=8e-3",        "lab.sample_height=3.5e-3",  "lab.axial_strain=0.15",
-                   "lab.psd_strains=[0,0.05,0.1,0.15]", "lab.deposit_ratio=0.1", "lab.deposit_friction=0.2",
+    r.overrides = {"generate[0].radius=3e-3",
+                   "generate[0].height=8e-3",
+                   "lab.cell_diameter=6e-3",
+                   "lab.cell_height=8e-3",
+                   "lab.sample_height=3.5e-3",
+                   "lab.axial_strain=0.15",
+                   "lab.psd_strains=[0,0.05,0.1,0.15]",
+                   "lab.deposit_ratio=0.1",
+                   "lab.deposit_friction=0.2",
                    "output.history_every=500",
                    "output.snapshot_every=1000000"};
     EXPECT_EQ(run::run_scenario(r), run::kExitCompleted);
     run = nlohmann::json::parse(std::ifstream(out / "run.json"));
-    fragdem::test_support::expect_known_units(run, out);  // every result and column has its unit listed
+    fragdem::test_support::expect_known_units(run,
+                                              out);  // every result and column has its unit listed
   }
 };
 
@@ -138,13 +145,15 @@ static void reports_breakage_indices_and_shapes() {
   EXPECT_LT(hardin, 1.0);
   EXPECT_LE(r.at("d15_final").get<double>(), r.at("d15_initial").get<double>());
   double fr_total = 0;
-  for (const char* bin : {"fr_percent_0.0_0.1", "fr_percent_0.1_0.2", "fr_percent_0.2_0.3", "fr_percent_0.3_0.4",
-                          "fr_percent_0.4_0.5", "fr_percent_0.5_0.6", "fr_percent_0.6_0.7", "fr_percent_0.7_0.8",
-                          "fr_percent_0.8_0.9", "fr_percent_0.9_1.0"})
+  for (const char* bin :
+       {"fr_percent_0.0_0.1", "fr_percent_0.1_0.2", "fr_percent_0.2_0.3", "fr_percent_0.3_0.4",
+        "fr_percent_0.4_0.5", "fr_percent_0.5_0.6", "fr_percent_0.6_0.7", "fr_percent_0.7_0.8",
+        "fr_percent_0.8_0.9", "fr_percent_0.9_1.0"})
     fr_total += r.at(bin).get<double>();
   EXPECT_NEAR(fr_total, 100.0, 1e-9);
   const auto shape = read_csv(reduced().out / "shape.csv");
-  EXPECT_EQ(static_cast<double>(shape.at("flatness").size()), r.at("shape_particles").get<double>());
+  EXPECT_EQ(static_cast<double>(shape.at("flatness").size()),
+            r.at("shape_particles").get<double>());
   // Fragment clusters are not spheres: some particle has FR < 0.9.
   EXPECT_LT(*std::min_element(shape.at("flatness").begin(), shape.at("flatness").end()), 0.9);
   // compress_dt = 1e-7 s keeps the fictitious inertia of density scaling small.
@@ -170,7 +179,8 @@ static void energy_ledger_closes_through_breakage() {
   for (double d : gb.at("diameter")) splits += 0.5 * std::numbers::pi * d * d;
   const double surface = h.at("surface_created").back();
   EXPECT_GE(surface, splits * (1 - 1e-12));
-  EXPECT_NEAR(h.at("breakage_surface_energy").back(), 0.5 * surface, 1e-12 * surface);  // Gamma 0.5 N/m
+  EXPECT_NEAR(h.at("breakage_surface_energy").back(), 0.5 * surface,
+              1e-12 * surface);  // Gamma 0.5 N/m
 }
 
 // One test, one run: ctest starts a process per TEST, and the run is the expensive part.

@@ -18,7 +18,8 @@ struct PairRun {
 };
 
 // Balls A at the origin and B at 2R along x, both with imposed velocities and spins.
-PairRun make_pair(const BondCase& c, const Vec3& va, const Vec3& wa, const Vec3& vb, const Vec3& wb, double dt) {
+PairRun make_pair(const BondCase& c, const Vec3& va, const Vec3& wa, const Vec3& vb, const Vec3& wb,
+                  double dt) {
   PairRun r;
   r.w.materials.push_back(c.material());
   const auto a = verification::add_ball(r.w, c, Vec3::Zero(), true, va, wa);
@@ -35,7 +36,7 @@ TEST(ParallelBond, AxialStiffnessAndTensileFailure) {
   BondCase c;
   const double v = 0.01, dt = 2e-7;  // [m/s], [s]: 1e4 increments to failure
   auto r = make_pair(c, Vec3::Zero(), Vec3::Zero(), Vec3(v, 0, 0), Vec3::Zero(), dt);
-  const double expected_k = c.bond.kn * c.area();              // 1.5708e7 N/m
+  const double expected_k = c.bond.kn * c.area();                    // 1.5708e7 N/m
   const double expected_break = c.bond.tensile_strength * c.area();  // 314.16 N
   double last_force = 0;
   long long steps = 0;
@@ -44,7 +45,10 @@ TEST(ParallelBond, AxialStiffnessAndTensileFailure) {
     r.e->step();
     ++steps;
     if (steps == 2000) {
-      const double stretch = (r.w.particles.x[r.w.particles.slot_of(1)] - r.w.particles.x[r.w.particles.slot_of(0)]).norm() - 2 * c.radius;
+      const double stretch =
+          (r.w.particles.x[r.w.particles.slot_of(1)] - r.w.particles.x[r.w.particles.slot_of(0)])
+              .norm() -
+          2 * c.radius;
       const double force = -r.w.particles.f_contact[r.w.particles.slot_of(1)].x();
       EXPECT_NEAR(force / stretch, expected_k, 0.005 * expected_k);
     }
@@ -66,7 +70,8 @@ TEST(ParallelBond, CompressionNeverBreaksAndAddsToTheContact) {
   BondCase c;
   const double v = 0.01, dt = 2e-7;
   auto r = make_pair(c, Vec3::Zero(), Vec3::Zero(), Vec3(-v, 0, 0), Vec3::Zero(), dt);
-  for (int s = 0; s < 20000; ++s) r.e->step();  // 4e-5 m of overlap: twice the tensile failure strain
+  for (int s = 0; s < 20000; ++s)
+    r.e->step();  // 4e-5 m of overlap: twice the tensile failure strain
   EXPECT_EQ(r.w.bonds.size(), 1u);
   const double overlap = 2 * c.radius - (r.w.particles.x[1] - r.w.particles.x[0]).norm();
   // Bond and contact springs act in parallel; the contact pair stiffness is kn/2 (series rule).
@@ -80,7 +85,7 @@ TEST(ParallelBond, BendingStiffnessAndFailureMoment) {
   // with no relative displacement at the contact point.
   const double omega = 0.5, dt = 2e-7;  // [rad/s]
   auto r = make_pair(c, Vec3::Zero(), Vec3(0, 0, -omega), Vec3::Zero(), Vec3(0, 0, omega), dt);
-  const double k_bend = c.bond.kn * c.inertia();                   // 3.927 N m/rad
+  const double k_bend = c.bond.kn * c.inertia();                                 // 3.927 N m/rad
   const double m_break = c.bond.tensile_strength * c.inertia() / c.bond.radius;  // 0.07854 N m
   double last_moment = 0;
   long long steps = 0;
@@ -103,7 +108,7 @@ TEST(ParallelBond, TwistingStiffnessAndShearFailure) {
   BondCase c;
   const double omega = 0.5, dt = 2e-7;
   auto r = make_pair(c, Vec3::Zero(), Vec3(-omega, 0, 0), Vec3::Zero(), Vec3(omega, 0, 0), dt);
-  const double k_twist = c.bond.ks * c.polar();                    // 3.1416 N m/rad
+  const double k_twist = c.bond.ks * c.polar();                              // 3.1416 N m/rad
   const double t_break = c.bond.shear_strength * c.polar() / c.bond.radius;  // 0.15708 N m
   double last = 0;
   long long steps = 0;
@@ -130,15 +135,18 @@ TEST(ParallelBond, RigidRotationOfABondedPairLeavesItUnloaded) {
   world::World w;
   w.materials.push_back(c.material());
   const double omega = 20.0;  // [rad/s]
-  const auto a = verification::add_ball(w, c, Vec3(-c.radius, 0, 0), false, Vec3(0, -omega * c.radius, 0), Vec3(0, 0, omega));
-  const auto b = verification::add_ball(w, c, Vec3(c.radius, 0, 0), false, Vec3(0, omega * c.radius, 0), Vec3(0, 0, omega));
+  const auto a = verification::add_ball(w, c, Vec3(-c.radius, 0, 0), false,
+                                        Vec3(0, -omega * c.radius, 0), Vec3(0, 0, omega));
+  const auto b = verification::add_ball(w, c, Vec3(c.radius, 0, 0), false,
+                                        Vec3(0, omega * c.radius, 0), Vec3(0, 0, omega));
   verification::bond(w, c, a, b);
   engine::Engine e(w, verification::serial_options(2e-7));
   e.initialise();
   const double k0 = e.energy().kinetic();
   for (int s = 0; s < 200000; ++s) e.step();  // a quarter turn and more: 0.8 rad
   EXPECT_EQ(w.bonds.size(), 1u);
-  const double turned = std::atan2(w.particles.x[1].y() - w.particles.x[0].y(), w.particles.x[1].x() - w.particles.x[0].x());
+  const double turned = std::atan2(w.particles.x[1].y() - w.particles.x[0].y(),
+                                   w.particles.x[1].x() - w.particles.x[0].x());
   EXPECT_NEAR(std::abs(turned), omega * 200000 * 2e-7, 0.01);
   // Centripetal stretch F = m w^2 R is the only load; it is tiny next to the strength.
   const double centripetal = c.mass() * omega * omega * c.radius;

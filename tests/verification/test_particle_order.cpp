@@ -16,8 +16,9 @@ namespace {
 void compare_orders(int sort_every) {
   BoxPackingSpec spec;
   spec.nx = spec.ny = spec.nz = 7;
-  spec.spacing = 1.72e-3;  // < 2 R_min + 0.12 mm: most neighbours overlap, and the walls are touched
-  spec.speed = 0.2;        // dashpots and tangential springs act from the first evaluation
+  spec.spacing =
+      1.72e-3;       // < 2 R_min + 0.12 mm: most neighbours overlap, and the walls are touched
+  spec.speed = 0.2;  // dashpots and tangential springs act from the first evaluation
   spec.spin = 100;
   spec.seed = 3;
   const std::size_t n = static_cast<std::size_t>(spec.nx * spec.ny * spec.nz);
@@ -38,7 +39,8 @@ void compare_orders(int sort_every) {
   // Hertz evaluation, elastic part), so that a sphere whose forces nearly cancel is not judged
   // relative to ~0.
   const auto& pa = wa.particles;
-  const double e_star = spec.particle.young / (2 * (1 - spec.particle.poisson * spec.particle.poisson));
+  const double e_star =
+      spec.particle.young / (2 * (1 - spec.particle.poisson * spec.particle.poisson));
   std::vector<double> scale(n, 0.0);
   for (std::size_t s = 0; s < n; ++s) {
     const auto i = pa.slot_of(ids_a[s]);
@@ -61,8 +63,11 @@ void compare_orders(int sort_every) {
     worst_t = std::max(worst_t, (pa.torque[i] - wb.particles.torque[j]).norm() / torque_scale);
   }
   const double de = std::abs(ea.energy().strain - eb.energy().strain) / ea.energy().strain;
-  std::printf("[order] sort_every %d: %zu spheres, %zu contacts; max rel difference force %.2e, torque %.2e,"
-              " strain energy %.2e\n", sort_every, n, ea.diagnostics().contacts, worst_f, worst_t, de);
+  std::printf(
+      "[order] sort_every %d: %zu spheres, %zu contacts; max rel difference force %.2e, torque "
+      "%.2e,"
+      " strain energy %.2e\n",
+      sort_every, n, ea.diagnostics().contacts, worst_f, worst_t, de);
   EXPECT_LT(worst_f, 1e-12);
   EXPECT_LT(worst_t, 1e-12);
   EXPECT_LT(de, 1e-12);

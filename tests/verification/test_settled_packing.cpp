@@ -39,11 +39,12 @@ TEST(SettledPacking, FloorCarriesTheWeight) {
   double side_vertical = 0;
   for (std::size_t k = 1; k < w.walls.size(); ++k) side_vertical += std::abs(w.walls[k].force.z());
   const double err = std::abs(floor_force - weight) / weight;
-  std::printf("[packing] %zu spheres, dt %.3e s, %lld steps (%.3f s simulated, %.1f s wall), "
-              "unbalanced/weight %.2e, KE %.2e J, floor force %.6e N vs weight %.6e N (err %.2e), "
-              "side walls vertical %.1e N, contacts %zu\n",
-              w.particles.size(), e.dt(), steps, w.time, secs, ratio, e.energy().kinetic(), floor_force,
-              weight, err, side_vertical, e.diagnostics().contacts);
+  std::printf(
+      "[packing] %zu spheres, dt %.3e s, %lld steps (%.3f s simulated, %.1f s wall), "
+      "unbalanced/weight %.2e, KE %.2e J, floor force %.6e N vs weight %.6e N (err %.2e), "
+      "side walls vertical %.1e N, contacts %zu\n",
+      w.particles.size(), e.dt(), steps, w.time, secs, ratio, e.energy().kinetic(), floor_force,
+      weight, err, side_vertical, e.diagnostics().contacts);
   EXPECT_LT(ratio, 1e-4) << "did not settle";
   EXPECT_LT(err, 0.005);
   EXPECT_LT(side_vertical, 1e-9 * weight);

@@ -56,9 +56,11 @@ TEST(ThreadCount, OneAndTwoThreadsAgree) {
   const double bitwise = std::memcmp(b.x.data(), c.x.data(), b.x.size() * sizeof(Vec3)) == 0 &&
                          std::memcmp(b.v.data(), c.v.data(), b.v.size() * sizeof(Vec3)) == 0 &&
                          std::memcmp(b.w.data(), c.w.data(), b.w.size() * sizeof(Vec3)) == 0;
-  std::printf("[threads] %zu spheres, %d steps: 1 vs 2 threads max |dx| %.2e m (%.2e R_min), max |dv| %.2e m/s"
-              " (%.2e of max speed %.2e); 2 vs 2 threads bit-identical: %s\n",
-              a.x.size(), steps, dx, dx / spec.r_min, dv, dv / vmax, vmax, bitwise ? "yes" : "NO");
+  std::printf(
+      "[threads] %zu spheres, %d steps: 1 vs 2 threads max |dx| %.2e m (%.2e R_min), max |dv| %.2e "
+      "m/s"
+      " (%.2e of max speed %.2e); 2 vs 2 threads bit-identical: %s\n",
+      a.x.size(), steps, dx, dx / spec.r_min, dv, dv / vmax, vmax, bitwise ? "yes" : "NO");
   // Stated tolerance: after 400 steps of this dense packing, positions agree to 1e-11 R_min and
   // velocities to 1e-10 of the largest speed (round-off of ~1e-16 per summation amplified by the
   // contact network; measured 3.9e-13 R_min and 8.0e-13 with GCC 12 -O3 -march=native;

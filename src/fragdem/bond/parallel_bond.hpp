@@ -32,7 +32,8 @@ struct ParallelBondSection {
   double area = 0, inertia = 0, polar = 0;  // A, I, J
   static ParallelBondSection of(double r) {
     const double r2 = r * r;
-    return {std::numbers::pi * r2, 0.25 * std::numbers::pi * r2 * r2, 0.5 * std::numbers::pi * r2 * r2};
+    return {std::numbers::pi * r2, 0.25 * std::numbers::pi * r2 * r2,
+            0.5 * std::numbers::pi * r2 * r2};
   }
 };
 
@@ -47,20 +48,22 @@ struct ParallelBondState {
 };
 
 struct ParallelBondResult {
-  Vec3 force_b = Vec3::Zero();    // on b; a gets the opposite
+  Vec3 force_b = Vec3::Zero();  // on b; a gets the opposite
   Vec3 torque_a = Vec3::Zero();
   Vec3 torque_b = Vec3::Zero();
-  Vec3 contact = Vec3::Zero();    // contact point
-  double sigma = 0, tau = 0;      // maximum tensile and shear stress [Pa]
-  double strain_energy = 0;       // stored after the update [J]
+  Vec3 contact = Vec3::Zero();  // contact point
+  double sigma = 0, tau = 0;    // maximum tensile and shear stress [Pa]
+  double strain_energy = 0;     // stored after the update [J]
   bool broken = false;
-  bool tensile = false;           // failure mode when broken
+  bool tensile = false;  // failure mode when broken
 };
 
 // Stored elastic energy of a bond with the given section and forces:
 //   Fn^2 / (2 kn A) + |Fs|^2 / (2 ks A) + Mn^2 / (2 ks J) + |Ms|^2 / (2 kn I).
-[[gnu::always_inline]] inline double parallel_bond_energy(double kn, double ks, const ParallelBondSection& s,
-                                                          double fn, const Vec3& fs, double mn, const Vec3& ms) {
+[[gnu::always_inline]] inline double parallel_bond_energy(double kn, double ks,
+                                                          const ParallelBondSection& s, double fn,
+                                                          const Vec3& fs, double mn,
+                                                          const Vec3& ms) {
   double e = 0;
   if (kn > 0) e += fn * fn / (2 * kn * s.area) + ms.squaredNorm() / (2 * kn * s.inertia);
   if (ks > 0) e += fs.squaredNorm() / (2 * ks * s.area) + mn * mn / (2 * ks * s.polar);
@@ -87,8 +90,8 @@ struct ParallelBondLaneOut {
   detail::V3 n, fs, ms;  // the new state (with fn and mn)
   double fn, mn;
   detail::V3 force_b, torque_a, torque_b;  // force on b (a gets the opposite), torques
-  double aa;     // centre of a to the contact point along n [m]
-  bool broken;   // the bond fails this step: its forces must not be applied
+  double aa;                               // centre of a to the contact point along n [m]
+  bool broken;  // the bond fails this step: its forces must not be applied
 };
 
 // The hot path has two square roots and four divisions.  The failure test is the stress
@@ -96,7 +99,8 @@ struct ParallelBondLaneOut {
 //   sigma >= sigma_c  <=>  4 |Ms| >= R (sigma_c A - Fn)
 //   tau   >= tau_c    <=>  R |Fs| >= R tau_c A - 2 |Mn|       (A/I = 4/R^2, A/J = 2/R^2),
 // so the stresses themselves are evaluated only for a bond that fails (parallel_bond_failure).
-[[gnu::always_inline]] inline ParallelBondLaneOut parallel_bond_lane(const ParallelBondLaneIn& in, double dt) {
+[[gnu::always_inline]] inline ParallelBondLaneOut parallel_bond_lane(const ParallelBondLaneIn& in,
+                                                                     double dt) {
   using detail::V3;
   ParallelBondLaneOut out;
   const V3 d = in.d, n0 = in.n0;
@@ -131,7 +135,8 @@ struct ParallelBondLaneOut {
   const double x = r * (in.sigma_c * area - fn);
   const double y = r * in.tau_c * area - 2.0 * std::abs(mn);
   // Bitwise, not short-circuit: no branch in the SIMD loop.
-  out.broken = (r > 0.0) & ((x <= 0.0) | (16.0 * dot(ms, ms) >= x * x) | (y <= 0.0) | (r2 * dot(fs, fs) >= y * y));
+  out.broken = (r > 0.0) & ((x <= 0.0) | (16.0 * dot(ms, ms) >= x * x) | (y <= 0.0) |
+                            (r2 * dot(fs, fs) >= y * y));
 
   const V3 nxfs = cross(n, fs);
   const V3 moment_b = mn * n + ms;
@@ -157,15 +162,18 @@ struct ParallelBondFailure {
   double sigma = 0, tau = 0, energy = 0;
   bool tensile = false;
 };
-inline ParallelBondFailure parallel_bond_failure(double radius, double kn, double ks, double sigma_c, double tau_c,
-                                                 double fn, const Vec3& fs, double mn, const Vec3& ms, double fn0,
-                                                 const Vec3& fs0, double mn0, const Vec3& ms0) {
+inline ParallelBondFailure parallel_bond_failure(double radius, double kn, double ks,
+                                                 double sigma_c, double tau_c, double fn,
+                                                 const Vec3& fs, double mn, const Vec3& ms,
+                                                 double fn0, const Vec3& fs0, double mn0,
+                                                 const Vec3& ms0) {
   const auto sec = ParallelBondSection::of(radius);
   ParallelBondFailure f;
   f.sigma = fn / sec.area + ms.norm() * radius / sec.inertia;
   f.tau = fs.norm() / sec.area + std::abs(mn) * radius / sec.polar;
   f.tensile = f.sigma / sigma_c >= f.tau / tau_c;
-  f.energy = 0.5 * (parallel_bond_energy(kn, ks, sec, fn, fs, mn, ms) + parallel_bond_energy(kn, ks, sec, fn0, fs0, mn0, ms0));
+  f.energy = 0.5 * (parallel_bond_energy(kn, ks, sec, fn, fs, mn, ms) +
+                    parallel_bond_energy(kn, ks, sec, fn0, fs0, mn0, ms0));
   return f;
 }
 
@@ -180,8 +188,9 @@ inline ParallelBondFailure parallel_bond_failure(double radius, double kn, doubl
     const Vec3& wa, const Vec3& wb, double dt, bool want_energy = true) {
   auto v3 = [](const Vec3& v) { return detail::V3{v.x(), v.y(), v.z()}; };
   auto vec = [](const detail::V3& v) { return Vec3(v.x, v.y, v.z); };
-  const ParallelBondLaneIn in{v3(xb - xa), v3(vb - va), v3(wa), v3(wb), ra, rb, v3(st.normal), v3(st.fs), v3(st.ms),
-                              st.mn, st.rest_length, radius, kn, ks, sigma_c, tau_c};
+  const ParallelBondLaneIn in{
+      v3(xb - xa), v3(vb - va), v3(wa),         v3(wb), ra, rb, v3(st.normal), v3(st.fs),
+      v3(st.ms),   st.mn,       st.rest_length, radius, kn, ks, sigma_c,       tau_c};
   const auto o = parallel_bond_lane(in, dt);
   const double fn0 = st.fn, mn0 = st.mn;
   const Vec3 fs0 = st.fs, ms0 = st.ms;
@@ -194,14 +203,17 @@ inline ParallelBondFailure parallel_bond_failure(double radius, double kn, doubl
   out.contact = xa + o.aa * st.normal;
   out.broken = o.broken;
   if (o.broken) {
-    const auto f = parallel_bond_failure(radius, kn, ks, sigma_c, tau_c, st.fn, st.fs, st.mn, st.ms, fn0, fs0, mn0, ms0);
+    const auto f = parallel_bond_failure(radius, kn, ks, sigma_c, tau_c, st.fn, st.fs, st.mn, st.ms,
+                                         fn0, fs0, mn0, ms0);
     out.sigma = f.sigma;
     out.tau = f.tau;
     out.tensile = f.tensile;
     out.strain_energy = f.energy;
     return out;  // no force
   }
-  if (want_energy) out.strain_energy = parallel_bond_energy(kn, ks, ParallelBondSection::of(radius), st.fn, st.fs, st.mn, st.ms);
+  if (want_energy)
+    out.strain_energy =
+        parallel_bond_energy(kn, ks, ParallelBondSection::of(radius), st.fn, st.fs, st.mn, st.ms);
   out.force_b = vec(o.force_b);
   out.torque_a = vec(o.torque_a);
   out.torque_b = vec(o.torque_b);

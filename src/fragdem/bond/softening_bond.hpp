@@ -90,14 +90,14 @@ struct SofteningEnvelope {
 // The update of one bond, in plain scalar components so that the bond pass can run it over
 // SIMD lanes (engine/softening_bond_forces.cpp).
 struct SofteningBondLaneIn {
-  detail::V3 d;       // xb - xa [m]
-  detail::V3 dv;      // vb - va [m/s] (half-step velocities)
-  detail::V3 wa, wb;  // [rad/s]
-  double ra, rb;      // ball radii [m]
-  detail::V3 n0;      // unit normal of the previous step
-  detail::V3 us;      // shear displacement before the step [m]
-  double un0;         // normal opening before the step [m]
-  double damage;      // D_n before the step
+  detail::V3 d;         // xb - xa [m]
+  detail::V3 dv;        // vb - va [m/s] (half-step velocities)
+  detail::V3 wa, wb;    // [rad/s]
+  double ra, rb;        // ball radii [m]
+  detail::V3 n0;        // unit normal of the previous step
+  detail::V3 us;        // shear displacement before the step [m]
+  double un0;           // normal opening before the step [m]
+  double damage;        // D_n before the step
   double shear_damage;  // D_s before the step
   double kn, ks, fn_max, fs_max, kn_soft, ks_soft;
 };
@@ -108,13 +108,14 @@ struct SofteningBondLaneOut {
   detail::V3 force_b, torque_a, torque_b;  // force on b (a gets the opposite), torques
   double aa;                               // centre of a to the contact point along n [m]
   double dissipated;                       // by damage this step [J]
-  double stored;                           // ((1 - D_n) kn un+^2 + (1 - D_s) ks |us|^2) / 2 after the step [J]
-  double released;                         // a failing bond: its stored energy, mean of before and after [J]
-  bool broken;                             // a damage reached 1: no force acts
-  bool tensile;                            // D_n reached 1 (else D_s did)
+  double stored;    // ((1 - D_n) kn un+^2 + (1 - D_s) ks |us|^2) / 2 after the step [J]
+  double released;  // a failing bond: its stored energy, mean of before and after [J]
+  bool broken;      // a damage reached 1: no force acts
+  bool tensile;     // D_n reached 1 (else D_s did)
 };
 
-[[gnu::always_inline]] inline SofteningBondLaneOut softening_bond_lane(const SofteningBondLaneIn& in, double dt) {
+[[gnu::always_inline]] inline SofteningBondLaneOut softening_bond_lane(
+    const SofteningBondLaneIn& in, double dt) {
   using detail::V3, detail::dot, detail::cross;
   SofteningBondLaneOut out;
   const double dist = std::sqrt(dot(in.d, in.d));
@@ -139,19 +140,21 @@ struct SofteningBondLaneOut {
   // |u_s| (a square root) only where the shear force may be past half its peak: below it the
   // envelope's damage is zero (SofteningEnvelope::damage), the same as computing it.
   const bool shear_low = in.ks * in.ks * us2 < 0.25 * in.fs_max * in.fs_max;
-  const double ds = shear_low ? in.shear_damage : std::max(in.shear_damage, shear.damage(std::sqrt(us2)));
+  const double ds =
+      shear_low ? in.shear_damage : std::max(in.shear_damage, shear.damage(std::sqrt(us2)));
   out.broken = dn >= 1.0 || ds >= 1.0;
   out.tensile = dn >= 1.0;
   // A failed bond carries nothing in either mode.
   const double keep_n = out.broken ? 0.0 : 1.0 - dn, keep_s = out.broken ? 0.0 : 1.0 - ds;
   const double wn1 = in.kn * u1 * u1, ws1 = in.ks * us2;
   out.stored = 0.5 * (keep_n * wn1 + keep_s * ws1);
-  out.dissipated = 0.5 * ((dn - in.damage) * in.kn * u0 * u1 + (ds - in.shear_damage) * in.ks * dot(us0, us));
+  out.dissipated =
+      0.5 * ((dn - in.damage) * in.kn * u0 * u1 + (ds - in.shear_damage) * in.ks * dot(us0, us));
   out.released = 0.25 * ((1.0 - in.damage) * (in.kn * u0 * u0 + wn1) +
                          (1.0 - in.shear_damage) * (in.ks * dot(us0, us0) + ws1));
 
-  const double fn = keep_n * in.kn * u1;    // tension, pulls b towards a
-  const V3 fs = (-keep_s * in.ks) * us;     // on b
+  const double fn = keep_n * in.kn * u1;  // tension, pulls b towards a
+  const V3 fs = (-keep_s * in.ks) * us;   // on b
   const V3 nxfs = cross(n, fs);
   out.n = n;
   out.us = us;

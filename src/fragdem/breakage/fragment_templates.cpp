@@ -50,14 +50,14 @@ FragmentTemplate finish(FragmentTemplate t, bool bonded) {
 FragmentTemplate hybrid17() {
   FragmentTemplate t;
   t.name = "hybrid17";
-  const double a = 0.5;                        // central sphere, centre (0, 0, 1/2)
-  const double r1 = 0.25;                      // ring 1, tangent to plane, mother and centre
+  const double a = 0.5;    // central sphere, centre (0, 0, 1/2)
+  const double r1 = 0.25;  // ring 1, tangent to plane, mother and centre
   const double rho1 = 1 / std::numbers::sqrt2;
   const double k = 1 + 1 / std::numbers::sqrt2;  // 2 cos^2(pi/8)
   const double r2 = (1 + 2 * k - 2 * std::sqrt(k * (k - 1))) / (1 + 8 * k);
-  const double z2 = 1 - 3 * r2;                // from tangency to the mother and the centre
+  const double z2 = 1 - 3 * r2;  // from tangency to the mother and the centre
   const double rho2 = (1 - r2) / std::sqrt(k);
-  for (const double side : {1.0, -1.0}) {      // half 0, then its mirror: same sphere order
+  for (const double side : {1.0, -1.0}) {  // half 0, then its mirror: same sphere order
     add_sphere(t, {0, 0, side * a}, a);
     for (int i = 0; i < 8; ++i) {
       const double phi = i * kPi / 4;
@@ -126,10 +126,14 @@ std::optional<TemplateKind> parse_template_kind(std::string_view name) {
 
 std::string template_kind_name(TemplateKind kind) {
   switch (kind) {
-    case TemplateKind::kHybrid17: return "hybrid17";
-    case TemplateKind::kMcDowellDeBono2: return "mcdowell_de_bono";
-    case TemplateKind::kLoboGuerrero8: return "lobo_guerrero";
-    case TemplateKind::kCiantia14: return "ciantia14";
+    case TemplateKind::kHybrid17:
+      return "hybrid17";
+    case TemplateKind::kMcDowellDeBono2:
+      return "mcdowell_de_bono";
+    case TemplateKind::kLoboGuerrero8:
+      return "lobo_guerrero";
+    case TemplateKind::kCiantia14:
+      return "ciantia14";
   }
   throw std::invalid_argument("template_kind_name: unknown TemplateKind");
 }
@@ -138,10 +142,14 @@ const FragmentTemplate& fragment_template(TemplateKind kind) {
   static const std::array<FragmentTemplate, 4> kTemplates = {hybrid17(), mcdowell_de_bono(),
                                                              lobo_guerrero(), ciantia14()};
   switch (kind) {
-    case TemplateKind::kHybrid17: return kTemplates[0];
-    case TemplateKind::kMcDowellDeBono2: return kTemplates[1];
-    case TemplateKind::kLoboGuerrero8: return kTemplates[2];
-    case TemplateKind::kCiantia14: return kTemplates[3];
+    case TemplateKind::kHybrid17:
+      return kTemplates[0];
+    case TemplateKind::kMcDowellDeBono2:
+      return kTemplates[1];
+    case TemplateKind::kLoboGuerrero8:
+      return kTemplates[2];
+    case TemplateKind::kCiantia14:
+      return kTemplates[3];
   }
   throw std::invalid_argument("fragment_template: unknown TemplateKind");
 }
@@ -175,8 +183,8 @@ std::vector<PlacedSphere> place_template(const FragmentTemplate& tmpl, const Vec
   std::vector<PlacedSphere> out;
   out.reserve(tmpl.spheres.size());
   for (const TemplateSphere& s : tmpl.spheres) {
-    out.push_back({mother_centre + mother_radius * (q * s.centre), mother_radius * s.radius,
-                   s.fragment});
+    out.push_back(
+        {mother_centre + mother_radius * (q * s.centre), mother_radius * s.radius, s.fragment});
   }
   return out;
 }

@@ -79,13 +79,13 @@ struct TemplateSphere {
 };
 
 struct FragmentTemplate {
-  std::string name;                          // scenario keyword
+  std::string name;  // scenario keyword
   std::vector<TemplateSphere> spheres;
-  std::vector<std::pair<int, int>> bonds;    // sphere index pairs (i < j) joined by parallel bonds,
-                                             // always within one fragment
-  double volume_ratio = 0;                   // sum r^3 [-], retained fraction of the mother volume
-  bool bonded = false;                       // true: each fragment is one bonded cluster
-  int fragments = 0;                         // number of separate bodies
+  std::vector<std::pair<int, int>> bonds;  // sphere index pairs (i < j) joined by parallel bonds,
+                                           // always within one fragment
+  double volume_ratio = 0;                 // sum r^3 [-], retained fraction of the mother volume
+  bool bonded = false;                     // true: each fragment is one bonded cluster
+  int fragments = 0;                       // number of separate bodies
 };
 
 enum class TemplateKind { kHybrid17, kMcDowellDeBono2, kLoboGuerrero8, kCiantia14 };

@@ -14,9 +14,12 @@ constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 }  // namespace
 
-std::vector<ReplacementEvent> replace_grains(world::World& world, std::span<const ReplacementRequest> requests,
-                                             const ReplacementOptions& options, std::int32_t& next_cluster) {
-  if (options.fragments == nullptr) throw std::invalid_argument("replace_grains: no fragment template");
+std::vector<ReplacementEvent> replace_grains(world::World& world,
+                                             std::span<const ReplacementRequest> requests,
+                                             const ReplacementOptions& options,
+                                             std::int32_t& next_cluster) {
+  if (options.fragments == nullptr)
+    throw std::invalid_argument("replace_grains: no fragment template");
   const FragmentTemplate& tmpl = *options.fragments;
   if (tmpl.bonded && !options.make_bond)
     throw std::invalid_argument("replace_grains: a bonded template needs make_bond");
@@ -36,13 +39,17 @@ std::vector<ReplacementEvent> replace_grains(world::World& world, std::span<cons
   std::vector<const ReplacementRequest*> request_of;  // per event
   for (const auto& rq : requests) {
     const std::uint32_t s = rq.id < p.next_id() ? p.slot_of(rq.id) : kGone;
-    if (s == kGone) throw std::invalid_argument("replace_grains: no particle with id " + std::to_string(rq.id));
-    if (p.fixed[s]) throw std::invalid_argument("replace_grains: particle " + std::to_string(rq.id) + " is fixed");
+    if (s == kGone)
+      throw std::invalid_argument("replace_grains: no particle with id " + std::to_string(rq.id));
+    if (p.fixed[s])
+      throw std::invalid_argument("replace_grains: particle " + std::to_string(rq.id) +
+                                  " is fixed");
     if (remove_flag[s]) continue;  // asked twice in one batch
     remove_flag[s] = 1;
     const double R = p.radius[s];
     const double density = p.mass[s] / sphere_volume(R);
-    const double frag_density = options.mass_rule == MassRule::kConserve ? density / tmpl.volume_ratio : density;
+    const double frag_density =
+        options.mass_rule == MassRule::kConserve ? density / tmpl.volume_ratio : density;
     ReplacementEvent ev;
     ev.time = world.time;
     ev.step = world.step;
@@ -135,7 +142,8 @@ std::vector<ReplacementEvent> replace_grains(world::World& world, std::span<cons
         const double overlap = p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
         if (overlap <= 0) continue;
         ++ev.neighbour_overlaps;
-        ev.max_overlap_ratio = std::max(ev.max_overlap_ratio, overlap / std::min(p.radius[i], p.radius[j]));
+        ev.max_overlap_ratio =
+            std::max(ev.max_overlap_ratio, overlap / std::min(p.radius[i], p.radius[j]));
       }
     }
   }

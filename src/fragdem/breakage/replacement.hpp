@@ -36,10 +36,10 @@ namespace fragdem::breakage {
 enum class MassRule { kLose, kConserve };
 
 struct ReplacementRequest {
-  std::uint32_t id = 0;            // stable id of the grain
+  std::uint32_t id = 0;  // stable id of the grain
   BreakagePlane plane;
-  double stress = 0;               // criterion stress when it broke [Pa]
-  double strength = 0;             // the grain's strength [Pa]
+  double stress = 0;                      // criterion stress when it broke [Pa]
+  double strength = 0;                    // the grain's strength [Pa]
   std::vector<std::uint32_t> neighbours;  // stable ids of particles near the grain (overlap report)
 };
 
@@ -52,14 +52,14 @@ struct ReplacementOptions {
 
 // What one replacement did (the grain-breakage log, grain_breaks.csv).
 struct ReplacementEvent {
-  double time = 0;                 // [s]
+  double time = 0;  // [s]
   long long step = 0;
-  std::uint32_t id = 0;            // the grain's stable id
-  Vec3 position = Vec3::Zero();    // its centre [m]
-  double diameter = 0;             // [m]
-  int generation = 0;              // the grain's generation (its fragments have generation + 1)
-  double stress = 0, strength = 0; // [Pa]
-  Vec3 normal = Vec3::Zero();      // breakage plane normal
+  std::uint32_t id = 0;             // the grain's stable id
+  Vec3 position = Vec3::Zero();     // its centre [m]
+  double diameter = 0;              // [m]
+  int generation = 0;               // the grain's generation (its fragments have generation + 1)
+  double stress = 0, strength = 0;  // [Pa]
+  Vec3 normal = Vec3::Zero();       // breakage plane normal
   bool plane_degenerate = false;
   double mass_before = 0;          // the grain [kg]
   double mass_after = 0;           // its fragments [kg]
@@ -67,16 +67,18 @@ struct ReplacementEvent {
   std::uint32_t first_new_id = 0;  // fragment spheres have ids first_new_id .. + new_spheres - 1
   std::uint32_t new_spheres = 0;
   std::uint32_t new_bonds = 0;
-  std::uint32_t bonds_removed = 0; // the grain's own bonds (grain inside a bonded fragment)
+  std::uint32_t bonds_removed = 0;       // the grain's own bonds (grain inside a bonded fragment)
   std::uint32_t neighbour_overlaps = 0;  // new sphere - neighbour pairs that overlap
-  double max_overlap_ratio = 0;    // largest overlap / smaller radius among them
-  double energy_change = 0;        // filled by the caller: E_after - E_before of its batch [J]
+  double max_overlap_ratio = 0;          // largest overlap / smaller radius among them
+  double energy_change = 0;  // filled by the caller: E_after - E_before of its batch [J]
 };
 
 // Replaces the grains (all in one edit: slots are renumbered once).  `next_cluster` is the first
 // free cluster id and is advanced.  Throws std::invalid_argument for an unknown id, a fixed
 // particle, or options without a template (or without make_bond for a bonded template).
-std::vector<ReplacementEvent> replace_grains(world::World& world, std::span<const ReplacementRequest> requests,
-                                             const ReplacementOptions& options, std::int32_t& next_cluster);
+std::vector<ReplacementEvent> replace_grains(world::World& world,
+                                             std::span<const ReplacementRequest> requests,
+                                             const ReplacementOptions& options,
+                                             std::int32_t& next_cluster);
 
 }  // namespace fragdem::breakage

@@ -31,9 +31,10 @@ struct TangentialResult {
 };
 
 // Called once per contact per step: always inlined so the kernel keeps its values in registers.
-[[gnu::always_inline]] inline TangentialResult coulomb_spring(Vec3& s, const Vec3& n, const Vec3& vt,
-                                                              double dt, double kt, double eta_t,
-                                                              double mu, double fn_total) {
+[[gnu::always_inline]] inline TangentialResult coulomb_spring(Vec3& s, const Vec3& n,
+                                                              const Vec3& vt, double dt, double kt,
+                                                              double eta_t, double mu,
+                                                              double fn_total) {
   const double sn = s.dot(n);
   if (sn != 0.0) {
     // Keep the spring in the tangent plane as the contact normal turns, magnitude preserved:

@@ -4,8 +4,9 @@
 // Tangential: a Coulomb-limited spring k_s (seed eq. 3.4), contact/coulomb_spring.hpp.
 //
 // Parameters: k_n, k_s [N/m] > 0, constant or from moduli, k = k0 + k_per_radius R*
-// (contact/pair_table.hpp: 4 E R* and 4 G R*, seed eqs. 6.6-6.7); zeta [-] from the restitution e (contact/restitution.hpp).
-// Per-contact state: the elastic tangential displacement (in coulomb_spring).
+// (contact/pair_table.hpp: 4 E R* and 4 G R*, seed eqs. 6.6-6.7); zeta [-] from the restitution e
+// (contact/restitution.hpp). Per-contact state: the elastic tangential displacement (in
+// coulomb_spring).
 #pragma once
 #include <cmath>
 
@@ -15,8 +16,8 @@
 namespace fragdem::contact {
 
 struct Linear {
-  static NormalResponse normal(const PairParams& p, double overlap, double r_eff,
-                               double m_eff, double vn) {
+  static NormalResponse normal(const PairParams& p, double overlap, double r_eff, double m_eff,
+                               double vn) {
     const double kn = p.kn + p.kn_per_radius * r_eff;
     const double ks = p.ks + p.ks_per_radius * r_eff;
     const double eta_n = p.zeta > 0.0 ? 2.0 * p.zeta * std::sqrt(m_eff * kn) : 0.0;

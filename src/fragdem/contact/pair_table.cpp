@@ -14,7 +14,8 @@ using world::LawKind;
 static double series(double a, double b) { return a + b > 0 ? a * b / (a + b) : 0.0; }
 
 static double tangential_damping_ratio(const PairParams& p) {
-  if (p.law == LawKind::kHertzMindlin) return p.e_star > 0 ? std::sqrt(4.0 * p.g_star / p.e_star) : 0.0;
+  if (p.law == LawKind::kHertzMindlin)
+    return p.e_star > 0 ? std::sqrt(4.0 * p.g_star / p.e_star) : 0.0;
   if (p.kn_per_radius > 0) return std::sqrt(p.ks_per_radius / p.kn_per_radius);
   return p.kn > 0 ? std::sqrt(p.ks / p.kn) : 0.0;
 }
@@ -31,7 +32,8 @@ PairParams mix(const world::Material& a, const world::Material& b) {
   p.restitution = std::min(a.restitution, b.restitution);
   if (a.law == LawKind::kHertzMindlin && b.law == LawKind::kHertzMindlin) {
     p.law = LawKind::kHertzMindlin;
-    p.e_star = 1.0 / ((1 - a.poisson * a.poisson) / a.young + (1 - b.poisson * b.poisson) / b.young);
+    p.e_star =
+        1.0 / ((1 - a.poisson * a.poisson) / a.young + (1 - b.poisson * b.poisson) / b.young);
     p.g_star = 1.0 / ((2 - a.poisson) / a.shear_modulus + (2 - b.poisson) / b.shear_modulus);
   } else if (a.stiffness_from_moduli && b.stiffness_from_moduli) {
     p.law = LawKind::kLinear;
@@ -60,7 +62,8 @@ PairParams mix(const world::Material& a, const world::Material& b) {
 PairTable::PairTable(const world::World& world) : n_(world.materials.size()) {
   table_.resize(n_ * n_);
   for (std::size_t i = 0; i < n_; ++i)
-    for (std::size_t j = 0; j < n_; ++j) table_[i * n_ + j] = mix(world.materials[i], world.materials[j]);
+    for (std::size_t j = 0; j < n_; ++j)
+      table_[i * n_ + j] = mix(world.materials[i], world.materials[j]);
   for (const auto& o : world.overrides) {
     for (int flip = 0; flip < 2; ++flip) {
       const std::size_t i = static_cast<std::size_t>(flip ? o.material_b : o.material_a);
@@ -78,11 +81,11 @@ PairTable::PairTable(const world::World& world) : n_(world.materials.size()) {
   for (std::size_t i = 0; i < n_; ++i)
     for (std::size_t j = i; j < n_; ++j)
       if (table_[i * n_ + j].undefined)
-        throw std::invalid_argument("materials \"" + world.materials[i].name + "\" and \"" +
-                                    world.materials[j].name +
-                                    "\" define their linear stiffness differently (one from `young`, the other "
-                                    "from `kn` or the hertz-mindlin law), so their contact stiffness is undefined; "
-                                    "give both the same form, or an [[interaction]] with kn and ks for the pair");
+        throw std::invalid_argument(
+            "materials \"" + world.materials[i].name + "\" and \"" + world.materials[j].name +
+            "\" define their linear stiffness differently (one from `young`, the other "
+            "from `kn` or the hertz-mindlin law), so their contact stiffness is undefined; "
+            "give both the same form, or an [[interaction]] with kn and ks for the pair");
 }
 
 bool PairTable::uniform_law(world::LawKind* law) const {

@@ -27,6 +27,8 @@ inline std::mt19937_64 random_stream(std::uint64_t seed, std::string_view stream
 
 // Uniform in [0, 1) from the top 53 bits of one engine output: the same numbers with every
 // standard library (std::uniform_real_distribution's algorithm is implementation-defined).
-inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+inline double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 }  // namespace fragdem

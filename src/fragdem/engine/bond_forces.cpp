@@ -26,10 +26,56 @@ namespace {
 
 constexpr std::size_t kChunk = 64;
 // Rows of the gathered inputs and of the outputs of one chunk (one bond per column).
-enum In : int { kDx, kDy, kDz, kDvx, kDvy, kDvz, kWax, kWay, kWaz, kWbx, kWby, kWbz, kRa, kRb,
-                kN0x, kN0y, kN0z, kFsx, kFsy, kFsz, kMsx, kMsy, kMsz, kInRows };
-enum Out : int { kNx, kNy, kNz, kOfsx, kOfsy, kOfsz, kOmsx, kOmsy, kOmsz, kFbx, kFby, kFbz,
-                 kTax, kTay, kTaz, kTbx, kTby, kTbz, kAa, kOfn, kOmn, kOutRows };
+enum In : int {
+  kDx,
+  kDy,
+  kDz,
+  kDvx,
+  kDvy,
+  kDvz,
+  kWax,
+  kWay,
+  kWaz,
+  kWbx,
+  kWby,
+  kWbz,
+  kRa,
+  kRb,
+  kN0x,
+  kN0y,
+  kN0z,
+  kFsx,
+  kFsy,
+  kFsz,
+  kMsx,
+  kMsy,
+  kMsz,
+  kInRows
+};
+enum Out : int {
+  kNx,
+  kNy,
+  kNz,
+  kOfsx,
+  kOfsy,
+  kOfsz,
+  kOmsx,
+  kOmsy,
+  kOmsz,
+  kFbx,
+  kFby,
+  kFbz,
+  kTax,
+  kTay,
+  kTaz,
+  kTbx,
+  kTby,
+  kTbz,
+  kAa,
+  kOfn,
+  kOmn,
+  kOutRows
+};
 struct alignas(64) BondChunk {
   double in[kInRows][kChunk];
   double out[kOutRows][kChunk];
@@ -69,9 +115,11 @@ Engine::BondThreadSpan Engine::begin_bond_thread(std::size_t t) {
   BondThreadSpan s;
   // This thread's bonds: lower slot in [begin, end).
   s.lo = static_cast<std::size_t>(
-      std::lower_bound(b.slot_a.begin(), b.slot_a.end(), static_cast<std::uint32_t>(range.begin)) - b.slot_a.begin());
+      std::lower_bound(b.slot_a.begin(), b.slot_a.end(), static_cast<std::uint32_t>(range.begin)) -
+      b.slot_a.begin());
   s.hi = static_cast<std::size_t>(
-      std::lower_bound(b.slot_a.begin(), b.slot_a.end(), static_cast<std::uint32_t>(range.end)) - b.slot_a.begin());
+      std::lower_bound(b.slot_a.begin(), b.slot_a.end(), static_cast<std::uint32_t>(range.end)) -
+      b.slot_a.begin());
   std::uint32_t reach = static_cast<std::uint32_t>(range.end);
   for (std::size_t k = s.lo; k < s.hi; ++k) reach = std::max(reach, b.slot_b[k] + 1u);
   auto& f_over_v = bond_force_over_[t];
@@ -185,9 +233,9 @@ void Engine::parallel_bond_pass() {
           const Vec3 ms0(c.in[kMsx][l], c.in[kMsy][l], c.in[kMsz][l]);
           const Vec3 fs1(out[kOfsx][l], out[kOfsy][l], out[kOfsz][l]);
           const Vec3 ms1(out[kOmsx][l], out[kOmsy][l], out[kOmsz][l]);
-          const auto fail = bond::parallel_bond_failure(bond_r[k], bond_kn[k], bond_ks[k], sigma_c[k], tau_c[k],
-                                                        out[kOfn][l], fs1, out[kOmn][l], ms1, bond_fn[k], fs0,
-                                                        bond_mn[k], ms0);
+          const auto fail = bond::parallel_bond_failure(
+              bond_r[k], bond_kn[k], bond_ks[k], sigma_c[k], tau_c[k], out[kOfn][l], fs1,
+              out[kOmn][l], ms1, bond_fn[k], fs0, bond_mn[k], ms0);
           bond_fn[k] = out[kOfn][l];
           bond_mn[k] = out[kOmn][l];
           b.normal[k] = Vec3(out[kNx][l], out[kNy][l], out[kNz][l]);
@@ -225,8 +273,9 @@ void Engine::parallel_bond_pass() {
           t_over[j] += tb;
         }
         if (diag) {
-          strain += bond::parallel_bond_energy(bond_kn[k], bond_ks[k], bond::ParallelBondSection::of(bond_r[k]),
-                                               bond_fn[k], b.fs[k], bond_mn[k], b.ms[k]);
+          strain += bond::parallel_bond_energy(bond_kn[k], bond_ks[k],
+                                               bond::ParallelBondSection::of(bond_r[k]), bond_fn[k],
+                                               b.fs[k], bond_mn[k], b.ms[k]);
           force_sum += fb.norm();
         }
         if (scaled) {
@@ -234,7 +283,8 @@ void Engine::parallel_bond_pass() {
           const auto sec = bond::ParallelBondSection::of(bond_r[k]);
           const double kt = (bond_kn[k] + bond_ks[k]) * sec.area;
           const double a = 0.5 * (radius[i] + radius[j]);
-          const double krot = bond_ks[k] * sec.area * a * a + bond_kn[k] * sec.inertia + bond_ks[k] * sec.polar;
+          const double krot =
+              bond_ks[k] * sec.area * a * a + bond_kn[k] * sec.inertia + bond_ks[k] * sec.polar;
           ks_sum[i] += kt;
           ks_sum[j] += kt;
           kr_sum[i] += krot;

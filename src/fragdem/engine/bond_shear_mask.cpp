@@ -32,7 +32,8 @@ void Engine::refresh_bond_shear_mask() {
   bond_shear_mask_.clear();
   bond_shear_mask_revision_ = b.revision();
   if (b.model != world::BondModel::kSoftening ||
-      std::all_of(b.contact_shear.begin(), b.contact_shear.end(), [](std::uint8_t on) { return on != 0; }))
+      std::all_of(b.contact_shear.begin(), b.contact_shear.end(),
+                  [](std::uint8_t on) { return on != 0; }))
     return;
   const auto& pl = list_.pairs;
   if (pl.offset.empty()) return;

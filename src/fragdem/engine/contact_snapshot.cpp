@@ -4,7 +4,8 @@
 
 namespace fragdem::engine {
 
-ParticleContacts gather_particle_contacts(const Engine& engine, std::span<const std::uint8_t> include) {
+ParticleContacts gather_particle_contacts(const Engine& engine,
+                                          std::span<const std::uint8_t> include) {
   if (!engine.contact_forces_current())
     throw std::logic_error("gather_particle_contacts: the last step did not record contact forces");
   const auto& world = engine.world();
@@ -54,7 +55,8 @@ ParticleContacts gather_particle_contacts(const Engine& engine, std::span<const 
     const std::uint32_t i = wl.particle[k];
     if (wf[k].squaredNorm() == 0 || !wanted(i)) continue;
     const auto geo = world.walls[wl.wall[k]].probe(p.x[i], p.radius[i], 0.0);
-    const Vec3 point = geo ? Vec3(p.x[i] - (p.radius[i] - 0.5 * geo->overlap) * geo->normal) : p.x[i];
+    const Vec3 point =
+        geo ? Vec3(p.x[i] - (p.radius[i] - 0.5 * geo->overlap) * geo->normal) : p.x[i];
     out.contacts[fill[i]++] = {point, wf[k]};
   }
   for (std::size_t k = 0; k < b.size(); ++k) {

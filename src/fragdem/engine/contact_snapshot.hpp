@@ -32,6 +32,7 @@ struct ParticleContacts {
 // include[slot] != 0 selects the particles whose contacts are gathered (empty: all).  Requires
 // engine.contact_forces_current() (request_contact_forces() before the step); throws
 // std::logic_error otherwise.
-ParticleContacts gather_particle_contacts(const Engine& engine, std::span<const std::uint8_t> include = {});
+ParticleContacts gather_particle_contacts(const Engine& engine,
+                                          std::span<const std::uint8_t> include = {});
 
 }  // namespace fragdem::engine

@@ -27,7 +27,8 @@ struct DissipativeForces {
   // Adds `overflow` (entries for slots first, first + 1, ...) into these sums.
   void add(const DissipativeForces& overflow, std::size_t first) {
     for (int k = 0; k < kKinds; ++k)
-      for (std::size_t i = 0; i < overflow.sum[k].size(); ++i) sum[k][first + i] += overflow.sum[k][i];
+      for (std::size_t i = 0; i < overflow.sum[k].size(); ++i)
+        sum[k][first + i] += overflow.sum[k][i];
   }
 };
 

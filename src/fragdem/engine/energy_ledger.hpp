@@ -16,11 +16,11 @@ struct EnergyLedger {
   // Released by bonds when they failed, and dissipated by the damage of softening bonds as
   // they soften (bond/softening_bond.hpp): a softening bond pulled to failure books G_f A0.
   double bond_breakage = 0;
-  double friction = 0;               // dissipated by Coulomb slip
-  double viscous = 0;                // dissipated by normal and tangential dashpots
-  double local_damping = 0;          // dissipated by Cundall's local non-viscous damping
-  double boundary_work = 0;          // done by walls and imposed-velocity particles
-  double gravity_work = 0;           // done by gravity on free particles
+  double friction = 0;       // dissipated by Coulomb slip
+  double viscous = 0;        // dissipated by normal and tangential dashpots
+  double local_damping = 0;  // dissipated by Cundall's local non-viscous damping
+  double boundary_work = 0;  // done by walls and imposed-velocity particles
+  double gravity_work = 0;   // done by gravity on free particles
   // Removed by replacement breakage (seed ch. 4): the kinetic + stored energy of the system just
   // before the grains were replaced minus just after, summed over events.  Positive when the
   // replaced grains' contact energy and the lost mass's kinetic energy exceed the energy of the
@@ -41,12 +41,14 @@ struct EnergyLedger {
   // energy.  Not cumulative: the values of the last force evaluation (engine.cpp, above
   // pair_forces).
   double viscous_in_flight = 0, local_in_flight = 0;
-  double initial = 0;                // kinetic + strain at the start
+  double initial = 0;  // kinetic + strain at the start
 
   [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
   [[nodiscard]] double damping() const { return viscous + local_damping; }
   [[nodiscard]] double stored() const { return strain + bond_strain; }
-  [[nodiscard]] double dissipated() const { return friction + viscous + local_damping + bond_breakage + replacement; }
+  [[nodiscard]] double dissipated() const {
+    return friction + viscous + local_damping + bond_breakage + replacement;
+  }
   [[nodiscard]] double residual() const {
     return boundary_work + gravity_work + mass_scaling + spring_stiffening + initial -
            (kinetic() + stored() + dissipated() - viscous_in_flight - local_in_flight);

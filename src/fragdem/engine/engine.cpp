@@ -76,7 +76,8 @@ void Engine::initialise() {
   }
   if (p.size() == 0 && world_.walls.empty()) domain_lo_ = domain_hi_ = Vec3::Zero();
   const double size = (domain_hi_ - domain_lo_).maxCoeff();
-  const double margin = opt_.domain_margin > 0 ? opt_.domain_margin : std::max(10.0 * size, 100.0 * rmax);
+  const double margin =
+      opt_.domain_margin > 0 ? opt_.domain_margin : std::max(10.0 * size, 100.0 * rmax);
   domain_lo_ -= Vec3::Constant(margin);
   domain_hi_ += Vec3::Constant(margin);
 
@@ -97,7 +98,8 @@ void Engine::initialise() {
   ledger_.viscous -= ledger_.viscous_in_flight;
   ledger_.local_damping -= ledger_.local_in_flight;
   ledger_.viscous_in_flight = ledger_.local_in_flight = 0;
-  increment_dt_ = 0.0;  // the state as it stands: no spring increment or dissipation for a step not taken
+  increment_dt_ =
+      0.0;  // the state as it stands: no spring increment or dissipation for a step not taken
   compute_forces();
   increment_dt_ = dt_;
   compute_kinetic();
@@ -171,8 +173,9 @@ void Engine::compute_kinetic() {
     for (std::size_t i = 0; i < n; ++i) {
       // Under density scaling the fictitious masses are the ones the dynamics use.
       const double m = scaled && scaled_inv_mass_[i] > 0 ? 1.0 / scaled_inv_mass_[i] : p.mass[i];
-      const double inertia = scaled && scaled_inv_inertia_[i] > 0 ? 1.0 / scaled_inv_inertia_[i]
-                                                                  : 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
+      const double inertia = scaled && scaled_inv_inertia_[i] > 0
+                                 ? 1.0 / scaled_inv_inertia_[i]
+                                 : 0.4 * p.mass[i] * p.radius[i] * p.radius[i];
       kt += 0.5 * m * p.v[i].squaredNorm();
       kr += 0.5 * inertia * p.w[i].squaredNorm();
     }
@@ -205,7 +208,8 @@ void Engine::update_walls() {
 
 void Engine::step(bool diagnostics) {
   const bool record = record_contacts_;
-  want_diagnostics_ = diagnostics || record;  // the contact record is written by the diagnostic pass
+  want_diagnostics_ =
+      diagnostics || record;  // the contact record is written by the diagnostic pass
   first_half();
   update_walls();
   if (list_.needs_rebuild(world_.particles, world_.walls)) {
@@ -257,9 +261,11 @@ void Engine::compute_forces() {
   if (opt_.density_scaling) {
     diag ? pair_forces<void, true, true>() : pair_forces<void, true, false>();
   } else if (uniform && law == LawKind::kHertzMindlin) {
-    diag ? pair_forces<contact::HertzMindlin, false, true>() : pair_forces<contact::HertzMindlin, false, false>();
+    diag ? pair_forces<contact::HertzMindlin, false, true>()
+         : pair_forces<contact::HertzMindlin, false, false>();
   } else if (uniform && law == LawKind::kLinear) {
-    diag ? pair_forces<contact::Linear, false, true>() : pair_forces<contact::Linear, false, false>();
+    diag ? pair_forces<contact::Linear, false, true>()
+         : pair_forces<contact::Linear, false, false>();
   } else {
     diag ? pair_forces<void, false, true>() : pair_forces<void, false, false>();
   }
@@ -296,11 +302,13 @@ void Engine::compute_forces() {
   diag_.contacts = contacts;
   // Bonds carry load like contacts: both enter the mean force of the unbalanced-force ratio.
   const std::size_t carriers = contacts + diag_.bonds;
-  if (diag) diag_.mean_contact_force = carriers ? (fsum + bond_fsum) / static_cast<double>(carriers) : 0.0;
+  if (diag)
+    diag_.mean_contact_force = carriers ? (fsum + bond_fsum) / static_cast<double>(carriers) : 0.0;
   diag_.max_overlap_ratio = ratio;
   if (ratio > opt_.max_overlap_ratio) {
-    const auto& worst = *std::max_element(tally_.begin(), tally_.end(),
-                                          [](const auto& a, const auto& b) { return a.max_ratio < b.max_ratio; });
+    const auto& worst =
+        *std::max_element(tally_.begin(), tally_.end(),
+                          [](const auto& a, const auto& b) { return a.max_ratio < b.max_ratio; });
     std::ostringstream msg;
     msg << "overlap of " << ratio << " x the smaller radius between particle id "
         << world_.particles.id[worst.worst_i];
@@ -308,7 +316,8 @@ void Engine::compute_forces() {
       msg << " and a wall";
     else
       msg << " and particle id " << world_.particles.id[worst.worst_j];
-    msg << " at step " << world_.step + 1 << " (limit run.max_overlap_ratio = " << opt_.max_overlap_ratio
+    msg << " at step " << world_.step + 1
+        << " (limit run.max_overlap_ratio = " << opt_.max_overlap_ratio
         << "): the time step is probably too large for the contact stiffness, or the "
            "loading too fast";
     throw InstabilityError(msg.str());
@@ -335,8 +344,9 @@ void Engine::compute_forces() {
 // one step earlier: d delta/dt = -v_n).  Exact for the engine's stored energy k_t |s|^2 / 2
 // up to that estimate of delta_before; zero for a constant k_t.
 template <class L>
-[[gnu::always_inline]] inline double spring_stiffening(const contact::PairParams& pp, const Vec3& s, double kt,
-                                                       double overlap, double vn, double r_eff, double dt) {
+[[gnu::always_inline]] inline double spring_stiffening(const contact::PairParams& pp, const Vec3& s,
+                                                       double kt, double overlap, double vn,
+                                                       double r_eff, double dt) {
   const double s2 = s.squaredNorm();
   if (s2 == 0.0) return 0.0;
   return 0.5 * s2 * (kt - L::tangential_stiffness(pp, overlap + vn * dt, r_eff));
@@ -347,12 +357,14 @@ template <class L>
 struct MixedLaw {
   static contact::NormalResponse normal(const contact::PairParams& pp, double overlap, double r_eff,
                                         double m_eff, double vn) {
-    return pp.law == LawKind::kLinear ? contact::Linear::normal(pp, overlap, r_eff, m_eff, vn)
-                                      : contact::HertzMindlin::normal(pp, overlap, r_eff, m_eff, vn);
+    return pp.law == LawKind::kLinear
+               ? contact::Linear::normal(pp, overlap, r_eff, m_eff, vn)
+               : contact::HertzMindlin::normal(pp, overlap, r_eff, m_eff, vn);
   }
   static double tangential_stiffness(const contact::PairParams& pp, double overlap, double r_eff) {
-    return pp.law == LawKind::kLinear ? contact::Linear::tangential_stiffness(pp, overlap, r_eff)
-                                      : contact::HertzMindlin::tangential_stiffness(pp, overlap, r_eff);
+    return pp.law == LawKind::kLinear
+               ? contact::Linear::tangential_stiffness(pp, overlap, r_eff)
+               : contact::HertzMindlin::tangential_stiffness(pp, overlap, r_eff);
   }
 };
 
@@ -374,7 +386,8 @@ void Engine::pair_forces() {
   const double dt = increment_dt_;  // spring increments and dissipation
   const double limit = opt_.max_overlap_ratio;
   Vec3* record = record_contacts_ && pair_force_.size() == pl.size() ? pair_force_.data() : nullptr;
-  const std::uint8_t* bond_shear_only = bond_shear_mask_.empty() ? nullptr : bond_shear_mask_.data();
+  const std::uint8_t* bond_shear_only =
+      bond_shear_mask_.empty() ? nullptr : bond_shear_mask_.data();
 #pragma omp parallel num_threads(threads_)
   {
     const int t = thread_index();
@@ -396,8 +409,10 @@ void Engine::pair_forces() {
       dissipative_.clear(range.begin, range.end);
       dis_over.clear(0, range.overflow_end - range.end);
     }
-    std::fill(thread_force_[static_cast<std::size_t>(t)].begin(), thread_force_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
-    std::fill(thread_torque_[static_cast<std::size_t>(t)].begin(), thread_torque_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
+    std::fill(thread_force_[static_cast<std::size_t>(t)].begin(),
+              thread_force_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
+    std::fill(thread_torque_[static_cast<std::size_t>(t)].begin(),
+              thread_torque_[static_cast<std::size_t>(t)].end(), Vec3::Zero());
     double* ks = kScaled ? stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
     double* kr = kScaled ? rot_stiffness_sum_.data() + static_cast<std::size_t>(t) * n : nullptr;
     ThreadTally tally{};
@@ -427,7 +442,8 @@ void Engine::pair_forces() {
         const double inv_sum = inv_mi + inv_mass[j];
         // 1/dist, R* = R_i R_j / (R_i + R_j) and m* = 1 / (1/m_i + 1/m_j) from one division
         // (divisions and square roots bound this loop): with D = dist (R_i + R_j) (1/m_i + 1/m_j),
-        // 1/dist = (R_i + R_j)(1/m_i + 1/m_j)/D, 1/(R_i + R_j) = dist (1/m_i + 1/m_j)/D, m* = dist (R_i + R_j)/D.
+        // 1/dist = (R_i + R_j)(1/m_i + 1/m_j)/D, 1/(R_i + R_j) = dist (1/m_i + 1/m_j)/D, m* = dist
+        // (R_i + R_j)/D.
         double inv_dist, r_eff, m_eff;
         if (inv_sum > 0) {
           const double inv_d = 1.0 / (dist * rsum * inv_sum);
@@ -439,7 +455,7 @@ void Engine::pair_forces() {
           r_eff = ri * rj / rsum;
           m_eff = 0.0;
         }
-        const Vec3 nrm = d * inv_dist;  // from i to j
+        const Vec3 nrm = d * inv_dist;                                  // from i to j
         const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;  // centre to contact point
         const Vec3 v_rel = v[j] - vi - (aj * w[j] + ai * wi).cross(nrm);
         const double vn = v_rel.dot(nrm);
@@ -526,7 +542,8 @@ void Engine::pair_forces() {
       p.f[r.end + k] += bf[k];
       p.torque[r.end + k] += bt[k];
     }
-    if (opt_.exact_dissipation) dissipative_.add(thread_dissipative_[static_cast<std::size_t>(t)], r.end);
+    if (opt_.exact_dissipation)
+      dissipative_.add(thread_dissipative_[static_cast<std::size_t>(t)], r.end);
   }
 }
 
@@ -548,9 +565,12 @@ void Engine::update_thread_ranges() {
     // Contiguous ranges holding equal numbers of list entries.
     std::size_t end = n;
     if (t + 1 < threads_) {
-      const std::size_t target = total / static_cast<std::size_t>(threads_) * static_cast<std::size_t>(t + 1);
-      end = static_cast<std::size_t>(std::lower_bound(pl.offset.begin(), pl.offset.begin() + static_cast<std::ptrdiff_t>(n), target) -
-                                     pl.offset.begin());
+      const std::size_t target =
+          total / static_cast<std::size_t>(threads_) * static_cast<std::size_t>(t + 1);
+      end = static_cast<std::size_t>(
+          std::lower_bound(pl.offset.begin(), pl.offset.begin() + static_cast<std::ptrdiff_t>(n),
+                           target) -
+          pl.offset.begin());
       end = std::max(end, begin);
     }
     std::size_t reach = end;
@@ -630,8 +650,10 @@ void Engine::wall_forces() {
     const auto& pp = table_(p.material[i], w.material);
     const auto nr = MixedLaw::normal(pp, overlap, ri, m_eff, vn);
     const double fn = nr.force_elastic + nr.force_damping;
-    tally.stiffening += spring_stiffening<MixedLaw>(pp, wl.shear[k], nr.kt, overlap, vn, ri, increment_dt_);
-    const auto tr = contact::coulomb_spring(wl.shear[k], nrm, vt, increment_dt_, nr.kt, nr.eta_t, pp.friction, fn);
+    tally.stiffening +=
+        spring_stiffening<MixedLaw>(pp, wl.shear[k], nr.kt, overlap, vn, ri, increment_dt_);
+    const auto tr = contact::coulomb_spring(wl.shear[k], nrm, vt, increment_dt_, nr.kt, nr.eta_t,
+                                            pp.friction, fn);
     const Vec3 fs = fn * nrm + tr.force;  // on the sphere
     if (record) wall_force_[k] = fs;
     p.f[i] += fs;
@@ -649,7 +671,8 @@ void Engine::wall_forces() {
       dis[DissipativeForces::kDashpotTorque][i] += (-ai * nrm).cross(tr.damping_force);
       wall_dashpot_power += fd.dot(w.velocity);
     } else {
-      wall_dashpot_power -= nr.force_damping * vn + tr.damping_force.dot(vt);  // half-step, v_c relative
+      wall_dashpot_power -=
+          nr.force_damping * vn + tr.damping_force.dot(vt);  // half-step, v_c relative
     }
     tally.slip += tr.slip;
     tally.force_sum += fs.norm();
@@ -744,7 +767,8 @@ void Engine::body_forces() {
     tally.local_in_flight = local_in_flight;
     tally.free_count = free_count;
   }
-  double local_power = 0, unbalanced = 0, mass = 0, dashpot_power = 0, in_flight = 0, local_in_flight = 0;
+  double local_power = 0, unbalanced = 0, mass = 0, dashpot_power = 0, in_flight = 0,
+         local_in_flight = 0;
   std::size_t free_count = 0;
   for (const auto& t : tally_) {  // thread order: deterministic
     local_power += t.local_power;
@@ -799,7 +823,8 @@ void Engine::update_density_scaling() {
     // The half-kicks before and after this point use the old and the new mass on the same
     // velocity v(n+1/2): the kinetic energy jumps by dm |v|^2 / 2 with no force doing work.
     // A zero entry is a mass not yet set (initialise, a particle change): nothing to book.
-    if (scaled_inv_mass_[i] > 0) gained += 0.5 * (m - 1.0 / scaled_inv_mass_[i]) * p.v[i].squaredNorm();
+    if (scaled_inv_mass_[i] > 0)
+      gained += 0.5 * (m - 1.0 / scaled_inv_mass_[i]) * p.v[i].squaredNorm();
     if (scaled_inv_inertia_[i] > 0)
       gained += 0.5 * (inertia - 1.0 / scaled_inv_inertia_[i]) * p.w[i].squaredNorm();
     scaled_inv_mass_[i] = 1.0 / m;

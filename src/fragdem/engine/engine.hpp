@@ -21,32 +21,32 @@
 namespace fragdem::engine {
 
 struct EngineOptions {
-  double dt = 0;              // [s]; <= 0: auto (dt_safety x critical step)
+  double dt = 0;  // [s]; <= 0: auto (dt_safety x critical step)
   double dt_safety = 0.2;
-  double skin = -1;           // Verlet skin [m]; < 0: 0.2 x the smallest radius
+  double skin = -1;  // Verlet skin [m]; < 0: 0.2 x the smallest radius
   int threads = 1;
   // Below this many particles per thread the run uses fewer threads: fork/join and the
   // per-thread buffers cost more than they save on small systems.
   int min_particles_per_thread = 2000;
-  int sort_every = 20;        // spatial sort every N neighbour rebuilds (0 = never)
+  int sort_every = 20;  // spatial sort every N neighbour rebuilds (0 = never)
   bool density_scaling = false;
   // Dashpot dissipation booked exactly for the integrator (per-particle sums, engine.cpp above
   // pair_forces); false books it at the half-step velocity, first order in dt, and saves the
   // per-contact accumulation (about 15 % of a damped granular settle).
   bool exact_dissipation = true;
   double max_overlap_ratio = 0.5;  // overlap / smaller radius beyond which the run fails
-  double domain_margin = -1;  // particles farther than this outside the initial box escape [m]
+  double domain_margin = -1;       // particles farther than this outside the initial box escape [m]
 };
 
 // Per-step diagnostics that the force pass produces anyway.
 struct StepDiagnostics {
-  std::size_t contacts = 0;        // touching sphere-sphere and sphere-wall pairs
-  double mean_contact_force = 0;   // [N]
-  double mean_unbalanced_force = 0;// mean |resultant| over free particles [N]
-  double mean_weight = 0;          // mean m |g| over free particles [N]
-  double max_overlap_ratio = 0;    // max delta / min(R_i, R_j)
-  std::size_t bonds = 0;           // intact bonds after the step
-  std::size_t bonds_broken = 0;    // bonds that failed during the step
+  std::size_t contacts = 0;          // touching sphere-sphere and sphere-wall pairs
+  double mean_contact_force = 0;     // [N]
+  double mean_unbalanced_force = 0;  // mean |resultant| over free particles [N]
+  double mean_weight = 0;            // mean m |g| over free particles [N]
+  double max_overlap_ratio = 0;      // max delta / min(R_i, R_j)
+  std::size_t bonds = 0;             // intact bonds after the step
+  std::size_t bonds_broken = 0;      // bonds that failed during the step
   // Density scaling: the masses the dynamics use over the real masses, summed over the free
   // particles (1 without scaling).  Reported so that a quasi-static run shows how much
   // fictitious inertia it needed, e.g. for the small balls of fragment clusters.
@@ -120,7 +120,9 @@ class Engine {
   void request_contact_forces() { record_contacts_ = true; }
   // True when the last step recorded them: pair_force()[k] is the force on partner j of list
   // entry k (zero when the pair does not touch), wall_force()[k] the force on the sphere.
-  [[nodiscard]] bool contact_forces_current() const { return contacts_recorded_step_ == world_.step; }
+  [[nodiscard]] bool contact_forces_current() const {
+    return contacts_recorded_step_ == world_.step;
+  }
   [[nodiscard]] const std::vector<Vec3>& pair_force() const { return pair_force_; }
   [[nodiscard]] const std::vector<Vec3>& wall_force() const { return wall_force_; }
 
@@ -148,10 +150,10 @@ class Engine {
   void compute_forces();
   template <class Law, bool kScaled, bool kDiag>
   void pair_forces();
-  void bond_forces();         // bond_forces.cpp: dispatches on the store's model
+  void bond_forces();  // bond_forces.cpp: dispatches on the store's model
   struct BondThreadSpan {
-    std::size_t lo = 0, hi = 0, end = 0;    // the thread's bonds [lo, hi); its slot range's end
-    Vec3* f_over = nullptr;                 // overflow buffers, indexed by slot (>= end)
+    std::size_t lo = 0, hi = 0, end = 0;  // the thread's bonds [lo, hi); its slot range's end
+    Vec3* f_over = nullptr;               // overflow buffers, indexed by slot (>= end)
     Vec3* t_over = nullptr;
   };
   BondThreadSpan begin_bond_thread(std::size_t t);
@@ -196,18 +198,18 @@ class Engine {
   std::vector<ThreadRange> ranges_;
   long long ranges_build_ = -1;
   std::vector<std::vector<Vec3>> thread_force_, thread_torque_;  // overflow buffers
-  DissipativeForces dissipative_;                   // per particle; body_forces books them
+  DissipativeForces dissipative_;                      // per particle; body_forces books them
   std::vector<DissipativeForces> thread_dissipative_;  // overflow buffers
   std::vector<double> stiffness_sum_, rot_stiffness_sum_;
   std::vector<double> scaled_inv_mass_, scaled_inv_inertia_;
   struct ThreadTally {
     double strain = 0, force_sum = 0, max_ratio = 0;
-    double gravity_work = 0, constraint_work = 0;  // integrator partial sums
+    double gravity_work = 0, constraint_work = 0;           // integrator partial sums
     double local_power = 0, unbalanced = 0, free_mass = 0;  // body-force partial sums
-    double stiffening = 0;     // spring_stiffening of the ledger, this step [J]
-    double dashpot_power = 0;  // at the end-of-step velocity (body_forces)
+    double stiffening = 0;                      // spring_stiffening of the ledger, this step [J]
+    double dashpot_power = 0;                   // at the end-of-step velocity (body_forces)
     double in_flight = 0, local_in_flight = 0;  // the next half-kick's share (dashpots, local)
-    double slip = 0;           // dissipated by sliding this step [J]
+    double slip = 0;                            // dissipated by sliding this step [J]
     double kinetic_translational = 0, kinetic_rotational = 0;
     double bond_strain = 0, bond_force_sum = 0;
     double bond_dissipated = 0;  // by softening-bond damage this step [J]
@@ -233,8 +235,8 @@ class Engine {
   // The step over which springs are incremented and dissipation is integrated: dt in a step,
   // 0 while (re)initialising, which evaluates the forces of the state as it stands.
   double increment_dt_ = 0;
-  bool dt_set_ = false;                 // set_dt() was called
-  bool record_contacts_ = false;        // set by request_contact_forces(), for one step
+  bool dt_set_ = false;           // set_dt() was called
+  bool record_contacts_ = false;  // set by request_contact_forces(), for one step
   long long contacts_recorded_step_ = -1;
   std::vector<Vec3> pair_force_, wall_force_;
 };

@@ -8,7 +8,8 @@
 namespace fragdem::engine {
 
 Engine::State Engine::state() const {
-  return {dt_, dt_set_, ledger_, diag_, domain_lo_, domain_hi_, scaled_inv_mass_, scaled_inv_inertia_};
+  return {dt_,        dt_set_,    ledger_,          diag_,
+          domain_lo_, domain_hi_, scaled_inv_mass_, scaled_inv_inertia_};
 }
 
 void Engine::restore(const State& s) {

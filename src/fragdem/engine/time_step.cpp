@@ -33,7 +33,8 @@ double critical_step(const world::World& world, const contact::PairTable& table)
       } else {
         // From moduli, k grows with R* <= R_i (a wall contact has R* = R_i).
         const double r = p.radius[i];
-        best = std::min(best, std::sqrt(p.mass[i] / std::max(pp.kn + pp.kn_per_radius * r, pp.ks + pp.ks_per_radius * r)));
+        best = std::min(best, std::sqrt(p.mass[i] / std::max(pp.kn + pp.kn_per_radius * r,
+                                                             pp.ks + pp.ks_per_radius * r)));
       }
     }
   }
@@ -45,12 +46,14 @@ double critical_step(const world::World& world, const contact::PairTable& table)
   const bool softening = b.model == world::BondModel::kSoftening;
   for (std::size_t k = 0; k < b.size(); ++k) {
     const std::uint32_t i = p.slot_of(b.id_a[k]), j = p.slot_of(b.id_b[k]);
-    const auto sec = softening ? bond::ParallelBondSection{1.0, 0.0, 0.0} : bond::ParallelBondSection::of(b.radius[k]);
+    const auto sec = softening ? bond::ParallelBondSection{1.0, 0.0, 0.0}
+                               : bond::ParallelBondSection::of(b.radius[k]);
     const auto& pp = table(p.material[i], p.material[j]);
     const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-    const double k_contact = pp.law == world::LawKind::kLinear
-                                 ? std::max(pp.kn + pp.kn_per_radius * r_eff, pp.ks + pp.ks_per_radius * r_eff)
-                                 : 0.0;
+    const double k_contact =
+        pp.law == world::LawKind::kLinear
+            ? std::max(pp.kn + pp.kn_per_radius * r_eff, pp.ks + pp.ks_per_radius * r_eff)
+            : 0.0;
     for (std::uint32_t s : {i, j}) {
       if (p.fixed[s]) continue;
       const double a = p.radius[s];

@@ -25,7 +25,6 @@
 
 namespace fragdem::genesis {
 
-
 struct SizeFraction {
   double d1 = 0, d2 = 0;   // [m] sizes bounding the fraction
   double share = 0;        // (P_2i - P_1i) / 100 [-]
@@ -33,7 +32,6 @@ struct SizeFraction {
   double expected = 0;     // V_t eta share / V_i, before rounding [-]
   std::size_t count = 0;   // n_i
 };
-
 
 // kbar for `measure`: mean over the templates of volume / size(measure)^3 [-].
 double mean_volume_factor(std::span<const AggregateTemplate> templates, SizeMeasure measure);

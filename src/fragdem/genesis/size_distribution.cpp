@@ -1,4 +1,3 @@
-#include "fragdem/core/random.hpp"
 #include "fragdem/genesis/size_distribution.hpp"
 
 #include <algorithm>
@@ -11,10 +10,11 @@
 #include <string>
 #include <utility>
 
+#include "fragdem/core/random.hpp"
+
 namespace fragdem::genesis {
 
 namespace {
-
 
 // Standard normal by Marsaglia's polar method; the second variate of each pair is discarded
 // so that the distribution object stays stateless.

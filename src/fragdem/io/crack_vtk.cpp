@@ -10,7 +10,8 @@ void write_crack_points_vtk(const std::string& path, const std::vector<world::Bo
   std::string s = "# vtk DataFile Version 3.0\nfragdem broken bonds\nASCII\nDATASET POLYDATA\n";
   const std::size_t n = breaks.size();
   s += fmt::format("POINTS {} double\n", n);
-  for (const auto& b : breaks) s += fmt::format("{} {} {}\n", b.position.x(), b.position.y(), b.position.z());
+  for (const auto& b : breaks)
+    s += fmt::format("{} {} {}\n", b.position.x(), b.position.y(), b.position.z());
   s += fmt::format("VERTICES {} {}\n", n, 2 * n);
   for (std::size_t i = 0; i < n; ++i) s += fmt::format("1 {}\n", i);
   s += fmt::format("POINT_DATA {}\nSCALARS mode int 1\nLOOKUP_TABLE default\n", n);

@@ -69,7 +69,8 @@ CsvWriter CsvWriter::resume(const std::string& path, std::vector<std::string> co
 
   const std::string header = header_line(columns) + '\n';
   if (text.compare(0, header.size(), header) != 0) {
-    throw std::runtime_error("cannot resume " + path + ": its header differs from the columns "
+    throw std::runtime_error("cannot resume " + path +
+                             ": its header differs from the columns "
                              "of this run");
   }
   // Walk over `keep_rows` complete lines; a partial line (cut by a kill) does not count.

@@ -7,8 +7,8 @@ namespace fragdem::io {
 namespace {
 
 constexpr std::array<std::string_view, 6> kWallSuffixes = {"fx", "fy", "fz", "ux", "uy", "uz"};
-constexpr std::array<std::string_view, 12> kProbeSuffixes = {
-    "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz"};
+constexpr std::array<std::string_view, 12> kProbeSuffixes = {"x",  "y",  "z",  "vx", "vy", "vz",
+                                                             "wx", "wy", "wz", "fx", "fy", "fz"};
 
 void push3(std::vector<double>& out, const Vec3& v) {
   out.push_back(v.x());
@@ -20,8 +20,8 @@ void push3(std::vector<double>& out, const Vec3& v) {
 
 std::vector<std::string> history_columns(const world::World& world, std::span<const int> probes) {
   std::vector<std::string> cols;
-  cols.reserve(kHistoryCoreColumns.size() + kHistoryLedgerColumns.size() +
-               6 * world.walls.size() + 12 * probes.size());
+  cols.reserve(kHistoryCoreColumns.size() + kHistoryLedgerColumns.size() + 6 * world.walls.size() +
+               12 * probes.size());
   for (auto c : kHistoryCoreColumns) cols.emplace_back(c);
   for (auto c : kHistoryLedgerColumns) cols.emplace_back(c);
   // Built by appending: GCC 12 gives a false -Wrestrict on `"p" + std::to_string(i)`.

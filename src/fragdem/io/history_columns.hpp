@@ -21,17 +21,27 @@
 
 namespace fragdem::io {
 
-inline constexpr std::array<std::string_view, 14> kHistoryCoreColumns = {
-    "time",           "step",           "dt",
-    "particles",      "contacts",       "bonds",
-    "kinetic_energy", "strain_energy",  "friction_dissipated",
-    "damping_dissipated", "boundary_work", "gravity_work",
-    "energy_residual", "unbalanced_force_ratio"};
+inline constexpr std::array<std::string_view, 14> kHistoryCoreColumns = {"time",
+                                                                         "step",
+                                                                         "dt",
+                                                                         "particles",
+                                                                         "contacts",
+                                                                         "bonds",
+                                                                         "kinetic_energy",
+                                                                         "strain_energy",
+                                                                         "friction_dissipated",
+                                                                         "damping_dissipated",
+                                                                         "boundary_work",
+                                                                         "gravity_work",
+                                                                         "energy_residual",
+                                                                         "unbalanced_force_ratio"};
 
 inline constexpr std::array<std::string_view, 9> kHistoryLedgerColumns = {
-    "kinetic_translational", "kinetic_rotational", "viscous_dissipated",
-    "local_damping_dissipated", "bond_strain_energy", "bond_breakage_energy", "bonds_broken",
-    "spring_stiffening_energy", "mass_scaling_energy"};
+    "kinetic_translational", "kinetic_rotational",
+    "viscous_dissipated",    "local_damping_dissipated",
+    "bond_strain_energy",    "bond_breakage_energy",
+    "bonds_broken",          "spring_stiffening_energy",
+    "mass_scaling_energy"};
 
 // Column names for this world's walls and the given probes (particle indices).
 [[nodiscard]] std::vector<std::string> history_columns(const world::World& world,

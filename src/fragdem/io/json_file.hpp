@@ -2,10 +2,9 @@
 // leaves a parseable file (see atomic_file.hpp).
 #pragma once
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace fragdem::io {
 

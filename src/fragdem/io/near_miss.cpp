@@ -1,9 +1,9 @@
 #include "fragdem/io/near_miss.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
-
-#include <fmt/format.h>
 
 namespace fragdem::io {
 

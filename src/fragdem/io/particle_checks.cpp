@@ -1,11 +1,11 @@
 // Geometry checks on explicit particles that the world builder could only turn into an
 // explosion: overlaps beyond run.overlap_tolerance, and spheres crossing a cylinder wall.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
-
-#include <fmt/format.h>
 
 #include "fragdem/io/scenario_sections.hpp"
 

@@ -1,10 +1,10 @@
 // [[particle]] and [[generate]].
+#include <fmt/format.h>
+
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <system_error>
-
-#include <fmt/format.h>
 
 #include "fragdem/io/scenario_sections.hpp"
 
@@ -69,8 +69,10 @@ void read_hcp_cluster(const TableReader& r, ReadContext& c, const std::string& m
   if (auto v = r.quantity("layer_angle")) g.layer_angle = *v;
   if (auto v = r.quantity("flatten")) g.flatten = *v;
   if (auto v = r.quantity("porosity")) g.porosity = *v;
-  if (auto v = r.integer("flaw_count")) g.flaw_count = static_cast<int>(std::min<std::int64_t>(*v, 1'000'000'000));
-  if (auto v = r.integer("flaw_size")) g.flaw_size = static_cast<int>(std::min<std::int64_t>(*v, 1'000'000'000));
+  if (auto v = r.integer("flaw_count"))
+    g.flaw_count = static_cast<int>(std::min<std::int64_t>(*v, 1'000'000'000));
+  if (auto v = r.integer("flaw_size"))
+    g.flaw_size = static_cast<int>(std::min<std::int64_t>(*v, 1'000'000'000));
   if (g.porosity > 0 && g.flaw_count > 0)
     r.report("flaw_count", "both porosity and flaw_count given; expected one way of making flaws");
   if (r.has("flaw_size") && g.flaw_count == 0)
@@ -82,11 +84,14 @@ void read_hcp_cluster(const TableReader& r, ReadContext& c, const std::string& m
   g.bond_gap = r.quantity("bond_gap").value_or(1e-6 * g.radius);
   if (auto v = r.vector("velocity")) g.velocity = *v;
   if (g.radius > 0 && g.diameter > 0 && g.diameter < 2 * g.radius)
-    r.report("diameter", fmt::format("diameter {} m is smaller than one ball ({} m); expected D >= 2 x radius",
-                                     g.diameter, 2 * g.radius));
+    r.report("diameter",
+             fmt::format("diameter {} m is smaller than one ball ({} m); expected D >= 2 x radius",
+                         g.diameter, 2 * g.radius));
   else if (g.radius > 0 && g.diameter > 0 && std::pow(g.diameter / (2 * g.radius), 3) * 0.75 > 5e7)
-    r.report("diameter", fmt::format("about {:.3g} balls; expected at most 5e7 (a larger ball radius or a "
-                                     "smaller grain)", std::pow(g.diameter / (2 * g.radius), 3) * 0.74));
+    r.report("diameter",
+             fmt::format("about {:.3g} balls; expected at most 5e7 (a larger ball radius or a "
+                         "smaller grain)",
+                         std::pow(g.diameter / (2 * g.radius), 3) * 0.74));
   c.scenario.generators.emplace_back(std::move(g));
 }
 

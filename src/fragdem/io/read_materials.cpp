@@ -1,7 +1,7 @@
 // [[material]] and [[interaction]].
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "fragdem/io/scenario_sections.hpp"
 
@@ -33,14 +33,19 @@ void read_materials(const TableReader& root, ReadContext& c) {
                    "law \"hertz-mindlin\" needs `young` or `shear_modulus`; expected a pressure "
                    "(e.g. young = \"48 GPa\")");
     // Linear from moduli (seed eqs. 6.6-6.7): k_n = 4 R E and k_s = 4 R G per ball.
-    if (law_ok && m.law == LawKind::kLinear && !r.has("kn") && !r.has("young") && !r.has("shear_modulus"))
-      c.issues.add(r.where(), r.key_path("kn"),
-                   "law \"linear\" needs `kn` (e.g. kn = \"1e5 N/m\") or `young` (k_n = 4 R E per ball, "
-                   "e.g. young = \"36.8 GPa\")");
-    if (law_ok && m.law == LawKind::kLinear && r.has("kn") && (r.has("young") || r.has("shear_modulus")))
+    if (law_ok && m.law == LawKind::kLinear && !r.has("kn") && !r.has("young") &&
+        !r.has("shear_modulus"))
+      c.issues.add(
+          r.where(), r.key_path("kn"),
+          "law \"linear\" needs `kn` (e.g. kn = \"1e5 N/m\") or `young` (k_n = 4 R E per ball, "
+          "e.g. young = \"36.8 GPa\")");
+    if (law_ok && m.law == LawKind::kLinear && r.has("kn") &&
+        (r.has("young") || r.has("shear_modulus")))
       r.report(r.has("young") ? "young" : "shear_modulus",
-               "law \"linear\" takes its stiffness from `kn`/`ks` or from `young`/`shear_modulus`, not both");
-    if (law_ok && m.law == LawKind::kLinear && r.has("ks") && !r.has("kn") && (r.has("young") || r.has("shear_modulus")))
+               "law \"linear\" takes its stiffness from `kn`/`ks` or from `young`/`shear_modulus`, "
+               "not both");
+    if (law_ok && m.law == LawKind::kLinear && r.has("ks") && !r.has("kn") &&
+        (r.has("young") || r.has("shear_modulus")))
       r.report("ks", "`ks` goes with `kn`; with `young` give `shear_modulus` or `poisson`");
     c.scenario.materials.push_back(std::move(m));
   }

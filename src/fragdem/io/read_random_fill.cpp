@@ -4,6 +4,8 @@
 // belongs to another choice is reported like a key of another kind, and a key a choice needs is
 // reported missing.  The placement itself runs when the world is built, because only then is it
 // known whether every grain found room (lab/random_fill_generator.hpp).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -11,8 +13,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
-
-#include <fmt/format.h>
 
 #include "fragdem/io/scenario_sections.hpp"
 
@@ -100,8 +100,9 @@ std::optional<genesis::FillRegion> read_region(const TableReader& r) {
 std::optional<genesis::SizeDistribution> read_psd_file(const TableReader& r, ReadContext& c,
                                                        RandomFillGenerator& g) {
   if (!r.has("psd_file")) {
-    r.report("psd_file", "missing required key `psd_file` for sizes = \"table\"; expected the "
-                         "path of a CSV grading, relative to the scenario file");
+    r.report("psd_file",
+             "missing required key `psd_file` for sizes = \"table\"; expected the "
+             "path of a CSV grading, relative to the scenario file");
     return std::nullopt;
   }
   const auto path = r.string("psd_file");
@@ -233,8 +234,9 @@ std::optional<genesis::FillTarget> read_target(const TableReader& r) {
     return std::nullopt;
   }
   if (!count && !fraction) {
-    r.report("count", "missing required key: expected `count = N` (grains) or `solid_fraction` "
-                      "(of the region volume)");
+    r.report("count",
+             "missing required key: expected `count = N` (grains) or `solid_fraction` "
+             "(of the region volume)");
     return std::nullopt;
   }
   if (count) {
@@ -255,18 +257,18 @@ void check_fill(const TableReader& r, const RandomFillGenerator& g) {
   if (const auto* cyl = std::get_if<genesis::FillCylinder>(&g.region))
     room = std::min(2 * cyl->radius, cyl->height) - 2 * gap;
   else
-    room = (std::get<genesis::FillBox>(g.region).hi - std::get<genesis::FillBox>(g.region).lo).minCoeff() -
+    room = (std::get<genesis::FillBox>(g.region).hi - std::get<genesis::FillBox>(g.region).lo)
+               .minCoeff() -
            2 * gap;
   if (d_max > room)
     r.report("region", fmt::format("the largest grain ({} m, with min_gap {} m on each side) does "
                                    "not fit in the region ({} m across at its narrowest); expected "
                                    "a larger region or smaller grains",
                                    d_max, gap, room + 2 * gap));
-  const double grains =
-      std::holds_alternative<genesis::GrainCount>(g.target)
-          ? static_cast<double>(std::get<genesis::GrainCount>(g.target).count)
-          : std::get<genesis::SolidFraction>(g.target).fraction *
-                genesis::region_volume(g.region) / g.sizes.mean_volume();
+  const double grains = std::holds_alternative<genesis::GrainCount>(g.target)
+                            ? static_cast<double>(std::get<genesis::GrainCount>(g.target).count)
+                            : std::get<genesis::SolidFraction>(g.target).fraction *
+                                  genesis::region_volume(g.region) / g.sizes.mean_volume();
   if (grains > kMaxGrains)
     r.report(std::holds_alternative<genesis::GrainCount>(g.target) ? "count" : "solid_fraction",
              fmt::format("about {:.3g} grains; expected at most {:.0e} (larger grains, a smaller "

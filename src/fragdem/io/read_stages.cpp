@@ -1,7 +1,7 @@
 // [[stage]]: a stop rule (`until`) and the values it sets at its start (`set`).
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "fragdem/io/near_miss.hpp"
 #include "fragdem/io/scenario_sections.hpp"
@@ -9,7 +9,7 @@
 namespace fragdem::io {
 namespace {
 
-constexpr std::array<const char*, 7> kStopRules{"time",        "steps",        "wall_displacement",
+constexpr std::array<const char*, 7> kStopRules{"time",         "steps",       "wall_displacement",
                                                 "axial_strain", "equilibrium", "bonds_broken",
                                                 "fragmentation"};
 
@@ -281,9 +281,10 @@ void read_stages(const TableReader& root, ReadContext& c) {
   if (const auto* n = root.find("stage"); n && n->is_array() && n->as_array()->empty())
     root.report("stage", "no stages; expected at least one [[stage]] with an `until` rule");
   else if (!root.find("stage") && !root.find("lab"))
-    c.issues.add(root.where(), "stage",
-                 "missing required key `stage`; expected at least one [[stage]] with an `until` rule "
-                 "(or a [lab] preset, which adds its own stages)");
+    c.issues.add(
+        root.where(), "stage",
+        "missing required key `stage`; expected at least one [[stage]] with an `until` rule "
+        "(or a [lab] preset, which adds its own stages)");
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const auto& r = stages[i];
     StageConfig s;

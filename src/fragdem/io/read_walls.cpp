@@ -1,7 +1,7 @@
 // [[wall]]: plane, disk or cylinder, with an imposed velocity or a servo.
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "fragdem/io/scenario_sections.hpp"
 

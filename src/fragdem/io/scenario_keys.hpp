@@ -23,8 +23,8 @@ enum class ValueType {
   kStringPair,     // ["a", "b"]
   kIntegerTriple,  // [nx, ny, nz]
   kIntegerArray,
-  kStringArray,    // ["a", "b", ...]
-  kQuantityArray,  // [0.1, 0.2, ...] or ["4.75 mm", ...]: numbers in SI or "VALUE UNIT"
+  kStringArray,      // ["a", "b", ...]
+  kQuantityArray,    // [0.1, 0.2, ...] or ["4.75 mm", ...]: numbers in SI or "VALUE UNIT"
   kTimeOrAuto,       // "auto" or a time
   kStepsOrTime,      // integer steps or a time string
   kQuantityOrTable,  // a number, or a table with `value` and more (axial_strain)

@@ -1,9 +1,9 @@
 #include "fragdem/io/scenario_overrides.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <optional>
-
-#include <fmt/format.h>
 
 #include "fragdem/io/near_miss.hpp"
 #include "fragdem/io/toml_precheck.hpp"

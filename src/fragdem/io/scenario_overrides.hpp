@@ -8,10 +8,10 @@
 // may be left out ("0 0 -1 m/s").  Problems are reported at "<command line>:N:COL", N being
 // the override's position in the list.
 #pragma once
+#include <toml++/toml.h>
+
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "fragdem/io/table_reader.hpp"
 

@@ -13,7 +13,7 @@ namespace fragdem::io {
 namespace {
 
 constexpr std::size_t kBinaryPrefixBytes = 84;  // 80 header bytes + uint32 count
-constexpr std::size_t kRecord = 50;  // 12 float32 + uint16 attribute
+constexpr std::size_t kRecord = 50;             // 12 float32 + uint16 attribute
 
 std::uint32_t le_u32(const char* p) {
   unsigned char b[4];
@@ -41,7 +41,8 @@ std::vector<Vec3> read_binary(const std::string& path, const std::string& bytes)
       if (!p.allFinite()) {
         cloud::fail(path, 1,
                     "triangle " + std::to_string(t + 1) + " (byte " +
-                        std::to_string(kBinaryPrefixBytes + kRecord * t) + ") has a non-finite vertex");
+                        std::to_string(kBinaryPrefixBytes + kRecord * t) +
+                        ") has a non-finite vertex");
       }
       points.push_back(p);
     }
@@ -77,7 +78,8 @@ std::vector<Vec3> read_ascii(const std::string& path, const std::string& text) {
 std::vector<Vec3> read_stl(const std::string& path) {
   const std::string bytes = cloud::read_bytes(path);
   const bool sized_binary =
-      bytes.size() >= kBinaryPrefixBytes && bytes.size() == kBinaryPrefixBytes + kRecord * le_u32(bytes.data() + 80);
+      bytes.size() >= kBinaryPrefixBytes &&
+      bytes.size() == kBinaryPrefixBytes + kRecord * le_u32(bytes.data() + 80);
   const bool starts_solid = bytes.compare(0, 5, "solid") == 0;
   if (sized_binary || !starts_solid) {
     if (bytes.size() < kBinaryPrefixBytes)

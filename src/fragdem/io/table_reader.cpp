@@ -1,10 +1,10 @@
 #include "fragdem/io/table_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "fragdem/io/near_miss.hpp"
 
@@ -326,7 +326,8 @@ std::optional<std::vector<double>> TableReader::quantity_array(std::string_view 
   std::vector<double> out;
   bool ok = true;
   for (std::size_t i = 0; i < a->size(); ++i) {
-    const auto v = read_quantity((*a)[i], spec(key), *issues_, fmt::format("{}[{}]", key_path(key), i));
+    const auto v =
+        read_quantity((*a)[i], spec(key), *issues_, fmt::format("{}[{}]", key_path(key), i));
     if (v)
       out.push_back(*v);
     else
@@ -340,7 +341,8 @@ std::optional<std::vector<std::string>> TableReader::string_array(std::string_vi
   if (!n) return std::nullopt;
   const auto* a = n->as_array();
   if (!a) {
-    report(key, fmt::format("expected an array of strings, like [\"a\", \"b\"], got {}", describe_node(*n)));
+    report(key, fmt::format("expected an array of strings, like [\"a\", \"b\"], got {}",
+                            describe_node(*n)));
     return std::nullopt;
   }
   std::vector<std::string> out;

@@ -2,6 +2,8 @@
 // the key's dimension, range and required flag from its KeySpec and reports every problem
 // (with file position and key path) into an IssueCollector instead of stopping.
 #pragma once
+#include <toml++/toml.h>
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -9,8 +11,6 @@
 #include <string_view>
 #include <unordered_map>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "fragdem/core/error.hpp"
 #include "fragdem/core/vec3.hpp"

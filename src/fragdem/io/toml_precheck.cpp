@@ -93,16 +93,19 @@ std::optional<TomlPrecheckError> precheck_toml(std::string_view text) {
   return std::nullopt;
 }
 
-toml::table parse_toml_document(std::string_view text, const std::string& file_name, IssueCollector& issues) {
+toml::table parse_toml_document(std::string_view text, const std::string& file_name,
+                                IssueCollector& issues) {
   if (const auto hazard = precheck_toml(text)) {
-    issues.add({file_name, hazard->line, hazard->column}, "", "TOML syntax error: " + hazard->message);
+    issues.add({file_name, hazard->line, hazard->column}, "",
+               "TOML syntax error: " + hazard->message);
     throw ScenarioError(issues.take());
   }
   try {
     return toml::parse(text, file_name);
   } catch (const toml::parse_error& e) {
     issues.add(issues.position(e.source()), "",
-               fmt::format("TOML syntax error: {}; expected valid TOML (https://toml.io)", e.description()));
+               fmt::format("TOML syntax error: {}; expected valid TOML (https://toml.io)",
+                           e.description()));
     throw ScenarioError(issues.take());
   }
 }

@@ -24,6 +24,7 @@ class IssueCollector;
 // The TOML document of a file: precheck_toml, then toml++; a syntax error is added to `issues`
 // and thrown as ScenarioError (core/error.hpp).  Shared by the scenario reader and the
 // breakage-model reader, whose messages must look the same.
-toml::table parse_toml_document(std::string_view text, const std::string& file_name, IssueCollector& issues);
+toml::table parse_toml_document(std::string_view text, const std::string& file_name,
+                                IssueCollector& issues);
 
 }  // namespace fragdem::io

@@ -1,8 +1,8 @@
 #include "fragdem/io/unknown_keys.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "fragdem/io/near_miss.hpp"
 

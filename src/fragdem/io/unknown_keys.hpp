@@ -1,10 +1,10 @@
 // Reports every key of the document that scenario_keys() does not list, with the closest
 // listed sibling as a suggestion ("unknown key `youngs`; did you mean `young`?").
 #pragma once
+#include <toml++/toml.h>
+
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "fragdem/io/table_reader.hpp"
 

@@ -16,10 +16,10 @@ namespace fragdem::io {
 inline constexpr int kWallMeshSegments = 48;
 
 struct WallMesh {
-  std::vector<Vec3> points;                 // [m]
-  std::vector<std::int64_t> connectivity;   // point indices of all polygons, concatenated
-  std::vector<std::int64_t> offsets;        // end of each polygon in `connectivity`
-  std::vector<std::int32_t> wall_of_cell;   // index into the wall list, per polygon
+  std::vector<Vec3> points;                // [m]
+  std::vector<std::int64_t> connectivity;  // point indices of all polygons, concatenated
+  std::vector<std::int64_t> offsets;       // end of each polygon in `connectivity`
+  std::vector<std::int32_t> wall_of_cell;  // index into the wall list, per polygon
 };
 
 // Appends the polygons of `wall` (index `wall_index`) to `mesh`.

@@ -1,10 +1,10 @@
 #include "fragdem/lab/bond_factory.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "fragdem/bond/softening_bond.hpp"
 #include "fragdem/core/error.hpp"
@@ -60,13 +60,15 @@ world::BondParams BondFactory::make(double ra, double rb) {
 
 // The shear branch's softening stiffness k_ss; infinite makes the shear spring brittle (the
 // envelope drops to zero past its peak, bond/softening_bond.hpp).
-double BondFactory::shear_softening_stiffness(const world::BondParams& p, double area, double fracture_energy) const {
+double BondFactory::shear_softening_stiffness(const world::BondParams& p, double area,
+                                              double fracture_energy) const {
   constexpr double kBrittle = std::numeric_limits<double>::infinity();
   switch (t_.shear_softening) {
     case io::ShearSoftening::kShape:
       return p.kn_soft * p.ks / p.kn;  // similar triangles: u_f / u_p as in the normal mode
     case io::ShearSoftening::kEnergy: {
-      const double k = bond::softening_stiffness(area * p.shear_strength, p.ks, area * fracture_energy);
+      const double k =
+          bond::softening_stiffness(area * p.shear_strength, p.ks, area * fracture_energy);
       return k > 0 ? k : kBrittle;
     }
     case io::ShearSoftening::kBrittle:
@@ -88,17 +90,19 @@ world::BondParams BondFactory::make_softening(double ra, double rb) {
   p.tensile_strength = draw(t_.tensile_strength);
   p.shear_strength = t_.strength_ratio ? *t_.strength_ratio * p.tensile_strength
                                        : draw(t_.shear_strength.value_or(t_.tensile_strength));
-  const double fracture_energy =
-      t_.fracture_energy ? *t_.fracture_energy : 0.5 * p.tensile_strength * t_.ultimate_opening.value_or(0.0);
+  const double fracture_energy = t_.fracture_energy
+                                     ? *t_.fracture_energy
+                                     : 0.5 * p.tensile_strength * t_.ultimate_opening.value_or(0.0);
   const double f_max = area * p.tensile_strength;
   p.kn_soft = bond::softening_stiffness(f_max, p.kn, fracture_energy * area);
   if (p.kn_soft < 0)
-    throw ScenarioError({{t_.where, "bond_type." + t_.name,
-                          fmt::format("the fracture energy {:.4g} N/m is too small for a softening branch between "
-                                      "balls of radii {:.4g} and {:.4g} m: the elastic part alone stores "
-                                      "sigma_t^2 A0 / (2 k_nl) = {:.4g} N/m per unit area; expected G_f above that "
-                                      "(seed eq. 6.9)",
-                                      fracture_energy, ra, rb, f_max * f_max / (2.0 * p.kn * area))}});
+    throw ScenarioError(
+        {{t_.where, "bond_type." + t_.name,
+          fmt::format("the fracture energy {:.4g} N/m is too small for a softening branch between "
+                      "balls of radii {:.4g} and {:.4g} m: the elastic part alone stores "
+                      "sigma_t^2 A0 / (2 k_nl) = {:.4g} N/m per unit area; expected G_f above that "
+                      "(seed eq. 6.9)",
+                      fracture_energy, ra, rb, f_max * f_max / (2.0 * p.kn * area))}});
   p.ks_soft = shear_softening_stiffness(p, area, fracture_energy);
   p.contact_shear = t_.contact_shear;
   p.type = index_;

@@ -18,7 +18,8 @@ class BondFactory {
 
  private:
   world::BondParams make_softening(double ra, double rb);
-  double shear_softening_stiffness(const world::BondParams& p, double area, double fracture_energy) const;
+  double shear_softening_stiffness(const world::BondParams& p, double area,
+                                   double fracture_energy) const;
   double draw(double mean);
   io::BondTypeConfig t_;
   int index_ = 0;

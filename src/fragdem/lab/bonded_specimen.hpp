@@ -24,17 +24,17 @@
 namespace fragdem::lab {
 
 struct BondedSpecimen {
-  std::vector<Vec3> centres;   // [m], in the scenario's frame (the specimen centred on `center`)
-  std::vector<double> radii;   // [m]
-  world::BondStore bonds;      // the relaxed bonds of the kept balls (ids = indices into centres)
-  CompactedAssembly compaction;   // the report of the compaction (box frame, centred on the origin)
-  bool compaction_cached = false; // read from the compaction cache
-  double porosity = 0;         // of the cut specimen: 1 - V_balls / V_specimen
+  std::vector<Vec3> centres;     // [m], in the scenario's frame (the specimen centred on `center`)
+  std::vector<double> radii;     // [m]
+  world::BondStore bonds;        // the relaxed bonds of the kept balls (ids = indices into centres)
+  CompactedAssembly compaction;  // the report of the compaction (box frame, centred on the origin)
+  bool compaction_cached = false;        // read from the compaction cache
+  double porosity = 0;                   // of the cut specimen: 1 - V_balls / V_specimen
   Mat3 locked_in_stress = Mat3::Zero();  // of the relaxed box, compression positive [Pa]
-  double locked_in_mean = 0;   // trace / 3 [Pa]
+  double locked_in_mean = 0;             // trace / 3 [Pa]
   long long relax_steps = 0;
-  double relax_ratio = 0;      // unbalanced-force ratio at the end of the relaxation
-  std::size_t box_bonds = 0;   // bonds installed in the box
+  double relax_ratio = 0;     // unbalanced-force ratio at the end of the relaxation
+  std::size_t box_bonds = 0;  // bonds installed in the box
 };
 
 // `make_bond(ra, rb)` gives the properties of a new bond (lab::BondFactory::make).  The
@@ -43,15 +43,17 @@ struct BondedSpecimen {
 // compacted boxes between runs (lab/compaction_cache.hpp).  The compaction runs on
 // g.genesis_threads when set, else on `threads`; the relaxation of the bonded box always on
 // `threads`.
-BondedSpecimen make_bonded_specimen(const io::BondedSpecimenGenerator& g, const world::Material& material,
-                                    const std::function<world::BondParams(double, double)>& make_bond,
-                                    std::uint64_t seed, int threads, const std::string& cache_dir = "");
+BondedSpecimen make_bonded_specimen(
+    const io::BondedSpecimenGenerator& g, const world::Material& material,
+    const std::function<world::BondParams(double, double)>& make_bond, std::uint64_t seed,
+    int threads, const std::string& cache_dir = "");
 
 // What run.json reports of a specimen's genesis (flat name -> value, SI).
 struct SpecimenReport {
   std::vector<std::pair<std::string, double>> values;
 };
-SpecimenReport specimen_report(const BondedSpecimen& s, double density, std::size_t bonds, double wall_seconds);
+SpecimenReport specimen_report(const BondedSpecimen& s, double density, std::size_t bonds,
+                               double wall_seconds);
 
 // A flattened disc (flat_angle = 2 alpha): the distance from its centre to the plane of each
 // flat, r cos(alpha) + R_mean.  The specimen is the region of its ball centres (centres within

@@ -54,26 +54,26 @@ enum class CompactionStage { kRadiusScaling, kServo, kFloaters };
 struct CompactionProgress {
   CompactionStage stage = CompactionStage::kRadiusScaling;
   long long steps = 0;
-  double mean_stress = 0;      // mean wall stress [Pa]
-  double worst_wall_error = 0; // max |sigma_wall - sigma0| / sigma0
+  double mean_stress = 0;       // mean wall stress [Pa]
+  double worst_wall_error = 0;  // max |sigma_wall - sigma0| / sigma0
   double unbalanced_ratio = 0;
   double radius_scale = 0;
-  std::size_t floaters = 0;    // last count (stage 3)
+  std::size_t floaters = 0;  // last count (stage 3)
 };
 
 struct CompactionSpec {
-  Vec3 box_lo = Vec3::Zero();   // vessel corner [m]
-  Vec3 box_hi = Vec3::Zero();   // opposite corner [m], > box_lo on every axis
-  double r_min = 0;             // R_min [m] > 0, before the uniform scale
-  double radius_ratio = 1.66;   // R_max / R_min [-] >= 1
-  double porosity = 0.35;       // n0 [-] in (0.2, 0.7): sets the particle count
-  double target_stress = 0;     // sigma0 [Pa] > 0 (seed: 1 % of the UCS)
+  Vec3 box_lo = Vec3::Zero();  // vessel corner [m]
+  Vec3 box_hi = Vec3::Zero();  // opposite corner [m], > box_lo on every axis
+  double r_min = 0;            // R_min [m] > 0, before the uniform scale
+  double radius_ratio = 1.66;  // R_max / R_min [-] >= 1
+  double porosity = 0.35;      // n0 [-] in (0.2, 0.7): sets the particle count
+  double target_stress = 0;    // sigma0 [Pa] > 0 (seed: 1 % of the UCS)
   // Contact law and density (linear, linear from moduli, or Hertz-Mindlin).  Friction is set to 0
   // and local damping to `local_damping` during genesis; walls use the same material.
   world::Material material;
   std::uint64_t seed = 1;
 
-  double local_damping = 0.7;          // alpha [-] in [0, 1) (PFC's default)
+  double local_damping = 0.7;  // alpha [-] in [0, 1) (PFC's default)
   // |sigma_wall - sigma0| / sigma0 on every wall at the final settle (the mean of 3 servo
   // cycles), (0, 0.5).  The walls of a marginal frictionless packing wander by 1-3 % and one of
   // them often stays ~3 % off: 0.02 made the final settle run out its cycles in a box of 4,000
@@ -83,24 +83,24 @@ struct CompactionSpec {
   // two contacts are never balanced, so before the last floater growth it cannot go much
   // below ~0.05; a smaller value is used as 0.05.
   double unbalanced_tolerance = 0.05;
-  std::size_t max_floaters = 0;        // floaters the growth rounds may leave for removal
+  std::size_t max_floaters = 0;  // floaters the growth rounds may leave for removal
   int threads = 1;
-  long long max_steps = 2'000'000;     // budget of engine steps (all stages together)
+  long long max_steps = 2'000'000;  // budget of engine steps (all stages together)
   std::function<void(const CompactionProgress&)> progress;  // optional
 };
 
 struct CompactedAssembly {
-  std::vector<Vec3> centres;    // [m]
-  std::vector<double> radii;    // [m]
-  Vec3 box_lo = Vec3::Zero();   // final wall planes [m] (the walls move under the servo)
+  std::vector<Vec3> centres;   // [m]
+  std::vector<double> radii;   // [m]
+  Vec3 box_lo = Vec3::Zero();  // final wall planes [m] (the walls move under the servo)
   Vec3 box_hi = Vec3::Zero();
   // Normal stress on each wall [Pa], compression positive: x_lo, x_hi, y_lo, y_hi, z_lo, z_hi.
   std::array<double, 6> wall_stress{};
-  double mean_stress = 0;       // mean of the six [Pa]
-  double porosity = 0;          // 1 - V_solid / V_box [-]
-  double coordination = 0;      // 2 N_pairs / N, sphere-sphere contacts only [-]
+  double mean_stress = 0;   // mean of the six [Pa]
+  double porosity = 0;      // 1 - V_solid / V_box [-]
+  double coordination = 0;  // 2 N_pairs / N, sphere-sphere contacts only [-]
   std::size_t wall_contacts = 0;
-  std::size_t floaters = 0;     // spheres with fewer than 3 contacts (wall contacts counted)
+  std::size_t floaters = 0;  // spheres with fewer than 3 contacts (wall contacts counted)
   std::size_t removed_floaters = 0;
   double unbalanced_ratio = 0;  // of the last step
   // Uniform radius scale s: every radius is s x its drawn value (floaters more).

@@ -16,9 +16,11 @@ namespace fragdem::lab {
 std::string compaction_key(const CompactionSpec& spec);
 
 // The cached assembly for `spec` in `dir`, if present and complete.
-std::optional<CompactedAssembly> load_compaction(const std::string& dir, const CompactionSpec& spec);
+std::optional<CompactedAssembly> load_compaction(const std::string& dir,
+                                                 const CompactionSpec& spec);
 // Stores it (atomically: a killed run leaves no partial file).
-void store_compaction(const std::string& dir, const CompactionSpec& spec, const CompactedAssembly& a);
+void store_compaction(const std::string& dir, const CompactionSpec& spec,
+                      const CompactedAssembly& a);
 
 // Held around the lookup, and on a miss the compaction and store, of one box: a second run of
 // the same box (the two jobs of a sweep over bond properties start together on an empty cache)

@@ -20,8 +20,10 @@ int aggregate_material(const io::BondedSpecimenGenerator& g, const world::World&
   return w.material_index(own ? g.aggregates->material : g.material);
 }
 
-ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::BondedSpecimenGenerator& g,
-                                std::span<const genesis::AggregateTemplate> templates, std::uint64_t seed) {
+ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen,
+                                const io::BondedSpecimenGenerator& g,
+                                std::span<const genesis::AggregateTemplate> templates,
+                                std::uint64_t seed) {
   const io::AggregatesConfig& a = *g.aggregates;
   genesis::ConcreteOptions o;
   o.region = genesis::FillCylinder{Vec3(0, 0, -0.5 * g.length), 0.5 * g.diameter, g.length};
@@ -42,8 +44,8 @@ ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::Bonded
   for (const auto& x : specimen.centres) centres.push_back(to_region_frame(g, x));
 
   ConcreteLayout out;
-  out.concrete = genesis::make_concrete(centres, specimen.radii, specimen.bonds.id_a, specimen.bonds.id_b,
-                                        templates, o, seed);
+  out.concrete = genesis::make_concrete(centres, specimen.radii, specimen.bonds.id_a,
+                                        specimen.bonds.id_b, templates, o, seed);
   const auto& c = out.concrete;
   const auto& labels = c.fit.labels;
   auto add = [&](std::string name, double v) { out.report.emplace_back(std::move(name), v); };
@@ -62,8 +64,9 @@ ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::Bonded
   add("bonds_aggregate_zone", static_cast<double>(c.itz.aggregate));
   add("bonds_interface_zone", static_cast<double>(c.itz.interface));
   add("bonds_interface_kept", static_cast<double>(c.itz.interface_kept));
-  add("itz_contact_ratio",
-      c.itz.interface > 0 ? static_cast<double>(c.itz.interface_kept) / static_cast<double>(c.itz.interface) : 0.0);
+  add("itz_contact_ratio", c.itz.interface > 0 ? static_cast<double>(c.itz.interface_kept) /
+                                                     static_cast<double>(c.itz.interface)
+                                               : 0.0);
   add("void_balls", static_cast<double>(c.voids.deleted.size()));
   add("void_ratio", c.voids.deleted_volume / volume);
   add("void_ratio_of_balls", c.voids.deleted_volume / labels.sphere_volume);
@@ -71,7 +74,8 @@ ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::Bonded
   add("void_spared_balls", static_cast<double>(c.spared_mortar));
   double solid = 0;
   for (std::size_t i = 0; i < specimen.radii.size(); ++i)
-    if (!c.voids.is_deleted[i]) solid += 4.0 / 3.0 * std::numbers::pi * std::pow(specimen.radii[i], 3);
+    if (!c.voids.is_deleted[i])
+      solid += 4.0 / 3.0 * std::numbers::pi * std::pow(specimen.radii[i], 3);
   add("porosity_with_voids", 1.0 - solid / volume);
   return out;
 }

@@ -31,7 +31,9 @@ int aggregate_material(const io::BondedSpecimenGenerator& g, const world::World&
 
 // Throws genesis::AggregateFitError when the fraction cannot be met, std::invalid_argument or
 // std::runtime_error for options the genesis rejects (a bad alpha, more voids than mortar).
-ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen, const io::BondedSpecimenGenerator& g,
-                                std::span<const genesis::AggregateTemplate> templates, std::uint64_t seed);
+ConcreteLayout lay_out_concrete(const BondedSpecimen& specimen,
+                                const io::BondedSpecimenGenerator& g,
+                                std::span<const genesis::AggregateTemplate> templates,
+                                std::uint64_t seed);
 
 }  // namespace fragdem::lab

@@ -34,7 +34,8 @@ double stress_of(const io::Scenario& s, const io::BondedSpecimenGenerator& g, do
 double slope(const std::vector<LoadPoint>& pts) {
   if (pts.size() < 3) return 0.0;
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& p : pts) sx += p.strain, sy += p.stress, sxx += p.strain * p.strain, sxy += p.strain * p.stress;
+  for (const auto& p : pts)
+    sx += p.strain, sy += p.stress, sxx += p.strain * p.strain, sxy += p.strain * p.stress;
   const double n = static_cast<double>(pts.size());
   const double den = n * sxx - sx * sx;
   return den > 0 ? (n * sxy - sx * sy) / den : 0.0;
@@ -52,20 +53,25 @@ const io::BondedSpecimenGenerator* concrete_specimen(const io::Scenario& s) {
   return nullptr;
 }
 
-void add_concrete_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioIssue>& issues) {
+void add_concrete_walls(const io::Scenario& s, world::World& w,
+                        std::vector<ScenarioIssue>& issues) {
   const auto* g = concrete_specimen(s);
   if (!g) return;  // reported by the reader
   const auto& lab = s.lab;
   // The specimen's balls: mortar, and in concrete the aggregates' own material.
   std::vector<int> spec_mats{w.material_index(g->material)};
   if (const int a = aggregate_material(*g, w); a != spec_mats[0]) spec_mats.push_back(a);
-  auto of_specimen = [&](int m) { return std::find(spec_mats.begin(), spec_mats.end(), m) != spec_mats.end(); };
-  const int mat = lab.platen_material.empty() ? spec_mats[0] : w.material_index(lab.platen_material);
+  auto of_specimen = [&](int m) {
+    return std::find(spec_mats.begin(), spec_mats.end(), m) != spec_mats.end();
+  };
+  const int mat =
+      lab.platen_material.empty() ? spec_mats[0] : w.material_index(lab.platen_material);
   if (lab.wall_friction) {
     if (of_specimen(mat)) {
-      issues.push_back({lab.where, "lab.wall_friction",
-                        "wall_friction needs a platen_material of its own (the specimen's material would change "
-                        "the friction between its balls too)"});
+      issues.push_back(
+          {lab.where, "lab.wall_friction",
+           "wall_friction needs a platen_material of its own (the specimen's material would change "
+           "the friction between its balls too)"});
     } else {
       for (const int m : spec_mats) {
         world::InteractionOverride o;
@@ -129,7 +135,8 @@ std::vector<io::StageConfig> concrete_stages(const io::Scenario& s, const world:
   load.name = "load";
   load.where = at;
   load.set.push_back({"wall.top.velocity", io::SetValue(Vec3(0, 0, -lab.platen_velocity)), at});
-  load.set.push_back({"wall.bottom.velocity", io::SetValue(Vec3(0, 0, lab.bottom_fixed ? 0.0 : lab.platen_velocity)), at});
+  load.set.push_back({"wall.bottom.velocity",
+                      io::SetValue(Vec3(0, 0, lab.bottom_fixed ? 0.0 : lab.platen_velocity)), at});
   load.until.kind = io::StopKind::kFragmentation;
   load.until.wall = "top";
   load.until.base_wall = "bottom";
@@ -146,10 +153,12 @@ std::vector<io::StageConfig> concrete_stages(const io::Scenario& s, const world:
 }
 
 std::vector<std::string> concrete_history_columns() {
-  return {"lab.platen_force", "lab.platen_displacement", "lab.strain", "lab.stress", "lab.broken_bonds"};
+  return {"lab.platen_force", "lab.platen_displacement", "lab.strain", "lab.stress",
+          "lab.broken_bonds"};
 }
 
-void concrete_history_values(const io::Scenario& s, const world::World& w, std::vector<double>& out) {
+void concrete_history_values(const io::Scenario& s, const world::World& w,
+                             std::vector<double>& out) {
   const auto* g = concrete_specimen(s);
   const int a = w.wall_index("top"), b = w.wall_index("bottom");
   const double f = loading_force(w, a, b), u = wall_approach(w, a, b);
@@ -160,8 +169,9 @@ void concrete_history_values(const io::Scenario& s, const world::World& w, std::
   out.push_back(static_cast<double>(w.bond_breaks.size()));
 }
 
-ConcreteResults concrete_results(const io::Scenario& s, const world::World& w, const FragmentationMonitor& m,
-                                 const std::vector<LoadPoint>& curve, const std::string& out) {
+ConcreteResults concrete_results(const io::Scenario& s, const world::World& w,
+                                 const FragmentationMonitor& m, const std::vector<LoadPoint>& curve,
+                                 const std::string& out) {
   ConcreteResults r;
   const auto* g = concrete_specimen(s);
   if (!g) return r;
@@ -207,9 +217,9 @@ ConcreteResults concrete_results(const io::Scenario& s, const world::World& w, c
   const double mid = g->center.z();
   std::filesystem::create_directories(std::filesystem::path(out) / "cracks");
   const std::pair<const char*, double> stages[] = {{"50", first_time_at(0.5)},
-                                                  {"90", first_time_at(0.9)},
-                                                  {"100", first_time_at(1.0)},
-                                                  {"end", std::numeric_limits<double>::max()}};
+                                                   {"90", first_time_at(0.9)},
+                                                   {"100", first_time_at(1.0)},
+                                                   {"end", std::numeric_limits<double>::max()}};
   for (const auto& [name, time] : stages) {
     ConcreteResults::CrackMap map;
     map.name = name;
@@ -225,8 +235,9 @@ ConcreteResults concrete_results(const io::Scenario& s, const world::World& w, c
     }
     map.count = upto.size();
     map.shear = map.count - map.tensile;
-    io::write_crack_points_vtk((std::filesystem::path(out) / "cracks" / (std::string("cracks_") + name + ".vtk")).string(),
-                               upto);
+    io::write_crack_points_vtk(
+        (std::filesystem::path(out) / "cracks" / (std::string("cracks_") + name + ".vtk")).string(),
+        upto);
     const std::string p = std::string("cracks_") + name + "_";
     add(p + "time", map.time);
     add(p + "count", static_cast<double>(map.count));

@@ -36,7 +36,8 @@ void add_concrete_walls(const io::Scenario& s, world::World& w, std::vector<Scen
 std::vector<io::StageConfig> concrete_stages(const io::Scenario& s, const world::World& w);
 
 std::vector<std::string> concrete_history_columns();
-void concrete_history_values(const io::Scenario& s, const world::World& w, std::vector<double>& out);
+void concrete_history_values(const io::Scenario& s, const world::World& w,
+                             std::vector<double>& out);
 
 // One sample of the loading curve (from history.csv).
 struct LoadPoint {
@@ -46,15 +47,16 @@ struct LoadPoint {
 struct ConcreteResults {
   std::vector<std::pair<std::string, double>> values;  // run.json "results"
   struct CrackMap {
-    std::string name;      // "50", "90", "100", "end"
-    double time = 0;       // [s]: breaks up to this time
+    std::string name;  // "50", "90", "100", "end"
+    double time = 0;   // [s]: breaks up to this time
     std::size_t count = 0, near_platens = 0, central_third = 0, tensile = 0, shear = 0;
   };
   std::vector<CrackMap> maps;
 };
 
 // Results from the loading curve and the break log; writes cracks/cracks_<name>.vtk under out.
-ConcreteResults concrete_results(const io::Scenario& s, const world::World& w, const FragmentationMonitor& m,
-                                 const std::vector<LoadPoint>& curve, const std::string& out);
+ConcreteResults concrete_results(const io::Scenario& s, const world::World& w,
+                                 const FragmentationMonitor& m, const std::vector<LoadPoint>& curve,
+                                 const std::string& out);
 
 }  // namespace fragdem::lab

@@ -1,16 +1,16 @@
 #include "fragdem/lab/crush_lab.hpp"
 
-#include "fragdem/lab/concrete_lab.hpp"
-#include "fragdem/lab/oedometer_lab.hpp"
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
 #include "fragdem/core/random.hpp"
+#include "fragdem/lab/concrete_lab.hpp"
+#include "fragdem/lab/oedometer_lab.hpp"
 #include "fragdem/measure/fragments.hpp"
 #include "fragdem/measure/shielding_layout.hpp"
 
@@ -35,13 +35,15 @@ bool is_lab(const io::Scenario& s) {
 std::string shield_name(std::size_t k) { return fmt::format("shield_{:03d}", k); }
 
 // Symmetric layout "N1xN2" or random.
-std::vector<measure::ShieldingWall> shield_layout(const io::Scenario& s, const GrainInfo& g, double z_limit,
+std::vector<measure::ShieldingWall> shield_layout(const io::Scenario& s, const GrainInfo& g,
+                                                  double z_limit,
                                                   std::vector<ScenarioIssue>& issues) {
   const auto& lab = s.lab;
   const double radius = 0.5 * g.diameter;
   try {
     if (lab.shield_layout == "random")
-      return measure::random_shielding(lab.shield_count, lab.shield_radius, radius, g.center, z_limit,
+      return measure::random_shielding(lab.shield_count, lab.shield_radius, radius, g.center,
+                                       z_limit,
                                        mix_seed(s.run.seed ^ hash_name("shielding_layout")));
     // Walls do not interact with walls, so the slight overlap of neighbouring circles in the
     // seed's own layouts (0.05 mm disks 15 deg apart on a 0.729 mm grain) is accepted as the
@@ -66,7 +68,8 @@ GrainInfo grain_info(const io::Scenario& s, const world::World& w) {
   double solid = 0;
   const auto& p = w.particles;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.cluster[i] == g.generator) solid += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
+    if (p.cluster[i] == g.generator)
+      solid += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[i], 3);
   const double bulk = std::numbers::pi / 6.0 * std::pow(g.diameter, 3);
   g.solid_fraction = std::clamp(solid / bulk, 1e-6, 1.0);
   return g;
@@ -79,12 +82,15 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
   const auto g = grain_info(s, w);
   if (g.generator < 0) return;  // reported by the reader
   const auto& lab = s.lab;
-  const auto* h = std::get_if<io::HcpClusterGenerator>(&s.generators[static_cast<std::size_t>(g.generator)]);
+  const auto* h =
+      std::get_if<io::HcpClusterGenerator>(&s.generators[static_cast<std::size_t>(g.generator)]);
   for (const auto& wall : w.walls)
     if (wall.name == "top" || wall.name == "bottom" || wall.name.starts_with("shield_"))
-      issues.push_back({lab.where, "lab",
-                        fmt::format("the lab preset adds a wall named \"{}\", which the file defines too; "
-                                    "rename the file's wall", wall.name)});
+      issues.push_back(
+          {lab.where, "lab",
+           fmt::format("the lab preset adds a wall named \"{}\", which the file defines too; "
+                       "rename the file's wall",
+                       wall.name)});
   const std::string platen_mat = lab.platen_material.empty() ? h->material : lab.platen_material;
   double zmin = std::numeric_limits<double>::max(), zmax = -zmin;
   const auto& p = w.particles;
@@ -155,7 +161,8 @@ std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::Worl
     st.until.value = 1;
     // A shield pressing on a few balls loads their bonds mostly in compression, which never
     // breaks a bond: the walls also stop after a set travel, so they confine without punching.
-    const auto* h = std::get_if<io::HcpClusterGenerator>(&s.generators[static_cast<std::size_t>(g.generator)]);
+    const auto* h =
+        std::get_if<io::HcpClusterGenerator>(&s.generators[static_cast<std::size_t>(g.generator)]);
     if (!shields.empty()) st.until.wall = shields.front();
     st.until.max_displacement = lab.shield_max_travel.value_or(0.5 * h->radius);
     const double v = lab.shield_velocity.value_or(lab.platen_velocity);
@@ -168,9 +175,11 @@ std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::Worl
   io::StageConfig crush;
   crush.name = "crush";
   crush.where = at;
-  for (const auto& name : shields) crush.set.push_back({"wall." + name + ".velocity", io::SetValue(Vec3(Vec3::Zero())), at});
+  for (const auto& name : shields)
+    crush.set.push_back({"wall." + name + ".velocity", io::SetValue(Vec3(Vec3::Zero())), at});
   crush.set.push_back({"wall.top.velocity", io::SetValue(Vec3(0, 0, -lab.platen_velocity)), at});
-  crush.set.push_back({"wall.bottom.velocity", io::SetValue(Vec3(0, 0, lab.bottom_fixed ? 0.0 : lab.platen_velocity)), at});
+  crush.set.push_back({"wall.bottom.velocity",
+                       io::SetValue(Vec3(0, 0, lab.bottom_fixed ? 0.0 : lab.platen_velocity)), at});
   crush.until.kind = io::StopKind::kFragmentation;
   crush.until.wall = "top";
   crush.until.base_wall = "bottom";
@@ -195,14 +204,16 @@ Results lab_results(const io::Scenario& s, const world::World& w, const Fragment
   r.emplace_back("displacement_at_peak", m.peak_displacement);
   r.emplace_back("broken_bonds_at_peak", static_cast<double>(m.peak_bonds_broken));
   r.emplace_back("kappa", s.lab.kappa);
-  r.emplace_back("tensile_strength", d > 0 ? s.lab.kappa * m.peak_force / (d * d) : 0.0);  // seed eq. 3.1
+  r.emplace_back("tensile_strength",
+                 d > 0 ? s.lab.kappa * m.peak_force / (d * d) : 0.0);  // seed eq. 3.1
   // Bonds are only ever removed, so intact + broken is the count the grain started with.
   r.emplace_back("bonds_initial", static_cast<double>(w.bonds.size() + w.bond_breaks.size()));
   r.emplace_back("bonds_broken", static_cast<double>(w.bond_breaks.size()));
   const auto& p = w.particles;
   std::vector<std::uint8_t> include(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) include[i] = p.cluster[i] == g.generator;
-  const auto f = measure::find_fragments(p.x, p.radius, p.mass, w.bonds.slot_a, w.bonds.slot_b, g.solid_fraction, include);
+  const auto f = measure::find_fragments(p.x, p.radius, p.mass, w.bonds.slot_a, w.bonds.slot_b,
+                                         g.solid_fraction, include);
   std::size_t big = 0;
   for (const auto& fr : f.fragments) big += fr.balls >= 10;
   r.emplace_back("fragment_count", static_cast<double>(f.fragments.size()));

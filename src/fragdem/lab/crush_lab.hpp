@@ -25,10 +25,10 @@ namespace fragdem::lab {
 
 // The grain of a lab test: the first hcp_cluster generator.
 struct GrainInfo {
-  int generator = -1;          // index in scenario.generators; -1: none
-  double diameter = 0;         // D [m]
+  int generator = -1;   // index in scenario.generators; -1: none
+  double diameter = 0;  // D [m]
   Vec3 center = Vec3::Zero();
-  double solid_fraction = 1;   // solid volume of the intact grain / (pi D^3 / 6)
+  double solid_fraction = 1;  // solid volume of the intact grain / (pi D^3 / 6)
 };
 GrainInfo grain_info(const io::Scenario& s, const world::World& w);
 
@@ -40,7 +40,8 @@ std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::Worl
 
 // Flat results for run.json "results": name -> value (SI).
 using Results = std::vector<std::pair<std::string, double>>;
-Results lab_results(const io::Scenario& s, const world::World& w, const FragmentationMonitor& crush);
+Results lab_results(const io::Scenario& s, const world::World& w,
+                    const FragmentationMonitor& crush);
 
 // Extra history columns of a lab run and their values now.
 std::vector<std::string> lab_history_columns(const io::Scenario& s);

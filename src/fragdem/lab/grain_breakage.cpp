@@ -1,8 +1,8 @@
 #include "fragdem/lab/grain_breakage.hpp"
 
-#include <numbers>
-
 #include <fmt/format.h>
+
+#include <numbers>
 #include <stdexcept>
 
 #include "fragdem/core/random.hpp"
@@ -12,11 +12,16 @@
 
 namespace fragdem::lab {
 
-GrainBreakage::GrainBreakage(GrainBreakageSettings settings, BondMaker bond_maker, std::int32_t first_cluster)
-    : settings_(std::move(settings)), bond_maker_(std::move(bond_maker)), next_cluster_(first_cluster) {
+GrainBreakage::GrainBreakage(GrainBreakageSettings settings, BondMaker bond_maker,
+                             std::int32_t first_cluster)
+    : settings_(std::move(settings)),
+      bond_maker_(std::move(bond_maker)),
+      next_cluster_(first_cluster) {
   settings_.strength.validate();
-  if (settings_.check_every < 1) throw std::invalid_argument("grain breakage: check_every must be >= 1");
-  if (settings_.max_generations < 1) throw std::invalid_argument("grain breakage: max_generations must be >= 1");
+  if (settings_.check_every < 1)
+    throw std::invalid_argument("grain breakage: check_every must be >= 1");
+  if (settings_.max_generations < 1)
+    throw std::invalid_argument("grain breakage: max_generations must be >= 1");
   options_.fragments = &breakage::fragment_template(settings_.fragments);
   options_.mass_rule = settings_.mass_rule;
   if (options_.fragments->bonded && !bond_maker_)
@@ -24,7 +29,8 @@ GrainBreakage::GrainBreakage(GrainBreakageSettings settings, BondMaker bond_make
                                 " is bonded and needs a fragment bond type");
   for (int m : settings_.materials) {
     if (m < 0) throw std::invalid_argument("grain breakage: negative material index");
-    if (static_cast<std::size_t>(m) >= material_breakable_.size()) material_breakable_.resize(static_cast<std::size_t>(m) + 1, 0);
+    if (static_cast<std::size_t>(m) >= material_breakable_.size())
+      material_breakable_.resize(static_cast<std::size_t>(m) + 1, 0);
     material_breakable_[static_cast<std::size_t>(m)] = 1;
   }
 }
@@ -48,7 +54,9 @@ std::size_t GrainBreakage::after_step(engine::Engine& engine) {
     if (p.fixed[i] || 2 * p.radius[i] < settings_.min_diameter) continue;
     if (p.generation[i] >= settings_.max_generations - 1) continue;
     const auto m = static_cast<std::size_t>(p.material[i]);
-    if (!settings_.materials.empty() && (m >= material_breakable_.size() || !material_breakable_[m])) continue;
+    if (!settings_.materials.empty() &&
+        (m >= material_breakable_.size() || !material_breakable_[m]))
+      continue;
     candidate[i] = 1;
     any = true;
   }
@@ -78,13 +86,16 @@ std::size_t GrainBreakage::after_step(engine::Engine& engine) {
   // Neighbours for the overlap report: the grain's Verlet partners (stable ids).
   {
     std::vector<std::int32_t> request_of(n, -1);
-    for (std::size_t q = 0; q < requests.size(); ++q) request_of[p.slot_of(requests[q].id)] = static_cast<std::int32_t>(q);
+    for (std::size_t q = 0; q < requests.size(); ++q)
+      request_of[p.slot_of(requests[q].id)] = static_cast<std::int32_t>(q);
     const auto& pl = engine.neighbors().pairs;
     for (std::size_t i = 0; i + 1 < pl.offset.size(); ++i)
       for (std::uint32_t k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
         const std::uint32_t j = pl.partner[k];
-        if (request_of[i] >= 0) requests[static_cast<std::size_t>(request_of[i])].neighbours.push_back(p.id[j]);
-        if (request_of[j] >= 0) requests[static_cast<std::size_t>(request_of[j])].neighbours.push_back(p.id[i]);
+        if (request_of[i] >= 0)
+          requests[static_cast<std::size_t>(request_of[i])].neighbours.push_back(p.id[j]);
+        if (request_of[j] >= 0)
+          requests[static_cast<std::size_t>(request_of[j])].neighbours.push_back(p.id[i]);
       }
   }
   for (const auto& rq : requests) {
@@ -101,13 +112,15 @@ std::size_t GrainBreakage::after_step(engine::Engine& engine) {
   return requests.size();
 }
 
-void GrainBreakage::restore(std::vector<breakage::ReplacementEvent> events, std::int32_t next_cluster) {
+void GrainBreakage::restore(std::vector<breakage::ReplacementEvent> events,
+                            std::int32_t next_cluster) {
   events_ = std::move(events);
   next_cluster_ = next_cluster;
 }
 
 std::vector<std::string> grain_breakage_history_columns() {
-  return {"grains_broken", "grain_mass_lost", "replacement_energy", "surface_created", "breakage_surface_energy"};
+  return {"grains_broken", "grain_mass_lost", "replacement_energy", "surface_created",
+          "breakage_surface_energy"};
 }
 
 double surface_created(const GrainBreakage& gb, const world::World& world) {
@@ -117,8 +130,8 @@ double surface_created(const GrainBreakage& gb, const world::World& world) {
   return s;
 }
 
-void grain_breakage_history_values(const GrainBreakage& gb, const world::World& world, double surface_energy,
-                                   std::vector<double>& out) {
+void grain_breakage_history_values(const GrainBreakage& gb, const world::World& world,
+                                   double surface_energy, std::vector<double>& out) {
   double lost = 0, energy = 0;
   for (const auto& e : gb.events()) {
     lost += e.mass_lost;
@@ -134,19 +147,23 @@ void grain_breakage_history_values(const GrainBreakage& gb, const world::World& 
 
 std::string grain_breaks_csv(const std::vector<breakage::ReplacementEvent>& events) {
   std::string s =
-      "time,step,id,x,y,z,diameter,generation,stress,strength,nx,ny,nz,plane_degenerate,mass_before,mass_after,"
-      "mass_lost,first_new_id,new_spheres,new_bonds,bonds_removed,neighbour_overlaps,max_overlap_ratio,"
+      "time,step,id,x,y,z,diameter,generation,stress,strength,nx,ny,nz,plane_degenerate,mass_"
+      "before,mass_after,"
+      "mass_lost,first_new_id,new_spheres,new_bonds,bonds_removed,neighbour_overlaps,max_overlap_"
+      "ratio,"
       "energy_change\n";
   for (const auto& e : events)
-    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", e.time, e.step, e.id,
-                     e.position.x(), e.position.y(), e.position.z(), e.diameter, e.generation, e.stress, e.strength,
-                     e.normal.x(), e.normal.y(), e.normal.z(), e.plane_degenerate ? 1 : 0, e.mass_before, e.mass_after,
-                     e.mass_lost, e.first_new_id, e.new_spheres, e.new_bonds, e.bonds_removed, e.neighbour_overlaps,
-                     e.max_overlap_ratio, e.energy_change);
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                     e.time, e.step, e.id, e.position.x(), e.position.y(), e.position.z(),
+                     e.diameter, e.generation, e.stress, e.strength, e.normal.x(), e.normal.y(),
+                     e.normal.z(), e.plane_degenerate ? 1 : 0, e.mass_before, e.mass_after,
+                     e.mass_lost, e.first_new_id, e.new_spheres, e.new_bonds, e.bonds_removed,
+                     e.neighbour_overlaps, e.max_overlap_ratio, e.energy_change);
   return s;
 }
 
-std::vector<std::pair<std::string, double>> grain_breakage_results(const GrainBreakage& gb, const world::World& world) {
+std::vector<std::pair<std::string, double>> grain_breakage_results(const GrainBreakage& gb,
+                                                                   const world::World& world) {
   double lost = 0, energy = 0, before = 0;
   std::size_t originals = 0;
   for (const auto& e : gb.events()) {
@@ -165,7 +182,8 @@ std::vector<std::pair<std::string, double>> grain_breakage_results(const GrainBr
           {"surface_created", surface_created(gb, world)}};
 }
 
-std::unique_ptr<GrainBreakage> grain_breakage_from_scenario(const io::Scenario& scenario, const world::World& world) {
+std::unique_ptr<GrainBreakage> grain_breakage_from_scenario(const io::Scenario& scenario,
+                                                            const world::World& world) {
   const auto& b = scenario.breakage;
   if (!b.enabled) return nullptr;
   // The reader checked every name against the choices of scenario_keys.cpp.
@@ -192,7 +210,8 @@ std::unique_ptr<GrainBreakage> grain_breakage_from_scenario(const io::Scenario& 
     std::size_t count = 0;
     const auto& p = world.particles;
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (!p.fixed[i] && breakable[static_cast<std::size_t>(p.material[i])] && 2 * p.radius[i] >= s.min_diameter) {
+      if (!p.fixed[i] && breakable[static_cast<std::size_t>(p.material[i])] &&
+          2 * p.radius[i] >= s.min_diameter) {
         sum += 2 * p.radius[i];
         ++count;
       }
@@ -206,7 +225,8 @@ std::unique_ptr<GrainBreakage> grain_breakage_from_scenario(const io::Scenario& 
     const io::BondTypeConfig type = scenario.bond_types[static_cast<std::size_t>(index)];
     const std::uint64_t seed = scenario.run.seed;
     maker = [type, index, seed](std::uint32_t grain_id) {
-      auto factory = std::make_shared<BondFactory>(type, index, mix_seed(seed ^ hash_name("fragment bonds")) ^ grain_id);
+      auto factory = std::make_shared<BondFactory>(
+          type, index, mix_seed(seed ^ hash_name("fragment bonds")) ^ grain_id);
       return std::function<world::BondParams(double, double)>(
           [factory](double ra, double rb) { return factory->make(ra, rb); });
     };

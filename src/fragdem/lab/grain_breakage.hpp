@@ -16,6 +16,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,21 +28,20 @@
 #include "fragdem/breakage/strength.hpp"
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/io/scenario.hpp"
-#include <memory>
 
 namespace fragdem::lab {
 
 struct GrainBreakageSettings {
   breakage::CriterionKind criterion = breakage::CriterionKind::kMaxContactForce;
   breakage::StrengthLaw strength;
-  int check_every = 10;                 // steps (seed sec. 4.5.1: 10)
-  double min_diameter = 0;              // [m] (seed: 0.2 mm)
-  int max_generations = 4;              // (seed: 4)
+  int check_every = 10;     // steps (seed sec. 4.5.1: 10)
+  double min_diameter = 0;  // [m] (seed: 0.2 mm)
+  int max_generations = 4;  // (seed: 4)
   breakage::PlaneRule plane = breakage::PlaneRule::kSeed;
   breakage::TemplateKind fragments = breakage::TemplateKind::kHybrid17;
   breakage::MassRule mass_rule = breakage::MassRule::kLose;
-  std::vector<int> materials;           // breakable material indices; empty: all
-  std::uint64_t seed = 1;               // strengths: strength_for(law, d, seed, id)
+  std::vector<int> materials;  // breakable material indices; empty: all
+  std::uint64_t seed = 1;      // strengths: strength_for(law, d, seed, id)
 };
 
 // Properties of the fragment bonds of one replacement event: bond_maker(grain id) returns the
@@ -87,16 +87,18 @@ std::vector<std::string> grain_breakage_history_columns();
 // each split opens its plane through the grain centre (seed rule), two discs of the grain's
 // diameter d, pi d^2 / 2; each broken bond two faces of its section, 2 pi R_b^2.  Times the
 // surface energy Gamma: breakage_surface_energy [J], the seed's breakage energy Gamma dS.
-void grain_breakage_history_values(const GrainBreakage& gb, const world::World& world, double surface_energy,
-                                   std::vector<double>& out);
+void grain_breakage_history_values(const GrainBreakage& gb, const world::World& world,
+                                   double surface_energy, std::vector<double>& out);
 // The crack surface defined above [m^2].
 double surface_created(const GrainBreakage& gb, const world::World& world);
 std::string grain_breaks_csv(const std::vector<breakage::ReplacementEvent>& events);
 // (name, value) pairs: grains_broken, original_grains_broken, mass_lost, replacement_energy, ...
-std::vector<std::pair<std::string, double>> grain_breakage_results(const GrainBreakage& gb, const world::World& world);
+std::vector<std::pair<std::string, double>> grain_breakage_results(const GrainBreakage& gb,
+                                                                   const world::World& world);
 
 // The breakage of a scenario's [breakage] section (nullptr without one), for the World as built:
 // names resolved to indices, d0 defaulted to the mean diameter of the breakable spheres.
-std::unique_ptr<GrainBreakage> grain_breakage_from_scenario(const io::Scenario& scenario, const world::World& world);
+std::unique_ptr<GrainBreakage> grain_breakage_from_scenario(const io::Scenario& scenario,
+                                                            const world::World& world);
 
 }  // namespace fragdem::lab

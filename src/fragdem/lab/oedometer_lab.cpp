@@ -1,11 +1,11 @@
 #include "fragdem/lab/oedometer_lab.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "fragdem/measure/fragments.hpp"
 #include "fragdem/measure/particle_shape.hpp"
@@ -34,14 +34,17 @@ double platen_gap(const world::World& w) {
 
 bool is_oedometer(const io::Scenario& s) { return s.lab.test == io::LabTest::kOedometer; }
 
-void add_oedometer_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioIssue>& issues) {
+void add_oedometer_walls(const io::Scenario& s, world::World& w,
+                         std::vector<ScenarioIssue>& issues) {
   if (!is_oedometer(s)) return;
   const auto& lab = s.lab;
   for (const auto& wall : w.walls)
     if (wall.name == "top" || wall.name == "bottom" || wall.name == "cell")
-      issues.push_back({lab.where, "lab",
-                        fmt::format("the oedometer preset adds a wall named \"{}\", which the file defines too; "
-                                    "rename the file's wall", wall.name)});
+      issues.push_back(
+          {lab.where, "lab",
+           fmt::format("the oedometer preset adds a wall named \"{}\", which the file defines too; "
+                       "rename the file's wall",
+                       wall.name)});
   const double R = cell_radius(s), H = lab.cell_height;
   const auto& p = w.particles;
   std::size_t outside = 0;
@@ -52,11 +55,13 @@ void add_oedometer_walls(const io::Scenario& s, world::World& w, std::vector<Sce
       ++outside;
   }
   if (outside > 0)
-    issues.push_back({lab.where, "lab.cell_diameter",
-                      fmt::format("{} of {} particles are not inside the cell (a cylinder of diameter {} m and "
-                                  "height {} m standing on z = 0 around the z axis); place the grains inside it, "
-                                  "e.g. with a random_fill generator of the same cylinder", outside, p.size(),
-                                  lab.cell_diameter, H)});
+    issues.push_back(
+        {lab.where, "lab.cell_diameter",
+         fmt::format(
+             "{} of {} particles are not inside the cell (a cylinder of diameter {} m and "
+             "height {} m standing on z = 0 around the z axis); place the grains inside it, "
+             "e.g. with a random_fill generator of the same cylinder",
+             outside, p.size(), lab.cell_diameter, H)});
   const int mat = w.material_index(lab.cell_material);
   if (mat < 0) return;  // reported by the reader
   if (lab.wall_friction)
@@ -98,7 +103,8 @@ std::vector<io::StageConfig> oedometer_stages(const io::Scenario& s, const world
   io::StageConfig deposit;
   deposit.name = "deposit";
   deposit.where = at;
-  if (w.gravity.squaredNorm() == 0) deposit.set.push_back({"run.gravity", io::SetValue(Vec3(0, 0, -9.81)), at});
+  if (w.gravity.squaredNorm() == 0)
+    deposit.set.push_back({"run.gravity", io::SetValue(Vec3(0, 0, -9.81)), at});
   deposit.until.kind = io::StopKind::kEquilibrium;
   deposit.until.value = lab.deposit_ratio;
   // A lower friction while the grains settle packs them denser, as a DEM user controls the
@@ -107,7 +113,8 @@ std::vector<io::StageConfig> oedometer_stages(const io::Scenario& s, const world
   if (lab.deposit_friction)
     for (const auto& m : s.materials) {
       if (m.name == lab.cell_material) continue;
-      deposit.set.push_back({"material." + m.name + ".friction", io::SetValue(*lab.deposit_friction), at});
+      deposit.set.push_back(
+          {"material." + m.name + ".friction", io::SetValue(*lab.deposit_friction), at});
       restore.push_back({"material." + m.name + ".friction", io::SetValue(m.friction), at});
     }
   out.push_back(deposit);
@@ -153,7 +160,8 @@ bool apply_oedometer_action(const io::SetAction& a, world::World& w, engine::Eng
       if (!world.bonds.empty()) {
         std::vector<std::uint8_t> bond_flag(world.bonds.size(), 0);
         for (std::size_t k = 0; k < world.bonds.size(); ++k)
-          bond_flag[k] = flag[p.slot_of(world.bonds.id_a[k])] || flag[p.slot_of(world.bonds.id_b[k])];
+          bond_flag[k] =
+              flag[p.slot_of(world.bonds.id_a[k])] || flag[p.slot_of(world.bonds.id_b[k])];
         world.bonds.remove(bond_flag);
       }
       p.remove(flag);
@@ -210,16 +218,19 @@ void oedometer_history_values(const io::Scenario& s, const world::World& w, cons
       const double rs = p.radius[i] + p.radius[j];
       contacts += (p.x[j] - p.x[i]).squaredNorm() < rs * rs;
     }
-  out.push_back(p.size() > 0 ? 2.0 * static_cast<double>(contacts) / static_cast<double>(p.size()) : 0.0);
+  out.push_back(p.size() > 0 ? 2.0 * static_cast<double>(contacts) / static_cast<double>(p.size())
+                             : 0.0);
 }
 
-std::vector<std::pair<std::string, double>> oedometer_results(const io::Scenario& s, const world::World& w,
+std::vector<std::pair<std::string, double>> oedometer_results(const io::Scenario& s,
+                                                              const world::World& w,
                                                               const engine::Engine& e) {
   std::vector<double> v;
   oedometer_history_values(s, w, e, v);
   const auto names = oedometer_history_columns();
   std::vector<std::pair<std::string, double>> r;
-  for (std::size_t k = 0; k < names.size(); ++k) r.emplace_back(names[k].substr(std::string("oedometer.").size()), v[k]);
+  for (std::size_t k = 0; k < names.size(); ++k)
+    r.emplace_back(names[k].substr(std::string("oedometer.").size()), v[k]);
   r.emplace_back("sample_height", platen_gap(w));
   return r;
 }
@@ -229,8 +240,10 @@ std::string assembly_psd_csv(const world::World& w) {
   const auto f = measure::find_fragments(p.x, p.radius, p.mass, w.bonds.slot_a, w.bonds.slot_b);
   std::vector<std::vector<std::uint32_t>> members(f.fragments.size());
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (f.label_of[i] >= 0) members[static_cast<std::size_t>(f.label_of[i])].push_back(static_cast<std::uint32_t>(i));
-  std::string s = "label,balls,mass,equivalent_diameter,ellipsoid_intermediate_diameter,generation\n";
+    if (f.label_of[i] >= 0)
+      members[static_cast<std::size_t>(f.label_of[i])].push_back(static_cast<std::uint32_t>(i));
+  std::string s =
+      "label,balls,mass,equivalent_diameter,ellipsoid_intermediate_diameter,generation\n";
   std::vector<Vec3> c;
   std::vector<double> r;
   for (std::size_t k = 0; k < f.fragments.size(); ++k) {

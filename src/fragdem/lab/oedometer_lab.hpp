@@ -35,7 +35,8 @@
 namespace fragdem::lab {
 
 bool is_oedometer(const io::Scenario& s);
-void add_oedometer_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioIssue>& issues);
+void add_oedometer_walls(const io::Scenario& s, world::World& w,
+                         std::vector<ScenarioIssue>& issues);
 std::vector<io::StageConfig> oedometer_stages(const io::Scenario& s, const world::World& w);
 // The preset's own stage actions ("lab.trim_above", "lab.place_top_platen"); false if `a` is
 // not one of them.
@@ -46,7 +47,8 @@ void oedometer_history_values(const io::Scenario& s, const world::World& w, cons
                               std::vector<double>& out);
 // Axial strain since the top platen was placed (0 before).
 double oedometer_axial_strain(const world::World& w);
-std::vector<std::pair<std::string, double>> oedometer_results(const io::Scenario& s, const world::World& w,
+std::vector<std::pair<std::string, double>> oedometer_results(const io::Scenario& s,
+                                                              const world::World& w,
                                                               const engine::Engine& e);
 // The PSD of the assembly now, one row per bonded component (unbonded spheres are components of
 // one): label, balls, mass, volume-equivalent diameter, intermediate diameter of the equivalent

@@ -1,12 +1,12 @@
 #include "fragdem/lab/oedometer_report.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "fragdem/measure/breakage_indices.hpp"
 #include "fragdem/measure/fragments.hpp"
@@ -34,12 +34,14 @@ void add_histograms(std::vector<std::pair<std::string, double>>& out, const std:
   if (fr.empty()) return;
   const auto h_fr = measure::histogram(fr, kFrEdges);
   for (std::size_t k = 0; k + 1 < kFrEdges.size(); ++k)
-    out.emplace_back(fmt::format("{}fr_percent_{:.1f}_{:.1f}", prefix, kFrEdges[k], kFrEdges[k + 1]),
-                     h_fr.percent[k]);
+    out.emplace_back(
+        fmt::format("{}fr_percent_{:.1f}_{:.1f}", prefix, kFrEdges[k], kFrEdges[k + 1]),
+        h_fr.percent[k]);
   const auto h_ar = measure::histogram(ar, kArEdges);
   for (std::size_t k = 0; k + 1 < kArEdges.size(); ++k)
-    out.emplace_back(fmt::format("{}ar_percent_{:.1f}_{:.1f}", prefix, kArEdges[k], kArEdges[k + 1]),
-                     h_ar.percent[k]);
+    out.emplace_back(
+        fmt::format("{}ar_percent_{:.1f}_{:.1f}", prefix, kArEdges[k], kArEdges[k + 1]),
+        h_ar.percent[k]);
 }
 
 }  // namespace
@@ -60,26 +62,31 @@ measure::Psd psd_from_csv(const std::string& text) {
         if (cells[k] == "equivalent_diameter") size_col = static_cast<long>(k);
       }
       if (mass_col < 0 || size_col < 0)
-        throw std::runtime_error("PSD file: the header lacks the columns mass and equivalent_diameter");
+        throw std::runtime_error(
+            "PSD file: the header lacks the columns mass and equivalent_diameter");
       continue;
     }
     try {
       mass.push_back(std::stod(cells.at(static_cast<std::size_t>(mass_col))));
       size.push_back(std::stod(cells.at(static_cast<std::size_t>(size_col))));
     } catch (const std::exception&) {
-      throw std::runtime_error(fmt::format("PSD file, line {}: expected numbers in columns mass and "
-                                           "equivalent_diameter", line_no));
+      throw std::runtime_error(
+          fmt::format("PSD file, line {}: expected numbers in columns mass and "
+                      "equivalent_diameter",
+                      line_no));
     }
   }
   return measure::Psd::from_particles(size, mass);
 }
 
-OedometerReport oedometer_report(const world::World& w, const measure::Psd& initial, double size_limit) {
+OedometerReport oedometer_report(const world::World& w, const measure::Psd& initial,
+                                 double size_limit) {
   const auto& p = w.particles;
   const auto f = measure::find_fragments(p.x, p.radius, p.mass, w.bonds.slot_a, w.bonds.slot_b);
   std::vector<std::vector<std::uint32_t>> members(f.fragments.size());
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (f.label_of[i] >= 0) members[static_cast<std::size_t>(f.label_of[i])].push_back(static_cast<std::uint32_t>(i));
+    if (f.label_of[i] >= 0)
+      members[static_cast<std::size_t>(f.label_of[i])].push_back(static_cast<std::uint32_t>(i));
 
   OedometerReport r;
   r.shape_csv = "label,balls,mass,equivalent_diameter,d_min,d_med,d_max,flatness,aspect\n";
@@ -109,8 +116,9 @@ OedometerReport oedometer_report(const world::World& w, const measure::Psd& init
     }
     sizes.push_back(frag.equivalent_diameter);
     masses.push_back(frag.mass);
-    r.shape_csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", frag.label, frag.balls, frag.mass,
-                               frag.equivalent_diameter, extents[0], extents[1], extents[2], flat, aspect);
+    r.shape_csv +=
+        fmt::format("{},{},{},{},{},{},{},{},{}\n", frag.label, frag.balls, frag.mass,
+                    frag.equivalent_diameter, extents[0], extents[1], extents[2], flat, aspect);
   }
   add_histograms(r.results, "", fr, ar);
   if (size_limit > 0) add_histograms(r.results, "coarse_", fr_coarse, ar_coarse);

@@ -19,7 +19,7 @@ namespace fragdem::lab {
 
 struct OedometerReport {
   std::vector<std::pair<std::string, double>> results;  // for run.json "results"
-  std::string shape_csv;                                 // one row per particle
+  std::string shape_csv;                                // one row per particle
 };
 
 // The PSD written by assembly_psd_csv (columns mass and equivalent_diameter; '#' lines are
@@ -28,6 +28,7 @@ measure::Psd psd_from_csv(const std::string& text);
 
 // initial: the PSD at the start of the compression; size_limit [m]: the lower size of the
 // second set of shape histograms (<= 0: none).
-OedometerReport oedometer_report(const world::World& w, const measure::Psd& initial, double size_limit);
+OedometerReport oedometer_report(const world::World& w, const measure::Psd& initial,
+                                 double size_limit);
 
 }  // namespace fragdem::lab

@@ -1,8 +1,8 @@
 #include "fragdem/lab/random_fill_generator.hpp"
 
-#include <string>
-
 #include <fmt/format.h>
+
+#include <string>
 
 #include "fragdem/core/random.hpp"
 #include "fragdem/genesis/random_fill.hpp"
@@ -32,7 +32,8 @@ std::optional<ScenarioIssue> add_random_fill(world::World& w, const io::RandomFi
   const int mat = w.material_index(g.material);
   const double density = w.materials[static_cast<std::size_t>(mat)].density;
   for (std::size_t i = 0; i < fill.centres.size(); ++i)
-    w.particles.add({fill.radii[i], fill.centres[i], g.velocity, Vec3::Zero(), mat, false, density});
+    w.particles.add(
+        {fill.radii[i], fill.centres[i], g.velocity, Vec3::Zero(), mat, false, density});
   return std::nullopt;
 }
 

@@ -19,7 +19,8 @@ struct BuiltWorld {
 // `fragdem check`, and for `fragdem resume`, whose checkpoint holds the specimen) checks a
 // bonded_specimen's bond type but does not make the specimen, whose genesis runs a simulation
 // of its own (minutes at the seed's size).
-BuiltWorld build_world(const io::Scenario& scenario, int threads_override = 0, bool run_genesis = true);
+BuiltWorld build_world(const io::Scenario& scenario, int threads_override = 0,
+                       bool run_genesis = true);
 
 // Effective thread count: 0 = all cores.
 int resolve_threads(int requested);

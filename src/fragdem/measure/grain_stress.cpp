@@ -13,7 +13,8 @@ double GrainStress::octahedral_shear() const {
   return std::sqrt(a * a + b * b + c * c) / 3.0;
 }
 
-GrainStress grain_stress(const Vec3& centroid, double volume, std::span<const GrainContact> contacts) {
+GrainStress grain_stress(const Vec3& centroid, double volume,
+                         std::span<const GrainContact> contacts) {
   if (!(volume > 0)) throw std::invalid_argument("grain_stress: volume must be > 0");
   GrainStress s;
   Mat3 sum = Mat3::Zero();

@@ -37,12 +37,16 @@ struct GrainStress {
   // Octahedral shear stress q = 1/3 sqrt[(s1-s2)^2 + (s2-s3)^2 + (s1-s3)^2] (seed sec. 2.4.2;
   // McDowell & de Bono 2013).
   [[nodiscard]] double octahedral_shear() const;
-  // Tsoungui et al. 1999 tensile stress at the grain centre, (sigma1 - 3 sigma3)/2 (seed sec. 2.4.2).
-  [[nodiscard]] double tsoungui_tensile() const { return 0.5 * (principal[0] - 3.0 * principal[2]); }
+  // Tsoungui et al. 1999 tensile stress at the grain centre, (sigma1 - 3 sigma3)/2 (seed
+  // sec. 2.4.2).
+  [[nodiscard]] double tsoungui_tensile() const {
+    return 0.5 * (principal[0] - 3.0 * principal[2]);
+  }
 };
 
 // V > 0 [m^3].  Contacts whose force is exactly zero do not count in the coordination number.
 // Throws std::invalid_argument when V <= 0.
-GrainStress grain_stress(const Vec3& centroid, double volume, std::span<const GrainContact> contacts);
+GrainStress grain_stress(const Vec3& centroid, double volume,
+                         std::span<const GrainContact> contacts);
 
 }  // namespace fragdem::measure

@@ -24,7 +24,8 @@ std::vector<HistoryEntry> VerletList::wall_history(const world::ParticleStore& p
   std::vector<HistoryEntry> h;
   for (std::size_t k = 0; k < wall_pairs.size(); ++k)
     if (wall_pairs.shear[k].squaredNorm() > 0.0)
-      h.push_back({wall_key(wall_pairs.wall[k], p.id[wall_pairs.particle[k]]), wall_pairs.shear[k]});
+      h.push_back(
+          {wall_key(wall_pairs.wall[k], p.id[wall_pairs.particle[k]]), wall_pairs.shear[k]});
   std::sort(h.begin(), h.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
   return h;
 }
@@ -89,12 +90,15 @@ void VerletList::rebuild(world::ParticleStore& p, const std::vector<world::Wall>
   build_wall_pairs(p, walls);
   for (std::size_t i = 0; i + 1 < pairs.offset.size(); ++i)
     for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k)
-      if (const Vec3* s = old_pairs.empty() ? nullptr
-                                            : find_history(old_pairs, pair_key(p.id[i], p.id[pairs.partner[k]])))
+      if (const Vec3* s = old_pairs.empty()
+                              ? nullptr
+                              : find_history(old_pairs, pair_key(p.id[i], p.id[pairs.partner[k]])))
         pairs.shear[k] = *s;
   for (std::size_t k = 0; k < wall_pairs.size(); ++k)
-    if (const Vec3* s = old_walls.empty() ? nullptr
-                                          : find_history(old_walls, wall_key(wall_pairs.wall[k], p.id[wall_pairs.particle[k]])))
+    if (const Vec3* s = old_walls.empty()
+                            ? nullptr
+                            : find_history(old_walls, wall_key(wall_pairs.wall[k],
+                                                               p.id[wall_pairs.particle[k]])))
       wall_pairs.shear[k] = *s;
   x_at_build_ = p.x;
   wall_at_build_.resize(walls.size());
@@ -167,7 +171,8 @@ void VerletList::build_pairs(const world::ParticleStore& p, int threads) {
   pairs.shear.assign(pairs.partner.size(), Vec3::Zero());
 }
 
-void VerletList::build_wall_pairs(const world::ParticleStore& p, const std::vector<world::Wall>& walls) {
+void VerletList::build_wall_pairs(const world::ParticleStore& p,
+                                  const std::vector<world::Wall>& walls) {
   wall_pairs.particle.clear();
   wall_pairs.wall.clear();
   for (std::size_t i = 0; i < p.size(); ++i)

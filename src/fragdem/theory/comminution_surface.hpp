@@ -17,7 +17,7 @@ struct SampleSurface {
 
 // passing: F(r), mass fraction passing [-]; r_min < r_max [m]; bins >= 1; mass M_T [kg] > 0;
 // density rho [kg/m^3] > 0.  Throws std::invalid_argument otherwise.
-SampleSurface sample_surface(const std::function<double(double)>& passing, double r_min, double r_max,
-                             int bins, double mass, double density);
+SampleSurface sample_surface(const std::function<double(double)>& passing, double r_min,
+                             double r_max, int bins, double mass, double density);
 
 }  // namespace fragdem::theory

@@ -44,7 +44,8 @@ PsdLawFit fit_psd_law(std::span<const PsdPointRadius> points, double r_max, doub
   if (!(alpha < 3)) throw std::invalid_argument("fit_psd_law: alpha must be < 3");
   for (const auto& p : points)
     if (!(p.r > 0 && p.r <= r_max && p.passing >= 0 && p.passing <= 1))
-      throw std::invalid_argument("fit_psd_law: points must have 0 < r <= r_max and 0 <= passing <= 1");
+      throw std::invalid_argument(
+          "fit_psd_law: points must have 0 < r <= r_max and 0 <= passing <= 1");
   PsdLaw law;
   law.r_max = r_max;
   law.alpha = alpha;

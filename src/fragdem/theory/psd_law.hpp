@@ -13,10 +13,10 @@
 namespace fragdem::theory {
 
 struct PsdLaw {
-  double a = 0;              // weight of the ultimate PSD [-], in [0, 1]
-  double r_b = 0;            // lower end of the uniform part [m], 0 < r_b < r_M
-  double r_max = 0;          // r_M [m]
-  double alpha = 2.5;        // fractal dimension [-], < 3
+  double a = 0;        // weight of the ultimate PSD [-], in [0, 1]
+  double r_b = 0;      // lower end of the uniform part [m], 0 < r_b < r_M
+  double r_max = 0;    // r_M [m]
+  double alpha = 2.5;  // fractal dimension [-], < 3
 
   [[nodiscard]] double ultimate(double r) const;  // F_u(r), eq. 5.15
   [[nodiscard]] double uniform(double r) const;   // F_b(r)

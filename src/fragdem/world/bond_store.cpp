@@ -92,7 +92,8 @@ void BondStore::refresh_slots(const ParticleStore& p) {
     }
     slot_a[k] = sa;
     slot_b[k] = sb;
-    if (k > 0 && (slot_a[k - 1] > sa || (slot_a[k - 1] == sa && slot_b[k - 1] > sb))) sorted = false;
+    if (k > 0 && (slot_a[k - 1] > sa || (slot_a[k - 1] == sa && slot_b[k - 1] > sb)))
+      sorted = false;
   }
   if (sorted) return;
   std::vector<std::uint32_t> order(n);
@@ -111,9 +112,11 @@ Vec3 BondStore::force_on_b(std::size_t k) const {
 
 double BondStore::stored_energy(std::size_t k) const {
   if (model == BondModel::kParallel)
-    return bond::parallel_bond_energy(kn[k], ks[k], bond::ParallelBondSection::of(radius[k]), fn[k], fs[k], mn[k], ms[k]);
+    return bond::parallel_bond_energy(kn[k], ks[k], bond::ParallelBondSection::of(radius[k]), fn[k],
+                                      fs[k], mn[k], ms[k]);
   const double u = std::max(opening[k], 0.0);
-  return 0.5 * ((1.0 - damage[k]) * kn[k] * u * u + (1.0 - shear_damage[k]) * ks[k] * shear_displacement[k].squaredNorm());
+  return 0.5 * ((1.0 - damage[k]) * kn[k] * u * u +
+                (1.0 - shear_damage[k]) * ks[k] * shear_displacement[k].squaredNorm());
 }
 
 BondParams BondStore::params(std::size_t k) const {
@@ -133,8 +136,8 @@ BondParams BondStore::params(std::size_t k) const {
   return p;
 }
 
-void BondStore::add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b, const Vec3& d,
-                         const BondParams* params) {
+void BondStore::add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b,
+                         const Vec3& d, const BondParams* params) {
   if (params && params->model != src.model)
     throw std::invalid_argument("a bond copied with new properties keeps its model");
   add(a, b, params ? *params : src.params(k), d);

@@ -29,9 +29,9 @@ struct BondParams {
   double radius = 0;
   // Parallel: per unit area [N/m^3].  Softening: the loading stiffnesses k_nl, k_sl [N/m].
   double kn = 0, ks = 0;
-  double tensile_strength = 0;  // sigma_c, sigma_t [Pa]
-  double shear_strength = 0;    // tau_c, tau [Pa]
-  int type = 0;                 // index of the scenario's [[bond_type]], for outputs
+  double tensile_strength = 0;      // sigma_c, sigma_t [Pa]
+  double shear_strength = 0;        // tau_c, tau [Pa]
+  int type = 0;                     // index of the scenario's [[bond_type]], for outputs
   double kn_soft = 0, ks_soft = 0;  // softening stiffnesses k_ns, k_ss [N/m] (softening only)
   // Softening only: whether the contact law's tangential spring and friction act at the bonded
   // contact alongside the bond's shear spring (true), or the bond alone carries the shear
@@ -42,14 +42,15 @@ struct BondParams {
 
 // What a bond held when it failed (the break log, seed ch. 3 "broken bonds").
 struct BondBreak {
-  double time = 0;              // [s]
+  double time = 0;  // [s]
   long long step = 0;
-  Vec3 position = Vec3::Zero(); // contact point [m]
+  Vec3 position = Vec3::Zero();  // contact point [m]
   std::uint32_t id_a = 0, id_b = 0;
-  bool tensile = true;          // failure mode: tension (sigma >= sigma_c; softening: u_n reached u_f) or shear
-  double sigma = 0, tau = 0;    // max tensile and shear stress at failure [Pa]
-  double energy = 0;            // strain energy released [J]
-  double area = 0;              // bond cross-section pi R_b^2 [m^2]: the crack opens two faces
+  bool tensile =
+      true;  // failure mode: tension (sigma >= sigma_c; softening: u_n reached u_f) or shear
+  double sigma = 0, tau = 0;  // max tensile and shear stress at failure [Pa]
+  double energy = 0;          // strain energy released [J]
+  double area = 0;            // bond cross-section pi R_b^2 [m^2]: the crack opens two faces
   int type = 0;
 };
 
@@ -66,8 +67,8 @@ class BondStore {
   // this store (d: from a's centre to b's, for the parallel model's rest length when new).
   // With `params`, the copy keeps k's state but takes these properties (a bond re-typed after
   // genesis, as the aggregates of a concrete specimen are; the model must be the same).
-  void add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b, const Vec3& d,
-                const BondParams* params = nullptr);
+  void add_copy(const BondStore& src, std::size_t k, std::uint32_t a, std::uint32_t b,
+                const Vec3& d, const BondParams* params = nullptr);
   // The properties of bond k.
   [[nodiscard]] BondParams params(std::size_t k) const;
   // Removes the bonds whose flag is non-zero, keeping the order of the others.
@@ -111,9 +112,11 @@ class BondStore {
   // Applies f to every per-bond array, so that removal, sorting and reserving cannot forget one.
   template <class F>
   void for_each_array(F&& f) {
-    f(id_a), f(id_b), f(slot_a), f(slot_b), f(radius), f(kn), f(ks), f(tensile_strength), f(shear_strength);
+    f(id_a), f(id_b), f(slot_a), f(slot_b), f(radius), f(kn), f(ks), f(tensile_strength),
+        f(shear_strength);
     f(rest_length), f(type), f(fn), f(mn), f(fs), f(ms), f(normal);
-    f(kn_soft), f(ks_soft), f(damage), f(shear_damage), f(opening), f(shear_displacement), f(contact_shear);
+    f(kn_soft), f(ks_soft), f(damage), f(shear_damage), f(opening), f(shear_displacement),
+        f(contact_shear);
   }
 };
 

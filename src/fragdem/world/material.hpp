@@ -9,7 +9,7 @@ enum class LawKind { kHertzMindlin, kLinear };
 
 struct Material {
   std::string name;
-  double density = 0;        // rho [kg/m^3]
+  double density = 0;  // rho [kg/m^3]
   LawKind law = LawKind::kHertzMindlin;
   double young = 0;          // E [Pa] (Hertz-Mindlin)
   double shear_modulus = 0;  // G [Pa] (Hertz-Mindlin); G = E / (2 (1 + nu))

@@ -7,9 +7,20 @@
 namespace fragdem::world {
 
 void ParticleStore::reserve(std::size_t n) {
-  id.reserve(n); x.reserve(n); v.reserve(n); w.reserve(n); f.reserve(n); torque.reserve(n);
-  f_contact.reserve(n); radius.reserve(n); mass.reserve(n); inv_mass.reserve(n);
-  inv_inertia.reserve(n); material.reserve(n); fixed.reserve(n); cluster.reserve(n);
+  id.reserve(n);
+  x.reserve(n);
+  v.reserve(n);
+  w.reserve(n);
+  f.reserve(n);
+  torque.reserve(n);
+  f_contact.reserve(n);
+  radius.reserve(n);
+  mass.reserve(n);
+  inv_mass.reserve(n);
+  inv_inertia.reserve(n);
+  material.reserve(n);
+  fixed.reserve(n);
+  cluster.reserve(n);
   generation.reserve(n);
 }
 
@@ -52,11 +63,21 @@ static void apply_order(std::vector<T>& a, std::span<const std::uint32_t> order)
 }
 
 void ParticleStore::permute(std::span<const std::uint32_t> order) {
-  apply_order(id, order); apply_order(x, order); apply_order(v, order); apply_order(w, order);
-  apply_order(f, order); apply_order(torque, order); apply_order(f_contact, order);
-  apply_order(radius, order); apply_order(mass, order); apply_order(inv_mass, order);
-  apply_order(inv_inertia, order); apply_order(material, order); apply_order(fixed, order);
-  apply_order(cluster, order); apply_order(generation, order);
+  apply_order(id, order);
+  apply_order(x, order);
+  apply_order(v, order);
+  apply_order(w, order);
+  apply_order(f, order);
+  apply_order(torque, order);
+  apply_order(f_contact, order);
+  apply_order(radius, order);
+  apply_order(mass, order);
+  apply_order(inv_mass, order);
+  apply_order(inv_inertia, order);
+  apply_order(material, order);
+  apply_order(fixed, order);
+  apply_order(cluster, order);
+  apply_order(generation, order);
   rebuild_slot_map();
 }
 

@@ -11,13 +11,13 @@
 namespace fragdem::world {
 
 struct ParticleInit {
-  double radius = 0;              // R [m]
-  Vec3 position = Vec3::Zero();   // [m]
-  Vec3 velocity = Vec3::Zero();   // [m/s]
+  double radius = 0;                     // R [m]
+  Vec3 position = Vec3::Zero();          // [m]
+  Vec3 velocity = Vec3::Zero();          // [m/s]
   Vec3 angular_velocity = Vec3::Zero();  // [rad/s]
   int material = 0;
   bool fixed = false;
-  double density = 0;             // [kg/m^3], sets mass and inertia
+  double density = 0;  // [kg/m^3], sets mass and inertia
 };
 
 class ParticleStore {
@@ -47,20 +47,20 @@ class ParticleStore {
   void set_mass_from_density(std::size_t i, double density);
 
   std::vector<std::uint32_t> id;
-  std::vector<Vec3> x;        // centre [m]
-  std::vector<Vec3> v;        // velocity [m/s]
-  std::vector<Vec3> w;        // angular velocity [rad/s]
-  std::vector<Vec3> f;        // resultant force [N] (contacts + body forces)
-  std::vector<Vec3> torque;   // resultant torque [N m]
-  std::vector<Vec3> f_contact;// contact force only [N] (probes, unbalanced-force ratio)
-  std::vector<double> radius; // R [m]
-  std::vector<double> mass;   // m [kg]  (true mass; density scaling keeps its own arrays)
+  std::vector<Vec3> x;              // centre [m]
+  std::vector<Vec3> v;              // velocity [m/s]
+  std::vector<Vec3> w;              // angular velocity [rad/s]
+  std::vector<Vec3> f;              // resultant force [N] (contacts + body forces)
+  std::vector<Vec3> torque;         // resultant torque [N m]
+  std::vector<Vec3> f_contact;      // contact force only [N] (probes, unbalanced-force ratio)
+  std::vector<double> radius;       // R [m]
+  std::vector<double> mass;         // m [kg]  (true mass; density scaling keeps its own arrays)
   std::vector<double> inv_mass;     // 1/m, 0 for fixed particles [1/kg]
   std::vector<double> inv_inertia;  // 1/I, I = 2/5 m R^2, 0 for fixed [1/(kg m^2)]
   std::vector<int> material;
-  std::vector<std::uint8_t> fixed;  // 1: velocity imposed, never integrated
-  std::vector<std::int32_t> cluster;    // bonded-cluster / fragment id, -1 = none
-  std::vector<std::int32_t> generation; // breakage generation, 0 = original
+  std::vector<std::uint8_t> fixed;       // 1: velocity imposed, never integrated
+  std::vector<std::int32_t> cluster;     // bonded-cluster / fragment id, -1 = none
+  std::vector<std::int32_t> generation;  // breakage generation, 0 = original
 
  private:
   void rebuild_slot_map();

@@ -27,18 +27,18 @@ struct WallContactGeometry {
 struct Wall {
   std::string name;
   WallShape shape = WallShape::kPlane;
-  Vec3 point = Vec3::Zero();   // plane point / disk centre / cylinder base centre [m]
-  Vec3 normal{0, 0, 1};        // plane/disk normal, cylinder axis; unit
-  double radius = 0;           // disk, cylinder [m]
-  double height = 0;           // cylinder [m]
+  Vec3 point = Vec3::Zero();  // plane point / disk centre / cylinder base centre [m]
+  Vec3 normal{0, 0, 1};       // plane/disk normal, cylinder axis; unit
+  double radius = 0;          // disk, cylinder [m]
+  double height = 0;          // cylinder [m]
   // Disk: contact on the +normal side only, like a PFC wall's active side; a sphere pushed
   // past the disk plane is still pushed back along +normal instead of through the disk.
   bool one_sided = false;
   int material = 0;
   Vec3 velocity = Vec3::Zero();  // current translation velocity [m/s]
   std::optional<WallServo> servo;
-  bool servo_active = true;    // false: velocity-controlled until a `set` re-targets the servo
-  double servo_area = 0;       // [m^2] area used to turn a target stress into a force
+  bool servo_active = true;  // false: velocity-controlled until a `set` re-targets the servo
+  double servo_area = 0;     // [m^2] area used to turn a target stress into a force
   std::optional<double> servo_target_stress;  // [Pa], kept to report and re-evaluate area
 
   Vec3 start_point = Vec3::Zero();  // for the displacement columns
@@ -46,7 +46,7 @@ struct Wall {
   // Sum of the normal contact forces pressing on the wall this step [N]: for a cylinder the
   // resultant `force` cancels around the axis, this sum gives its radial pressure.
   double normal_force_sum = 0;
-  Vec3 torque = Vec3::Zero();       // torque about `point` exerted by particles [N m]
+  Vec3 torque = Vec3::Zero();  // torque about `point` exerted by particles [N m]
 
   [[nodiscard]] Vec3 displacement() const { return point - start_point; }
 

@@ -22,8 +22,8 @@ struct InteractionOverride {
 
 struct World {
   ParticleStore particles;
-  BondStore bonds;                    // intact bonds
-  std::vector<BondBreak> bond_breaks; // every bond that failed, in order
+  BondStore bonds;                     // intact bonds
+  std::vector<BondBreak> bond_breaks;  // every bond that failed, in order
   std::vector<Wall> walls;
   std::vector<Material> materials;
   std::vector<InteractionOverride> overrides;
