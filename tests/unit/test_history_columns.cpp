@@ -58,7 +58,7 @@ TEST(HistoryColumns, ContractColumnsComeFirstInOrder) {
   const world::World w = small_world();
   const std::vector<int> probes = {2, 0};
   const auto cols = io::history_columns(w, probes);
-  ASSERT_EQ(cols.size(), 14u + 9u + 2u * 6u + 2u * 12u);
+  ASSERT_EQ(cols.size(), 14u + 10u + 2u * 6u + 2u * 12u);
   for (std::size_t k = 0; k < contract.size(); ++k) EXPECT_EQ(cols[k], contract[k]) << k;
   EXPECT_EQ(cols[14], "kinetic_translational");
   EXPECT_EQ(cols[17], "local_damping_dissipated");
@@ -67,12 +67,13 @@ TEST(HistoryColumns, ContractColumnsComeFirstInOrder) {
   EXPECT_EQ(cols[20], "bonds_broken");
   EXPECT_EQ(cols[21], "spring_stiffening_energy");
   EXPECT_EQ(cols[22], "mass_scaling_energy");
-  EXPECT_EQ(cols[23], "wall.floor.fx");
-  EXPECT_EQ(cols[28], "wall.floor.uz");
-  EXPECT_EQ(cols[29], "wall.top.fx");
-  EXPECT_EQ(cols[35], "p2.x");
-  EXPECT_EQ(cols[44], "p2.fx");
-  EXPECT_EQ(cols[47], "p0.x");
+  EXPECT_EQ(cols[23], "rolling_dissipated");
+  EXPECT_EQ(cols[24], "wall.floor.fx");
+  EXPECT_EQ(cols[29], "wall.floor.uz");
+  EXPECT_EQ(cols[30], "wall.top.fx");
+  EXPECT_EQ(cols[36], "p2.x");
+  EXPECT_EQ(cols[45], "p2.fx");
+  EXPECT_EQ(cols[48], "p0.x");
   EXPECT_EQ(cols.back(), "p0.fz");
 }
 
@@ -90,6 +91,7 @@ TEST(HistoryColumns, RowFollowsTheColumns) {
   e.boundary_work = 2.0;
   e.spring_stiffening = 0.015625;
   e.mass_scaling = -0.0078125;
+  e.rolling = 0.0029296875;
   e.initial = 0.5;
   // Reverse the storage order: probes must still find their particles by stable id.
   const std::vector<std::uint32_t> order = {2, 1, 0};
@@ -113,7 +115,9 @@ TEST(HistoryColumns, RowFollowsTheColumns) {
   EXPECT_EQ(at("damping_dissipated"), 0.09375);
   EXPECT_DOUBLE_EQ(at("energy_residual"), e.residual());
   // The two input terms of the ledger enter the residual (energy_ledger.hpp).
-  EXPECT_DOUBLE_EQ(e.residual(), 2.0 + 0.015625 - 0.0078125 + 0.5 - (1.25 + 0.5 + 0.125 + 0.09375));
+  EXPECT_DOUBLE_EQ(e.residual(), 2.0 + 0.015625 - 0.0078125 + 0.5 -
+                                     (1.25 + 0.5 + 0.125 + 0.0029296875 + 0.09375));
+  EXPECT_EQ(at("rolling_dissipated"), 0.0029296875);
   EXPECT_EQ(at("spring_stiffening_energy"), 0.015625);
   EXPECT_EQ(at("mass_scaling_energy"), -0.0078125);
   EXPECT_EQ(at("kinetic_rotational"), 0.25);

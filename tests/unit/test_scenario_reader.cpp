@@ -163,16 +163,16 @@ checkpoint_every = 1000
   EXPECT_EQ(s.materials[0].name, "glass");
   EXPECT_DOUBLE_EQ(s.materials[0].density, 2500);
   EXPECT_EQ(s.materials[0].law, LawKind::kHertzMindlin);
-  EXPECT_DOUBLE_EQ(*s.materials[0].young, 48e9);
-  EXPECT_FALSE(s.materials[0].shear_modulus.has_value());
+  EXPECT_DOUBLE_EQ(s.materials[0].young, 48e9);
+  EXPECT_TRUE(std::isnan(s.materials[0].shear_modulus));
   EXPECT_DOUBLE_EQ(s.materials[0].poisson, 0.2);
   EXPECT_DOUBLE_EQ(s.materials[0].friction, 0.35);
   EXPECT_DOUBLE_EQ(s.materials[0].restitution, 0.9);
   EXPECT_DOUBLE_EQ(s.materials[0].local_damping, 0.1);
   EXPECT_EQ(s.materials[0].where.line, 13);
   EXPECT_EQ(s.materials[1].law, LawKind::kLinear);
-  EXPECT_DOUBLE_EQ(*s.materials[1].kn, 1e5);
-  EXPECT_DOUBLE_EQ(*s.materials[1].ks, 80);
+  EXPECT_DOUBLE_EQ(s.materials[1].kn, 1e5);
+  EXPECT_DOUBLE_EQ(s.materials[1].ks, 80);
   EXPECT_DOUBLE_EQ(s.materials[1].friction, 0.5);  // default
 
   ASSERT_EQ(s.interactions.size(), 1u);
@@ -281,7 +281,7 @@ TEST(ScenarioReader, GuardsCheckpointsAndRatiosInTheUnitsPeopleType) {
   EXPECT_DOUBLE_EQ(*s.run.max_wall_time, 7200);
   EXPECT_EQ(*s.run.max_steps, 5000);
   EXPECT_DOUBLE_EQ(s.output.checkpoint_interval, 900);
-  EXPECT_NEAR(*s.materials[1].young, 29e6 * 6894.757293168361, 1);  // 200 GPa
+  EXPECT_NEAR(s.materials[1].young, 29e6 * 6894.757293168361, 1);  // 200 GPa
   EXPECT_DOUBLE_EQ(read_scenario_string(kBase, kScenarioFile).output.checkpoint_interval,
                    600);  // 10 min
   EXPECT_DOUBLE_EQ(
@@ -484,7 +484,7 @@ shear_modulus = "20 GPa"
 [[stage]]
 until = { steps = 1 }
 )toml";
-  EXPECT_DOUBLE_EQ(*read_scenario_string(text, kScenarioFile).materials[0].shear_modulus, 20e9);
+  EXPECT_DOUBLE_EQ(read_scenario_string(text, kScenarioFile).materials[0].shear_modulus, 20e9);
 }
 
 TEST(ScenarioReader, UnknownMaterialReferences) {
@@ -950,7 +950,7 @@ material = "steel"
        "wall.top.velocity=0 0 -1 m/s", "output.history_every=5",
        "stage[0].set.wall.top.velocity=0 0 -2 mm/s", "stage.settle.until={ time = \"1 s\" }"});
   EXPECT_EQ(s.run.seed, 3u);
-  EXPECT_DOUBLE_EQ(*s.materials[0].young, 70e9);
+  EXPECT_DOUBLE_EQ(s.materials[0].young, 70e9);
   EXPECT_DOUBLE_EQ(s.materials[1].friction, 0.3);
   EXPECT_DOUBLE_EQ(s.walls[0].velocity.z(), -1.0);
   EXPECT_EQ(s.output.history_every, 5);

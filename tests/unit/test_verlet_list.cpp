@@ -60,12 +60,12 @@ TEST(VerletList, HistoryFollowsStableIdsThroughSort) {
   l.skin = 0.1;
   l.rebuild(p, {}, false, 1);
   ASSERT_EQ(l.pairs.size(), 1u);
-  l.pairs.shear[0] = Vec3(1e-6, 2e-6, 0);
+  Vec3::Map(l.pairs.history.of(0)) = Vec3(1e-6, 2e-6, 0);
   const auto before = p.id;
   l.rebuild(p, {}, true, 1);
   EXPECT_NE(p.id, before);  // the slots were reordered
   ASSERT_EQ(l.pairs.size(), 1u);
-  EXPECT_EQ(l.pairs.shear[0], Vec3(1e-6, 2e-6, 0));
+  EXPECT_EQ(l.pairs.history.shear(0), Vec3(1e-6, 2e-6, 0));
   EXPECT_TRUE(listed(l, p, 1, 2));
   EXPECT_EQ(p.slot_of(p.id[0]), 0u);
   // A pair that left the list loses its history; when it comes back it starts from zero.
@@ -75,7 +75,7 @@ TEST(VerletList, HistoryFollowsStableIdsThroughSort) {
   p.x[p.slot_of(1)].x() -= 1.0;
   l.rebuild(p, {}, true, 1);
   ASSERT_EQ(l.pairs.size(), 1u);
-  EXPECT_EQ(l.pairs.shear[0], Vec3::Zero());
+  EXPECT_EQ(l.pairs.history.shear(0), Vec3::Zero());
 }
 
 }  // namespace

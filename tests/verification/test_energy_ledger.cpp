@@ -67,7 +67,7 @@ TEST(EnergyLedger, DampedFrictionalImpactResidual) {
       const double kt = overlap > 0 ? 8 * g_star * std::sqrt(R * overlap) : 0.0;
       if (overlap > 0) phantom += 0.5 * s2_prev * (kt - kt_prev);
       const auto& wp = e.neighbors().wall_pairs;
-      s2_prev = wp.size() ? wp.shear[0].squaredNorm() : 0.0;
+      s2_prev = wp.size() ? wp.history.shear(0).squaredNorm() : 0.0;
       kt_prev = kt;
       booked = e.energy().spring_stiffening;
     };

@@ -1,10 +1,20 @@
-// What a contact law receives and returns.  Laws are pure functions of these (STYLE.md).
+// What the sub-models of a contact receive and return.  They are pure functions of these
+// (STYLE.md); contact/contact_model.hpp composes them.
 #pragma once
 #include "fragdem/core/vec3.hpp"
 
 namespace fragdem::contact {
 
-// Normal part of a law, evaluated at the current overlap.
+// The elastic part of a law (normal spring, and the tangential stiffness it implies) at the
+// current overlap.
+struct ElasticResponse {
+  double force;          // F_n^e [N], repulsive positive
+  double strain_energy;  // energy stored by the normal spring [J]
+  double stiffness;      // tangent normal stiffness dF/ddelta [N/m] (density scaling, dt, damping)
+  double kt;             // tangential stiffness at this overlap [N/m]
+};
+
+// Normal part of a contact: the law's spring with the damping sub-model's dashpots.
 struct NormalResponse {
   double force_elastic;  // F_n^e [N], repulsive positive
   double force_damping;  // F_n^d [N], -eta_n v_n
@@ -15,11 +25,10 @@ struct NormalResponse {
   double eta_n;          // normal dashpot coefficient [N s/m]
 };
 
-// Energy bookkeeping of one contact in one step.
-struct ContactEnergy {
-  double strain = 0;         // stored now (normal + tangential) [J]
-  double viscous_power = 0;  // dissipated by the dashpots per unit time [W]
-  double slip = 0;           // dissipated by Coulomb slip this step [J]
+// What a contact needs to know about its two bodies besides the pair's parameters.
+struct ContactBodies {
+  double r_eff;  // R* = R_i R_j / (R_i + R_j) [m] (R_i for a wall)
+  double m_eff;  // m* [kg]; 0 when both are fixed
 };
 
 }  // namespace fragdem::contact

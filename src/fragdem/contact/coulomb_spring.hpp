@@ -20,6 +20,8 @@
 #include <cmath>
 
 #include "fragdem/contact/contact_state.hpp"
+#include "fragdem/core/param_spec.hpp"
+#include "fragdem/world/material.hpp"
 
 namespace fragdem::contact {
 
@@ -80,5 +82,17 @@ struct TangentialResult {
   }
   return {f, 0.5 * kt * s.squaredNorm(), -eta_t * vt, 0.0};
 }
+
+// Mixing: mu = min(mu1, mu2) (contact/pair_table.hpp).
+inline constexpr Param<world::Material> kCoulombSpringParams[] = {
+    {"friction",
+     &world::Material::friction,
+     dimension::kDimensionless,
+     interval::kNonNegative,
+     "Coulomb friction coefficient mu.",
+     {},
+     false,
+     true},
+};
 
 }  // namespace fragdem::contact

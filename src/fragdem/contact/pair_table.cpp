@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "fragdem/contact/restitution.hpp"
+#include "fragdem/contact/contact_model.hpp"
 
 namespace fragdem::contact {
 
@@ -13,18 +13,7 @@ using world::LawKind;
 
 static double series(double a, double b) { return a + b > 0 ? a * b / (a + b) : 0.0; }
 
-static double tangential_damping_ratio(const PairParams& p) {
-  if (p.law == LawKind::kHertzMindlin)
-    return p.e_star > 0 ? std::sqrt(4.0 * p.g_star / p.e_star) : 0.0;
-  if (p.kn_per_radius > 0) return std::sqrt(p.ks_per_radius / p.kn_per_radius);
-  return p.kn > 0 ? std::sqrt(p.ks / p.kn) : 0.0;
-}
-
 static double harmonic(double a, double b) { return a + b > 0 ? 2.0 * a * b / (a + b) : 0.0; }
-
-static double damping_ratio(LawKind law, double e) {
-  return law == LawKind::kLinear ? linear_damping_ratio(e) : hertz_damping_ratio(e);
-}
 
 PairParams mix(const world::Material& a, const world::Material& b) {
   PairParams p;
@@ -54,8 +43,7 @@ PairParams mix(const world::Material& a, const world::Material& b) {
     p.kn = series(kna, knb);
     p.ks = series(ksa, ksb);
   }
-  p.zeta = damping_ratio(p.law, p.restitution);
-  p.damping_ratio_t = tangential_damping_ratio(p);
+  mix_submodels(a, b, p);
   return p;
 }
 
@@ -74,8 +62,7 @@ PairTable::PairTable(const world::World& world) : n_(world.materials.size()) {
       if (o.kn >= 0) p.kn = o.kn, p.kn_per_radius = 0;  // < 0: not overridden
       if (o.ks >= 0) p.ks = o.ks, p.ks_per_radius = 0;
       if (o.kn >= 0 && o.ks >= 0) p.undefined = false;
-      p.zeta = damping_ratio(p.law, p.restitution);
-      p.damping_ratio_t = tangential_damping_ratio(p);
+      ViscousDamping::mix(p);
     }
   }
   for (std::size_t i = 0; i < n_; ++i)

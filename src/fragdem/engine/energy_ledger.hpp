@@ -1,7 +1,7 @@
 // The energy ledger: every term of the work-energy balance of the particle system, in J.
 //   residual = boundary_work + gravity_work + mass_scaling + spring_stiffening + initial
-//              - (kinetic + strain + bond_strain + friction + viscous + local + bond_breakage
-//                 + replacement - viscous_in_flight - local_in_flight)
+//              - (kinetic + strain + bond_strain + friction + rolling + viscous + local
+//                 + bond_breakage + replacement - viscous_in_flight - local_in_flight)
 // Work terms and dissipation are cumulative since the start of the run; kinetic and strain
 // are the current values.  A small residual is the evidence that the terms are complete.
 #pragma once
@@ -11,12 +11,13 @@ namespace fragdem::engine {
 struct EnergyLedger {
   double kinetic_translational = 0;  // sum m v^2 / 2
   double kinetic_rotational = 0;     // sum I w^2 / 2
-  double strain = 0;                 // stored in contacts now (normal + tangential springs)
-  double bond_strain = 0;            // stored in intact bonds now
+  double strain = 0;       // stored in contacts now (normal, tangential and rolling springs)
+  double bond_strain = 0;  // stored in intact bonds now
   // Released by bonds when they failed, and dissipated by the damage of softening bonds as
   // they soften (bond/softening_bond.hpp): a softening bond pulled to failure books G_f A0.
   double bond_breakage = 0;
   double friction = 0;       // dissipated by Coulomb slip
+  double rolling = 0;        // dissipated by the rolling model's limit (rolling slip)
   double viscous = 0;        // dissipated by normal and tangential dashpots
   double local_damping = 0;  // dissipated by Cundall's local non-viscous damping
   double boundary_work = 0;  // done by walls and imposed-velocity particles
@@ -33,8 +34,9 @@ struct EnergyLedger {
   double mass_scaling = 0;
   // Energy the total-form tangential springs gain when their stiffness changes with the
   // overlap at a fixed spring length: |s|^2 dk_t / 2 (Hertz-Mindlin k_t = 8 G* sqrt(R* delta);
-  // zero for the linear law).  A known property of the model, not an error: the stored
-  // energy k_t |s|^2 / 2 is not path independent (docs/model-reference.md, energy ledger).
+  // zero for the linear law), and the same for a rolling spring whose stiffness follows S_n.  A
+  // known property of the model, not an error: the stored energy k_t |s|^2 / 2 is not path
+  // independent (docs/model-reference.md, energy ledger).
   double spring_stiffening = 0;
   // Parts of `viscous` and `local_damping` already booked (dt F(n+1) . v(n+1)) whose second
   // half-kick, at the start of the next step, has not yet taken them out of the kinetic
@@ -47,7 +49,7 @@ struct EnergyLedger {
   [[nodiscard]] double damping() const { return viscous + local_damping; }
   [[nodiscard]] double stored() const { return strain + bond_strain; }
   [[nodiscard]] double dissipated() const {
-    return friction + viscous + local_damping + bond_breakage + replacement;
+    return friction + rolling + viscous + local_damping + bond_breakage + replacement;
   }
   [[nodiscard]] double residual() const {
     return boundary_work + gravity_work + mass_scaling + spring_stiffening + initial -

@@ -6,9 +6,8 @@
 #include <sstream>
 
 #include "fragdem/bond/parallel_bond.hpp"
+#include "fragdem/contact/contact_model.hpp"
 #include "fragdem/contact/coulomb_spring.hpp"
-#include "fragdem/contact/hertz_mindlin.hpp"
-#include "fragdem/contact/linear.hpp"
 #include "fragdem/core/error.hpp"
 #include "fragdem/engine/thread_index.hpp"
 #include "fragdem/engine/time_step.hpp"
@@ -35,13 +34,17 @@ int effective_threads(const EngineOptions& o, std::size_t particles) {
 
 Engine::Engine(world::World& world, const EngineOptions& options) : world_(world), opt_(options) {}
 
-void Engine::refresh_materials() { table_ = contact::PairTable(world_); }
+void Engine::refresh_materials() {
+  table_ = contact::PairTable(world_);
+  list_.set_history_stride(contact::history_stride(table_));
+}
 
 double Engine::critical_time_step() const { return critical_step(world_, table_); }
 
 void Engine::initialise() {
   auto& p = world_.particles;
   table_ = contact::PairTable(world_);
+  list_.set_history_stride(contact::history_stride(table_));
   threads_ = effective_threads(opt_, p.size());
   rmin_ = std::numeric_limits<double>::max();
   double rmax = 0;
@@ -254,29 +257,29 @@ void Engine::compute_forces() {
     stiffness_sum_.assign(static_cast<std::size_t>(threads_) * n, 0.0);
     rot_stiffness_sum_.assign(static_cast<std::size_t>(threads_) * n, 0.0);
   }
-  // The law is chosen once here, so each force loop is compiled for one law (STYLE.md).
-  LawKind law{};
-  const bool uniform = table_.uniform_law(&law);
+  // The contact model is chosen once here, so each force loop is compiled for one combination
+  // of sub-models (STYLE.md, contact/contact_model.hpp); density scaling uses the mixed law.
   const bool diag = want_diagnostics_;
-  if (opt_.density_scaling) {
-    diag ? pair_forces<void, true, true>() : pair_forces<void, true, false>();
-  } else if (uniform && law == LawKind::kHertzMindlin) {
-    diag ? pair_forces<contact::HertzMindlin, false, true>()
-         : pair_forces<contact::HertzMindlin, false, false>();
-  } else if (uniform && law == LawKind::kLinear) {
-    diag ? pair_forces<contact::Linear, false, true>()
-         : pair_forces<contact::Linear, false, false>();
-  } else {
-    diag ? pair_forces<void, false, true>() : pair_forces<void, false, false>();
-  }
+  const auto rolling = contact::choose_rolling(table_);
+  contact::visit_model(
+      contact::choose_law(table_, opt_.density_scaling), rolling, [&]<class Model>() {
+        if constexpr (std::is_same_v<typename Model::law, contact::MixedLaw>) {
+          if (opt_.density_scaling) {
+            diag ? pair_forces<Model, true, true>() : pair_forces<Model, true, false>();
+            return;
+          }
+        }
+        diag ? pair_forces<Model, false, true>() : pair_forces<Model, false, false>();
+      });
   bond_forces();
-  wall_forces();
+  contact::visit_model(contact::MixedLaw{}, rolling, [&]<class Model>() { wall_forces<Model>(); });
   // Fictitious masses first: they depend only on this step's stiffness sums, and local
   // damping's energy estimate needs the masses the integrator is about to use.
   if (opt_.density_scaling) update_density_scaling();
   body_forces();
   // Ledger terms from the per-thread tallies, summed in thread order (deterministic).
   double strain = 0, slip = 0, fsum = 0, ratio = 0, bond_strain = 0, bond_fsum = 0, stiffening = 0;
+  double rolling_slip = 0;
   double bond_damage = 0;
   std::size_t contacts = 0;
   for (const auto& t : tally_) {
@@ -285,6 +288,7 @@ void Engine::compute_forces() {
     bond_fsum += t.bond_force_sum;
     strain += t.strain;
     slip += t.slip;
+    rolling_slip += t.rolling;
     stiffening += t.stiffening;
     fsum += t.force_sum;
     contacts += t.contacts;
@@ -296,7 +300,10 @@ void Engine::compute_forces() {
   }
   // Without a step (initialise, a particle change) a spring capped by a smaller normal force
   // loses energy that is part of the change the caller books (engine_topology.cpp).
-  if (increment_dt_ > 0) ledger_.friction += slip;
+  if (increment_dt_ > 0) {
+    ledger_.friction += slip;
+    ledger_.rolling += rolling_slip;
+  }
   ledger_.spring_stiffening += stiffening;
   ledger_.bond_breakage += bond_damage;
   diag_.contacts = contacts;
@@ -352,31 +359,16 @@ template <class L>
   return 0.5 * s2 * (kt - L::tangential_stiffness(pp, overlap + vn * dt, r_eff));
 }
 
-// Selects the normal law of a pair at run time: the force loop uses it only when materials mix
-// laws; wall contacts (few) and the read-only energy pass always do.
-struct MixedLaw {
-  static contact::NormalResponse normal(const contact::PairParams& pp, double overlap, double r_eff,
-                                        double m_eff, double vn) {
-    return pp.law == LawKind::kLinear
-               ? contact::Linear::normal(pp, overlap, r_eff, m_eff, vn)
-               : contact::HertzMindlin::normal(pp, overlap, r_eff, m_eff, vn);
-  }
-  static double tangential_stiffness(const contact::PairParams& pp, double overlap, double r_eff) {
-    return pp.law == LawKind::kLinear
-               ? contact::Linear::tangential_stiffness(pp, overlap, r_eff)
-               : contact::HertzMindlin::tangential_stiffness(pp, overlap, r_eff);
-  }
-};
-
-template <class Law, bool kScaled, bool kDiag>
+template <class Model, bool kScaled, bool kDiag>
 void Engine::pair_forces() {
-  using L = std::conditional_t<std::is_void_v<Law>, MixedLaw, Law>;
+  using L = typename Model::law;
+  constexpr std::size_t kStride = Model::history_size;
   auto& p = world_.particles;
   const std::size_t n = p.size();
   const auto& pl = list_.pairs;
   const std::uint32_t* offset = pl.offset.data();
   const std::uint32_t* partner = pl.partner.data();
-  Vec3* shear = list_.pairs.shear.data();
+  double* history = list_.pairs.history.values.data();
   const Vec3* x = p.x.data();
   const Vec3* v = p.v.data();
   const Vec3* w = p.w.data();
@@ -432,9 +424,11 @@ void Engine::pair_forces() {
         const double rj = radius[j];
         const double rsum = ri + rj;
         const double dist2 = d.squaredNorm();
+        double* h = history + k * kStride;
         if (dist2 >= rsum * rsum) {
-          // Separated: the tangential spring is released (written only if it was loaded).
-          if (shear[k].x() != 0.0 || shear[k].y() != 0.0 || shear[k].z() != 0.0) shear[k].setZero();
+          // Separated: the springs are released (written only if they were loaded).
+          for (std::size_t c = 0; c < kStride; ++c)
+            if (h[c] != 0.0) h[c] = 0.0;
           continue;
         }
         const double dist = std::sqrt(dist2);
@@ -461,17 +455,19 @@ void Engine::pair_forces() {
         const double vn = v_rel.dot(nrm);
         const Vec3 vt = v_rel - vn * nrm;
         const auto& pp = table_(mi, material[j]);
-        const auto nr = L::normal(pp, overlap, r_eff, m_eff, vn);
+        const auto nr = Model::normal(pp, overlap, r_eff, m_eff, vn);
         const double fn = nr.force_elastic + nr.force_damping;
         contact::TangentialResult tr{Vec3::Zero(), 0.0, Vec3::Zero(), 0.0};
+        Vec3 shear(h[Model::kShear], h[Model::kShear + 1], h[Model::kShear + 2]);
         if (bond_shear_only && bond_shear_only[k]) {
           // A softening bond with contact_shear = "off" carries the shear: the contact's spring
           // stays unloaded, so that it starts from zero when the bond breaks.
-          shear[k].setZero();
+          shear.setZero();
         } else {
-          tally.stiffening += spring_stiffening<L>(pp, shear[k], nr.kt, overlap, vn, r_eff, dt);
-          tr = contact::coulomb_spring(shear[k], nrm, vt, dt, nr.kt, nr.eta_t, pp.friction, fn);
+          tally.stiffening += spring_stiffening<L>(pp, shear, nr.kt, overlap, vn, r_eff, dt);
+          tr = contact::coulomb_spring(shear, nrm, vt, dt, nr.kt, nr.eta_t, pp.friction, fn);
         }
+        Vec3::Map(h + Model::kShear) = shear;
         const Vec3 fj = fn * nrm + tr.force;  // force on j
         const Vec3 nxf = nrm.cross(tr.force);
         fi -= fj;
@@ -503,6 +499,27 @@ void Engine::pair_forces() {
           tally.dashpot_power -= nr.force_damping * vn + tr.damping_force.dot(vt);
         }
         tally.slip += tr.slip;
+        if constexpr (Model::rolling::active) {
+          // Rolling resistance: a moment on i and its opposite on j (contact/contact_model.hpp).
+          const auto rr =
+              Model::rolling_moment(pp, h, nr, fn, overlap, vn, r_eff, dt, nrm, wi - w[j],
+                                    contact::rolling_inertia(inv_mi, ri, inv_mass[j], rj));
+          ti += rr.moment;
+          (j < i_end ? tq[j] : t_over[j]) -= rr.moment;
+          if (exact) {
+            tdi += rr.damping_moment;
+            (j < i_end ? tdash[j] : td_over[j]) -= rr.damping_moment;
+          } else {
+            tally.dashpot_power -= rr.damping_moment.dot(wi - w[j]);
+          }
+          tally.rolling += rr.slip;
+          tally.stiffening += rr.stiffening;
+          if constexpr (kDiag) tally.strain += rr.strain;
+          if constexpr (kScaled) {
+            kr[i] += rr.stiffness;
+            kr[j] += rr.stiffness;
+          }
+        }
         ++tally.contacts;
         if constexpr (kDiag) {
           tally.strain += nr.strain_energy + tr.strain;
@@ -584,7 +601,8 @@ void Engine::update_thread_ranges() {
   }
 }
 
-void Engine::refresh_energies() {
+template <class Model>
+double Engine::contact_strain() const {
   const auto& p = world_.particles;
   const auto& pl = list_.pairs;
   double strain = 0;
@@ -597,8 +615,9 @@ void Engine::refresh_energies() {
       if (dist >= rsum) continue;
       const auto& pp = table_(p.material[i], p.material[j]);
       const double r_eff = p.radius[i] * p.radius[j] / rsum;
-      const auto nr = MixedLaw::normal(pp, rsum - dist, r_eff, 0, 0);
-      strain += nr.strain_energy + 0.5 * nr.kt * pl.shear[k].squaredNorm();
+      const auto nr = Model::normal(pp, rsum - dist, r_eff, 0, 0);
+      strain += nr.strain_energy + 0.5 * nr.kt * pl.history.shear(k).squaredNorm() +
+                Model::rolling_strain(pp, pl.history.of(k), nr, r_eff);
     }
   const auto& wl = list_.wall_pairs;
   for (std::size_t k = 0; k < wl.size(); ++k) {
@@ -607,10 +626,16 @@ void Engine::refresh_energies() {
     const auto geo = w.probe(p.x[i], p.radius[i], 0.0);
     if (!geo || geo->overlap <= 0.0) continue;
     const auto& pp = table_(p.material[i], w.material);
-    const auto nr = MixedLaw::normal(pp, geo->overlap, p.radius[i], 0, 0);
-    strain += nr.strain_energy + 0.5 * nr.kt * wl.shear[k].squaredNorm();
+    const auto nr = Model::normal(pp, geo->overlap, p.radius[i], 0, 0);
+    strain += nr.strain_energy + 0.5 * nr.kt * wl.history.shear(k).squaredNorm() +
+              Model::rolling_strain(pp, wl.history.of(k), nr, p.radius[i]);
   }
-  ledger_.strain = strain;
+  return strain;
+}
+
+void Engine::refresh_energies() {
+  contact::visit_model(contact::MixedLaw{}, contact::choose_rolling(table_),
+                       [&]<class Model>() { ledger_.strain = contact_strain<Model>(); });
   const auto& b = world_.bonds;
   double bond_strain = 0;
   for (std::size_t k = 0; k < b.size(); ++k) bond_strain += b.stored_energy(k);
@@ -618,7 +643,10 @@ void Engine::refresh_energies() {
   compute_kinetic();
 }
 
+template <class Model>
 void Engine::wall_forces() {
+  using L = typename Model::law;
+  constexpr std::size_t kStride = Model::history_size;
   auto& p = world_.particles;
   auto& wl = list_.wall_pairs;
   for (auto& w : world_.walls) {
@@ -634,8 +662,9 @@ void Engine::wall_forces() {
     const std::uint32_t i = wl.particle[k];
     auto& w = world_.walls[wl.wall[k]];
     const auto geo = w.probe(p.x[i], p.radius[i], 0.0);
+    double* h = wl.history.of(k);
     if (!geo || geo->overlap <= 0.0) {
-      wl.shear[k].setZero();
+      std::fill(h, h + kStride, 0.0);
       continue;
     }
     const Vec3 nrm = geo->normal;  // from the wall to the sphere
@@ -648,12 +677,13 @@ void Engine::wall_forces() {
     const double vn = v_c.dot(nrm);
     const Vec3 vt = v_c - vn * nrm;
     const auto& pp = table_(p.material[i], w.material);
-    const auto nr = MixedLaw::normal(pp, overlap, ri, m_eff, vn);
+    const auto nr = Model::normal(pp, overlap, ri, m_eff, vn);
     const double fn = nr.force_elastic + nr.force_damping;
-    tally.stiffening +=
-        spring_stiffening<MixedLaw>(pp, wl.shear[k], nr.kt, overlap, vn, ri, increment_dt_);
-    const auto tr = contact::coulomb_spring(wl.shear[k], nrm, vt, increment_dt_, nr.kt, nr.eta_t,
-                                            pp.friction, fn);
+    Vec3 shear(h[Model::kShear], h[Model::kShear + 1], h[Model::kShear + 2]);
+    tally.stiffening += spring_stiffening<L>(pp, shear, nr.kt, overlap, vn, ri, increment_dt_);
+    const auto tr =
+        contact::coulomb_spring(shear, nrm, vt, increment_dt_, nr.kt, nr.eta_t, pp.friction, fn);
+    Vec3::Map(h + Model::kShear) = shear;
     const Vec3 fs = fn * nrm + tr.force;  // on the sphere
     if (record) wall_force_[k] = fs;
     p.f[i] += fs;
@@ -673,6 +703,22 @@ void Engine::wall_forces() {
     } else {
       wall_dashpot_power -=
           nr.force_damping * vn + tr.damping_force.dot(vt);  // half-step, v_c relative
+    }
+    if constexpr (Model::rolling::active) {
+      // The sphere is the first body; the wall does not spin.
+      const auto rr =
+          Model::rolling_moment(pp, h, nr, fn, overlap, vn, ri, increment_dt_, nrm, p.w[i],
+                                contact::rolling_inertia(p.inv_mass[i], ri, 0, 0));
+      p.torque[i] += rr.moment;
+      w.torque -= rr.moment;
+      if (opt_.exact_dissipation)
+        dis[DissipativeForces::kDashpotTorque][i] += rr.damping_moment;
+      else
+        wall_dashpot_power -= rr.damping_moment.dot(p.w[i]);
+      tally.rolling += rr.slip;
+      tally.stiffening += rr.stiffening;
+      tally.strain += rr.strain;
+      if (opt_.density_scaling) rot_stiffness_sum_[i] += rr.stiffness;
     }
     tally.slip += tr.slip;
     tally.force_sum += fs.norm();

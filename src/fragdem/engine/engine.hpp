@@ -142,14 +142,18 @@ class Engine {
  private:
   struct ParticleChange {
     double energy_before = 0;
-    std::vector<neighbor::HistoryEntry> pairs, walls;
+    neighbor::KeyedHistory pairs, walls;
   };
   ParticleChange begin_particle_change();
   double end_particle_change(const ParticleChange& saved);
 
   void compute_forces();
-  template <class Law, bool kScaled, bool kDiag>
+  template <class Model, bool kScaled, bool kDiag>
   void pair_forces();
+  template <class Model>
+  void wall_forces();
+  template <class Model>
+  [[nodiscard]] double contact_strain() const;
   void bond_forces();  // bond_forces.cpp: dispatches on the store's model
   struct BondThreadSpan {
     std::size_t lo = 0, hi = 0, end = 0;  // the thread's bonds [lo, hi); its slot range's end
@@ -164,7 +168,6 @@ class Engine {
   // (bond_shear_mask.cpp); after every list rebuild, and whenever the bonds changed.
   void refresh_bond_shear_mask();
   void clear_bond_shear_mask(std::size_t bond);
-  void wall_forces();
   void body_forces();
   void update_density_scaling();
   void check_stability();
@@ -210,6 +213,7 @@ class Engine {
     double dashpot_power = 0;                   // at the end-of-step velocity (body_forces)
     double in_flight = 0, local_in_flight = 0;  // the next half-kick's share (dashpots, local)
     double slip = 0;                            // dissipated by sliding this step [J]
+    double rolling = 0;                         // dissipated by the rolling limit this step [J]
     double kinetic_translational = 0, kinetic_rotational = 0;
     double bond_strain = 0, bond_force_sum = 0;
     double bond_dissipated = 0;  // by softening-bond damage this step [J]

@@ -7,10 +7,21 @@
 #include <vector>
 
 #include "fragdem/bond/parallel_bond.hpp"
+#include "fragdem/contact/contact_model.hpp"
 
 namespace fragdem::engine {
 
+template <class Rolling>
+static double rolling_step_ratio(Rolling, const contact::PairParams& pp) {
+  if constexpr (Rolling::active) {
+    return Rolling::critical_step_ratio(pp);
+  } else {
+    return 1.0;
+  }
+}
+
 double critical_step(const world::World& world, const contact::PairTable& table) {
+  const auto rolling = contact::choose_rolling(table);
   const auto& p = world.particles;
   const int nmat = table.size();
   // Materials that particles or walls can meet.
@@ -25,17 +36,10 @@ double critical_step(const world::World& world, const contact::PairTable& table)
     for (int mj = 0; mj < nmat; ++mj) {
       if (!present[static_cast<std::size_t>(mj)]) continue;
       const auto& pp = table(mi, mj);
-      if (pp.law == world::LawKind::kHertzMindlin) {
-        const double g = mat.shear_modulus;
-        const double t = std::numbers::pi * p.radius[i] * std::sqrt(mat.density / g) /
-                         (0.1631 * mat.poisson + 0.8766);
-        best = std::min(best, t);
-      } else {
-        // From moduli, k grows with R* <= R_i (a wall contact has R* = R_i).
-        const double r = p.radius[i];
-        best = std::min(best, std::sqrt(p.mass[i] / std::max(pp.kn + pp.kn_per_radius * r,
-                                                             pp.ks + pp.ks_per_radius * r)));
-      }
+      // The law's bound, shortened by a rolling spring stiffer than the normal one.
+      const double t = contact::MixedLaw::critical_step(mat, p.radius[i], p.mass[i], pp);
+      best = std::min(best,
+                      t * std::visit([&](auto r) { return rolling_step_ratio(r, pp); }, rolling));
     }
   }
   // Bonds act in parallel with the contact of their two balls: sqrt(m / k) with the summed

@@ -72,6 +72,7 @@ void history_row(const world::World& world, const engine::Engine& engine,
   out.push_back(static_cast<double>(world.bond_breaks.size()));
   out.push_back(e.spring_stiffening);
   out.push_back(e.mass_scaling);
+  out.push_back(e.rolling);
   for (const auto& wall : world.walls) {
     push3(out, wall.force);
     push3(out, wall.displacement());

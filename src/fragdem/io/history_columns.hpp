@@ -2,7 +2,9 @@
 //   1. the contract columns, always present, in this order (kHistoryCoreColumns);
 //   2. the ledger split: kinetic_translational, kinetic_rotational, viscous_dissipated,
 //      local_damping_dissipated, bond_strain_energy, bond_breakage_energy (J), bonds_broken
-//      (cumulative count); `bonds` counts the intact bonds;
+//      (cumulative count), spring_stiffening_energy, mass_scaling_energy, rolling_dissipated
+//      (by the rolling model's limit; 0 without rolling resistance); `bonds` counts the intact
+//      bonds;
 //   3. per wall, in World order: wall.<name>.fx .fy .fz (force by particles on the wall, N)
 //      and .ux .uy .uz (displacement from the start, m);
 //   4. per probe: p<i>.x .y .z (m), .vx .vy .vz (m/s), .wx .wy .wz (rad/s), .fx .fy .fz
@@ -36,12 +38,12 @@ inline constexpr std::array<std::string_view, 14> kHistoryCoreColumns = {"time",
                                                                          "energy_residual",
                                                                          "unbalanced_force_ratio"};
 
-inline constexpr std::array<std::string_view, 9> kHistoryLedgerColumns = {
+inline constexpr std::array<std::string_view, 10> kHistoryLedgerColumns = {
     "kinetic_translational", "kinetic_rotational",
     "viscous_dissipated",    "local_damping_dissipated",
     "bond_strain_energy",    "bond_breakage_energy",
     "bonds_broken",          "spring_stiffening_energy",
-    "mass_scaling_energy"};
+    "mass_scaling_energy",   "rolling_dissipated"};
 
 // Column names for this world's walls and the given probes (particle indices).
 [[nodiscard]] std::vector<std::string> history_columns(const world::World& world,

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "fragdem/contact/contact_model.hpp"
 #include "fragdem/io/scenario_sections.hpp"
 
 namespace fragdem::io {
@@ -15,17 +16,10 @@ void read_materials(const TableReader& root, ReadContext& c) {
       m.name = *v;
       c.materials.add(r, "name", *v);
     }
-    if (auto v = r.quantity("density")) m.density = *v;
     const auto law = r.choice("law");
     if (law) m.law = *law == "linear" ? LawKind::kLinear : LawKind::kHertzMindlin;
-    m.young = r.quantity("young");
-    m.shear_modulus = r.quantity("shear_modulus");
-    if (auto v = r.quantity("poisson")) m.poisson = *v;
-    m.kn = r.quantity("kn");
-    m.ks = r.quantity("ks");
-    if (auto v = r.quantity("friction")) m.friction = *v;
-    if (auto v = r.quantity("restitution")) m.restitution = *v;
-    if (auto v = r.quantity("local_damping")) m.local_damping = *v;
+    for (const auto& p : contact::material_params())
+      if (auto v = r.quantity(std::string(p.key))) m.*p.field = *v;
     // Checked only when the law itself was valid, so one typo gives one message.
     const bool law_ok = law || !r.has("law");
     if (law_ok && m.law == LawKind::kHertzMindlin && !r.has("young") && !r.has("shear_modulus"))

@@ -39,18 +39,9 @@ struct RunConfig {
   std::optional<long long> max_steps;   // likewise after this many steps (of the whole run)
 };
 
-struct MaterialConfig {
-  std::string name;
-  double density = 0;  // [kg/m^3]
-  LawKind law = LawKind::kHertzMindlin;
-  std::optional<double> young;          // E [Pa]
-  std::optional<double> shear_modulus;  // G [Pa]
-  double poisson = 0.25;                // nu [-], in (-1, 0.5)
-  std::optional<double> kn;             // linear law normal stiffness [N/m]
-  std::optional<double> ks;             // linear law tangential stiffness [N/m]
-  double friction = 0.5;                // Coulomb mu [-]
-  double restitution = 1.0;             // normal e [-], (0, 1]
-  double local_damping = 0.0;           // PFC alpha [-], [0, 1)
+// A [[material]] as written: the parameters not given are NaN (contact/material_completion.hpp
+// derives them); keys and defaults are declared by the models (contact/contact_model.hpp).
+struct MaterialConfig : world::Material {
   SourcePosition where;
 };
 

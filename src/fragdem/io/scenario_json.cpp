@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "fragdem/contact/contact_model.hpp"
 #include "fragdem/core/digest.hpp"
 
 namespace fragdem::io {
@@ -46,17 +49,12 @@ json run_json(const RunConfig& r) {
 }
 
 json material_json(const MaterialConfig& m) {
-  return {{"name", m.name},
-          {"density", m.density},
-          {"law", law_name(m.law)},
-          {"young", optional(m.young)},
-          {"shear_modulus", optional(m.shear_modulus)},
-          {"poisson", m.poisson},
-          {"kn", optional(m.kn)},
-          {"ks", optional(m.ks)},
-          {"friction", m.friction},
-          {"restitution", m.restitution},
-          {"local_damping", m.local_damping}};
+  json j = {{"name", m.name}, {"law", law_name(m.law)}};
+  for (const auto& p : contact::material_params()) {
+    const double v = m.*p.field;
+    j[std::string(p.key)] = std::isnan(v) ? json(nullptr) : json(v);  // NaN: not given
+  }
+  return j;
 }
 
 json interaction_json(const InteractionConfig& x) {
@@ -377,6 +375,14 @@ std::string scenario_identity(const Scenario& s) {
   j.erase("file");
   for (const char* k : {"threads", "max_wall_time", "max_steps"}) j["run"].erase(k);
   for (const char* k : {"checkpoint_every_steps", "checkpoint_interval"}) j["output"].erase(k);
+  // A material parameter at its declared default is left out, so that a model added later,
+  // whose parameters default to "off", does not change the identity of existing scenarios.
+  const world::Material defaults;
+  for (auto& m : j["materials"])
+    for (const auto& p : contact::material_params())
+      if (const double d = defaults.*p.field;
+          m.contains(std::string(p.key)) && !std::isnan(d) && m[std::string(p.key)] == json(d))
+        m.erase(std::string(p.key));
   return digest_hex(j.dump());
 }
 

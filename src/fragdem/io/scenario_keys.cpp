@@ -8,25 +8,19 @@
 #include <numbers>
 #include <unordered_map>
 
+#include "fragdem/contact/contact_model.hpp"
+
 namespace fragdem::io {
 namespace {
 
 using namespace dimension;
 using VT = ValueType;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using namespace interval;
 
-constexpr Interval kAny{};
-constexpr Interval kPositive{0, kInf, true, true};
-constexpr Interval kNonNegative{0, kInf, false, true};
-constexpr Interval kAtLeastOne{1, kInf, false, true};
-constexpr Interval kUnitOpenClosed{0, 1, true, false};  // (0, 1]
-constexpr Interval kUnitClosedOpen{0, 1, false, true};  // [0, 1)
-constexpr Interval kUnitOpen{0, 1, true, true};         // (0, 1)
-constexpr Interval kPoisson{-1, 0.5, true, true};       // (-1, 0.5)
-constexpr Interval kJitter{0, 0.5, false, true};        // [0, 0.5)
-constexpr Interval kFlatten{0, 0.9, false, true};       // [0, 0.9)
-constexpr Dimension kStiffnessPerArea{-2, 1, -2, 0};    // N/m^3 (parallel bond)
+constexpr Interval kJitter{0, 0.5, false, true};      // [0, 0.5)
+constexpr Interval kFlatten{0, 0.9, false, true};     // [0, 0.9)
+constexpr Dimension kStiffnessPerArea{-2, 1, -2, 0};  // N/m^3 (parallel bond)
 
 // Short constructors keep the table below readable as a table.
 KeySpec table(std::string path, std::string description, bool required = false) {
@@ -68,6 +62,12 @@ KeySpec vector(std::string path, Dimension d, bool required, std::string def,
                std::string description) {
   return {std::move(path),       VT::kVector, d, kAny, required, std::move(def), {}, {},
           std::move(description)};
+}
+// A model parameter's entry, from its declaration (core/param_spec.hpp).
+template <class Owner>
+KeySpec from_param(std::string_view prefix, const Param<Owner>& p, std::string_view suffix = "") {
+  return quantity(fmt::format("{}{}{}", prefix, p.key, suffix), p.dimension, p.range, p.required,
+                  default_text(p), std::string(p.description));
 }
 KeySpec only_for(KeySpec spec, std::vector<std::string> kinds) {
   spec.applies_to = std::move(kinds);
@@ -115,27 +115,11 @@ std::vector<KeySpec> build_keys() {
   // [[material]]
   k.push_back(entries("material", "Materials: density and contact-law parameters."));
   k.push_back(text("material[].name", true, "", "Unique name, referenced by particles and walls."));
-  k.push_back(quantity("material[].density", kDensity, kPositive, true, "", "Solid density."));
+  const auto params = contact::material_params();
+  k.push_back(from_param("material[].", params.front()));  // the density
   k.push_back(choice("material[].law", false, "\"hertz-mindlin\"", {"hertz-mindlin", "linear"},
                      "Contact law."));
-  k.push_back(quantity("material[].young", kPressure, kPositive, false, "",
-                       "Young's modulus E (hertz-mindlin: young or shear_modulus required; linear: "
-                       "instead of kn, each ball gets k_n = 4 R E, seed eq. 6.6)."));
-  k.push_back(
-      quantity("material[].shear_modulus", kPressure, kPositive, false, "young / (2 (1 + poisson))",
-               "Shear modulus G (hertz-mindlin; linear from moduli: k_s = 4 R G, seed eq. 6.7)."));
-  k.push_back(quantity("material[].poisson", kDimensionless, kPoisson, false, "0.25",
-                       "Poisson's ratio nu."));
-  k.push_back(quantity("material[].kn", kStiffness, kPositive, false, "",
-                       "Normal contact stiffness (linear law: kn or young required)."));
-  k.push_back(quantity("material[].ks", kStiffness, kNonNegative, false, "",
-                       "Tangential contact stiffness (linear law)."));
-  k.push_back(quantity("material[].friction", kDimensionless, kNonNegative, false, "0.5",
-                       "Coulomb friction coefficient mu."));
-  k.push_back(quantity("material[].restitution", kDimensionless, kUnitOpenClosed, false, "1.0",
-                       "Normal coefficient of restitution (1 = no viscous damping)."));
-  k.push_back(quantity("material[].local_damping", kDimensionless, kUnitClosedOpen, false, "0.0",
-                       "Cundall's local non-viscous damping coefficient."));
+  for (const auto& p : params.subspan(1)) k.push_back(from_param("material[].", p));
 
   // [[interaction]]
   k.push_back(entries("interaction", "Overrides of the mixing rules for one pair of materials."));
@@ -735,10 +719,11 @@ std::vector<KeySpec> build_keys() {
                        false, "", "Servo target force (the wall must define a servo)."));
   k.push_back(quantity("stage[].set.\"wall.<name>.servo.target_stress\"", kPressure, kNonNegative,
                        false, "", "Servo target stress (the wall must define a servo)."));
-  k.push_back(quantity("stage[].set.\"material.<name>.friction\"", kDimensionless, kNonNegative,
-                       false, "", "Friction coefficient."));
-  k.push_back(quantity("stage[].set.\"material.<name>.local_damping\"", kDimensionless,
-                       kUnitClosedOpen, false, "", "Local damping coefficient."));
+  for (const auto& p : params)
+    if (p.settable) {
+      k.push_back(from_param("stage[].set.\"material.<name>.", p, "\""));
+      k.back().default_value.clear();  // a `set` has a value, not a default
+    }
 
   // [output]
   k.push_back(table("output", "What is written, and how often."));
@@ -783,10 +768,6 @@ std::vector<KeySpec> build_keys() {
   return k;
 }
 
-std::string format_bound(double x) {
-  return std::isinf(x) ? (x > 0 ? "inf" : "-inf") : fmt::format("{}", x);
-}
-
 std::string escape_cell(std::string_view s) {
   std::string out;
   for (char c : s) {
@@ -809,23 +790,6 @@ std::string unit_text(const KeySpec& s) {
 }
 
 }  // namespace
-
-bool Interval::contains(double x) const {
-  if (std::isnan(x)) return false;
-  const bool above = lo_open ? x > lo : x >= lo;
-  const bool below = hi_open ? x < hi : x <= hi;
-  return above && below;
-}
-
-bool Interval::is_unbounded() const { return std::isinf(lo) && std::isinf(hi); }
-
-std::string Interval::describe() const {
-  if (is_unbounded()) return "";
-  if (std::isinf(hi)) return fmt::format("{} {}", lo_open ? ">" : ">=", format_bound(lo));
-  if (std::isinf(lo)) return fmt::format("{} {}", hi_open ? "<" : "<=", format_bound(hi));
-  return fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", format_bound(lo), format_bound(hi),
-                     hi_open ? ")" : "]");
-}
 
 const std::vector<KeySpec>& scenario_keys() {
   static const std::vector<KeySpec> keys = build_keys();

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fragdem/core/interval.hpp"
 #include "fragdem/core/units.hpp"
 
 namespace fragdem::io {
@@ -29,19 +30,6 @@ enum class ValueType {
   kStepsOrTime,      // integer steps or a time string
   kQuantityOrTable,  // a number, or a table with `value` and more (axial_strain)
   kFalse,            // only `false` is meaningful (stage set: disable a servo)
-};
-
-// Allowed values of a number: lo < x < hi with each bound open or closed.
-struct Interval {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = true;
-  bool hi_open = true;
-
-  [[nodiscard]] bool contains(double x) const;
-  [[nodiscard]] bool is_unbounded() const;
-  // "> 0", ">= 0", "in (0, 1]"; empty when unbounded.
-  [[nodiscard]] std::string describe() const;
 };
 
 struct KeySpec {

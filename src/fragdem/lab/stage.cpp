@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fragdem/contact/contact_model.hpp"
 #include "fragdem/lab/oedometer_lab.hpp"
 #include "fragdem/measure/fragments.hpp"
 
@@ -235,8 +236,9 @@ void apply_set(const io::SetAction& a, world::World& w, engine::Engine& engine) 
   }
   if (kind == "material") {
     auto& m = w.materials[static_cast<std::size_t>(w.material_index(name))];
-    if (field == "friction") m.friction = num();
-    if (field == "local_damping") m.local_damping = num();
+    const auto* p = find_param(contact::material_params(), field);
+    if (!p || !p->settable) throw std::runtime_error("unsupported set key " + key);
+    m.*p->field = num();
     engine.refresh_materials();
     return;
   }

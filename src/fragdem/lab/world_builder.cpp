@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "fragdem/contact/material_completion.hpp"
 #include "fragdem/core/random.hpp"
 #include "fragdem/core/stop_request.hpp"
 #include "fragdem/genesis/flaws.hpp"
@@ -38,27 +39,7 @@ int resolve_threads(int requested) {
 }
 
 static world::Material to_material(const io::MaterialConfig& m) {
-  world::Material out;
-  out.name = m.name;
-  out.density = m.density;
-  out.law = m.law;
-  out.poisson = m.poisson;
-  // Either modulus defines the other through G = E / (2 (1 + nu)).
-  if (m.young) {
-    out.young = *m.young;
-    out.shear_modulus = m.shear_modulus ? *m.shear_modulus : *m.young / (2.0 * (1.0 + m.poisson));
-  } else if (m.shear_modulus) {
-    out.shear_modulus = *m.shear_modulus;
-    out.young = 2.0 * (1.0 + m.poisson) * *m.shear_modulus;
-  }
-  out.kn = m.kn.value_or(0.0);
-  out.ks = m.ks.value_or(out.kn);
-  out.stiffness_from_moduli =
-      m.law == world::LawKind::kLinear && !m.kn && (m.young || m.shear_modulus);
-  out.friction = m.friction;
-  out.restitution = m.restitution;
-  out.local_damping = m.local_damping;
-  return out;
+  return contact::complete_material(static_cast<const world::Material&>(m));
 }
 
 static void add_lattice(world::World& w, const io::LatticeGenerator& g, std::uint64_t seed,

@@ -9,38 +9,93 @@
 
 namespace fragdem::neighbor {
 
-std::vector<HistoryEntry> VerletList::pair_history(const world::ParticleStore& p) const {
-  std::vector<HistoryEntry> h;
+bool HistoryColumns::active(std::size_t k) const {
+  const double* h = of(k);
+  for (std::size_t c = 0; c < stride; ++c)
+    if (h[c] != 0.0) return true;
+  return false;
+}
+
+const double* KeyedHistory::find(std::uint64_t key) const {
+  const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+  if (it == keys.end() || *it != key) return nullptr;
+  return values.data() + static_cast<std::size_t>(it - keys.begin()) * stride;
+}
+
+void KeyedHistory::sort() {
+  std::vector<std::uint32_t> order(keys.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+  std::vector<std::uint64_t> k(keys.size());
+  std::vector<double> v(values.size());
+  for (std::size_t e = 0; e < order.size(); ++e) {
+    k[e] = keys[order[e]];
+    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(order[e] * stride), stride,
+                v.begin() + static_cast<std::ptrdiff_t>(e * stride));
+  }
+  keys = std::move(k);
+  values = std::move(v);
+}
+
+static std::vector<double> restrided(const std::vector<double>& values, std::size_t from,
+                                     std::size_t to) {
+  const std::size_t n = from ? values.size() / from : 0;
+  std::vector<double> out(n * to, 0.0);
+  for (std::size_t e = 0; e < n; ++e)
+    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(e * from), std::min(from, to),
+                out.begin() + static_cast<std::ptrdiff_t>(e * to));
+  return out;
+}
+
+void KeyedHistory::restride(std::size_t to) {
+  values = restrided(values, stride, to);
+  stride = to;
+}
+
+void VerletList::set_history_stride(std::size_t stride) {
+  for (HistoryColumns* h : {&pairs.history, &wall_pairs.history}) {
+    if (h->stride == stride) continue;
+    h->values = restrided(h->values, h->stride, stride);
+    h->stride = stride;
+  }
+  pending_pairs_.restride(stride);
+  pending_walls_.restride(stride);
+}
+
+KeyedHistory VerletList::pair_history(const world::ParticleStore& p) const {
+  KeyedHistory h;
+  h.stride = pairs.history.stride;
   const std::size_t n = pairs.offset.empty() ? 0 : pairs.offset.size() - 1;
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k)
-      if (pairs.shear[k].squaredNorm() > 0.0)
-        h.push_back({pair_key(p.id[i], p.id[pairs.partner[k]]), pairs.shear[k]});
-  std::sort(h.begin(), h.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+      if (pairs.history.active(k)) {
+        h.keys.push_back(pair_key(p.id[i], p.id[pairs.partner[k]]));
+        h.values.insert(h.values.end(), pairs.history.of(k), pairs.history.of(k) + h.stride);
+      }
+  h.sort();
   return h;
 }
 
-std::vector<HistoryEntry> VerletList::wall_history(const world::ParticleStore& p) const {
-  std::vector<HistoryEntry> h;
+KeyedHistory VerletList::wall_history(const world::ParticleStore& p) const {
+  KeyedHistory h;
+  h.stride = wall_pairs.history.stride;
   for (std::size_t k = 0; k < wall_pairs.size(); ++k)
-    if (wall_pairs.shear[k].squaredNorm() > 0.0)
-      h.push_back(
-          {wall_key(wall_pairs.wall[k], p.id[wall_pairs.particle[k]]), wall_pairs.shear[k]});
-  std::sort(h.begin(), h.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+    if (wall_pairs.history.active(k)) {
+      h.keys.push_back(wall_key(wall_pairs.wall[k], p.id[wall_pairs.particle[k]]));
+      h.values.insert(h.values.end(), wall_pairs.history.of(k),
+                      wall_pairs.history.of(k) + h.stride);
+    }
+  h.sort();
   return h;
 }
 
-void VerletList::set_pending_history(std::vector<HistoryEntry> pairs_in,
-                                     std::vector<HistoryEntry> walls_in) {
+void VerletList::set_pending_history(KeyedHistory pairs_in, KeyedHistory walls_in) {
   pending_pairs_ = std::move(pairs_in);
   pending_walls_ = std::move(walls_in);
+  pending_pairs_.restride(pairs.history.stride);
+  pending_walls_.restride(pairs.history.stride);
   has_pending_ = true;
-}
-
-static const Vec3* find_history(const std::vector<HistoryEntry>& h, std::uint64_t key) {
-  auto it = std::lower_bound(h.begin(), h.end(), key,
-                             [](const HistoryEntry& e, std::uint64_t k) { return e.key < k; });
-  return (it != h.end() && it->key == key) ? &it->shear : nullptr;
 }
 
 bool VerletList::needs_rebuild(const world::ParticleStore& p,
@@ -63,7 +118,7 @@ bool VerletList::needs_rebuild(const world::ParticleStore& p,
 void VerletList::rebuild(world::ParticleStore& p, const std::vector<world::Wall>& walls, bool sort,
                          int threads) {
   // 1. Take history out in id form, before any reordering invalidates slots.
-  std::vector<HistoryEntry> old_pairs, old_walls;
+  KeyedHistory old_pairs, old_walls;
   if (has_pending_) {
     old_pairs = std::move(pending_pairs_);
     old_walls = std::move(pending_walls_);
@@ -88,18 +143,17 @@ void VerletList::rebuild(world::ParticleStore& p, const std::vector<world::Wall>
   // 3. Build, then hand history to the pairs that still exist.
   build_pairs(p, threads);
   build_wall_pairs(p, walls);
-  for (std::size_t i = 0; i + 1 < pairs.offset.size(); ++i)
-    for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k)
-      if (const Vec3* s = old_pairs.empty()
-                              ? nullptr
-                              : find_history(old_pairs, pair_key(p.id[i], p.id[pairs.partner[k]])))
-        pairs.shear[k] = *s;
-  for (std::size_t k = 0; k < wall_pairs.size(); ++k)
-    if (const Vec3* s = old_walls.empty()
-                            ? nullptr
-                            : find_history(old_walls, wall_key(wall_pairs.wall[k],
-                                                               p.id[wall_pairs.particle[k]])))
-      wall_pairs.shear[k] = *s;
+  const std::size_t stride = pairs.history.stride;
+  if (old_pairs.size())
+    for (std::size_t i = 0; i + 1 < pairs.offset.size(); ++i)
+      for (std::uint32_t k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k)
+        if (const double* h = old_pairs.find(pair_key(p.id[i], p.id[pairs.partner[k]])))
+          std::copy_n(h, stride, pairs.history.of(k));
+  if (old_walls.size())
+    for (std::size_t k = 0; k < wall_pairs.size(); ++k)
+      if (const double* h =
+              old_walls.find(wall_key(wall_pairs.wall[k], p.id[wall_pairs.particle[k]])))
+        std::copy_n(h, stride, wall_pairs.history.of(k));
   x_at_build_ = p.x;
   wall_at_build_.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) wall_at_build_[w] = walls[w].point;
@@ -168,7 +222,7 @@ void VerletList::build_pairs(const world::ParticleStore& p, int threads) {
   pairs.partner.reserve(pairs.offset[n]);
   for (const auto& b : local) pairs.partner.insert(pairs.partner.end(), b.begin(), b.end());
   pairs.partner.shrink_to_fit();
-  pairs.shear.assign(pairs.partner.size(), Vec3::Zero());
+  pairs.history.reset(pairs.partner.size());
 }
 
 void VerletList::build_wall_pairs(const world::ParticleStore& p,
@@ -181,7 +235,8 @@ void VerletList::build_wall_pairs(const world::ParticleStore& p,
         wall_pairs.particle.push_back(static_cast<std::uint32_t>(i));
         wall_pairs.wall.push_back(static_cast<std::uint32_t>(w));
       }
-  wall_pairs.shear.assign(wall_pairs.particle.size(), Vec3::Zero());
+  wall_pairs.history.stride = pairs.history.stride;
+  wall_pairs.history.reset(wall_pairs.particle.size());
 }
 
 }  // namespace fragdem::neighbor

@@ -2,10 +2,11 @@
 // closer than `skin`.  Rebuilt when any particle (or wall) has moved more than skin/2 since the
 // last build, which guarantees no contact is missed in between.
 //
-// Contact history (the tangential spring of each pair) lives beside the list and is carried
-// across rebuilds and particle reordering by keying it on the pair of stable ids: the active
-// entries of the old list are sorted by key, and each new pair finds its history by binary
-// search (DEM-Engine's sort-and-merge idea, without a hash map).
+// Contact history (the per-contact state the contact model declares: the tangential spring, the
+// rolling spring, ...) lives beside the list, `stride` doubles per pair, and is carried across
+// rebuilds and particle reordering by keying it on the pair of stable ids: the active entries of
+// the old list are sorted by key, and each new pair finds its history by binary search
+// (DEM-Engine's sort-and-merge idea, without a hash map).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -17,24 +18,46 @@
 
 namespace fragdem::neighbor {
 
+// The contact history of a list: `stride` doubles per contact, in the order the contact model
+// lays out its sub-models' state (contact/contact_model.hpp; the tangential spring first).
+struct HistoryColumns {
+  std::size_t stride = 3;
+  std::vector<double> values;
+  [[nodiscard]] double* of(std::size_t k) { return values.data() + k * stride; }
+  [[nodiscard]] const double* of(std::size_t k) const { return values.data() + k * stride; }
+  // The first three values as a vector: the tangential spring s [m].
+  [[nodiscard]] Vec3 shear(std::size_t k) const { return Vec3(of(k)[0], of(k)[1], of(k)[2]); }
+  [[nodiscard]] bool active(std::size_t k) const;  // any value not zero
+  void reset(std::size_t contacts) { values.assign(contacts * stride, 0.0); }
+};
+
 // Half list in CSR form: the partners j > i of slot i are partner[offset[i] .. offset[i+1]).
 struct PairList {
   std::vector<std::uint32_t> offset;
   std::vector<std::uint32_t> partner;
-  std::vector<Vec3> shear;  // tangential spring s per pair [m]
+  HistoryColumns history;
   [[nodiscard]] std::size_t size() const { return partner.size(); }
 };
 
 struct WallPairList {
   std::vector<std::uint32_t> particle;  // slot
   std::vector<std::uint32_t> wall;      // wall index
-  std::vector<Vec3> shear;              // tangential spring s [m]
+  HistoryColumns history;
   [[nodiscard]] std::size_t size() const { return particle.size(); }
 };
 
-struct HistoryEntry {
-  std::uint64_t key;
-  Vec3 shear;
+// The active history of a list by stable keys, sorted: what survives a rebuild, a particle
+// change or a checkpoint.
+struct KeyedHistory {
+  std::size_t stride = 3;
+  std::vector<std::uint64_t> keys;
+  std::vector<double> values;  // stride per key
+  [[nodiscard]] const double* find(std::uint64_t key) const;
+  [[nodiscard]] std::size_t size() const { return keys.size(); }
+  // Sorts by key, moving the values along.
+  void sort();
+  // The same entries with `stride` values each: the first min(old, new) kept, the rest zero.
+  void restride(std::size_t stride);
 };
 
 class VerletList {
@@ -53,13 +76,17 @@ class VerletList {
   long long builds = 0;
 
   // History in key form, for checkpoints (stable across reordering).
-  [[nodiscard]] std::vector<HistoryEntry> pair_history(const world::ParticleStore& p) const;
-  [[nodiscard]] std::vector<HistoryEntry> wall_history(const world::ParticleStore& p) const;
+  [[nodiscard]] KeyedHistory pair_history(const world::ParticleStore& p) const;
+  [[nodiscard]] KeyedHistory wall_history(const world::ParticleStore& p) const;
+  // The doubles of history per contact (the contact model's); a change keeps the leading values
+  // of every contact and of the pending history.
+  void set_history_stride(std::size_t stride);
+  [[nodiscard]] std::size_t history_stride() const { return pairs.history.stride; }
   // Checkpoint access: the positions the current lists were built at.
   std::vector<Vec3>& built_positions() { return x_at_build_; }
   std::vector<Vec3>& built_wall_points() { return wall_at_build_; }
   // Installs history read from a checkpoint; the next rebuild distributes it.
-  void set_pending_history(std::vector<HistoryEntry> pairs, std::vector<HistoryEntry> walls);
+  void set_pending_history(KeyedHistory pairs, KeyedHistory walls);
 
  private:
   void build_pairs(const world::ParticleStore& p, int threads);
@@ -68,7 +95,7 @@ class VerletList {
   CellGrid grid_;
   std::vector<Vec3> x_at_build_;
   std::vector<Vec3> wall_at_build_;
-  std::vector<HistoryEntry> pending_pairs_, pending_walls_;
+  KeyedHistory pending_pairs_, pending_walls_;
   bool has_pending_ = false;
 };
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "fragdem/contact/contact_model.hpp"
 #include "fragdem/core/digest.hpp"
 #include "fragdem/run/binary_stream.hpp"
 
@@ -13,13 +14,15 @@ namespace fragdem::run {
 
 namespace fs = std::filesystem;
 static constexpr std::uint64_t kMagic = 0x4652414744454d31ULL;  // "FRAGDEM1"
-static constexpr std::uint32_t kVersion = 9;  // 2: bonds and the break log; 3: grain replacement;
-                                              // 4: scaled_mass_ratio in the diagnostics
-                                              // 5: ledger terms, bond break areas
-                                              // 6: softening bonds (model, damage, openings)
-                                              // 7: softening bonds: a damage per mode
-                                              // 8: material densities, specimen reports
-                                              // 9: softening bonds: contact_shear per bond
+static constexpr std::uint32_t kVersion = 10;  // 2: bonds and the break log; 3: grain replacement;
+                                               // 4: scaled_mass_ratio in the diagnostics
+                                               // 5: ledger terms, bond break areas
+                                               // 6: softening bonds (model, damage, openings)
+                                               // 7: softening bonds: a damage per mode
+                                               // 8: material densities, specimen reports
+                                               // 9: softening bonds: contact_shear per bond
+                                               // 10: material parameters by key, contact
+                                               //     history of the model's size
 
 static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
   w.pod<std::uint32_t>(p.next_id());
@@ -240,11 +243,13 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     write_walls(w, world.walls);
     write_bonds(w, world);
     w.pod<std::uint64_t>(world.materials.size());
-    for (const auto& m : world.materials) {  // `set` actions may have changed these
-      w.pod(m.friction);
-      w.pod(m.local_damping);
-      w.pod(m.density);  // a bonded specimen's genesis sets it from its porosity (seed eq. 6.8)
-    }
+    // Every declared parameter by key: `set` actions may have changed some, and a bonded
+    // specimen's genesis sets the density from its porosity (seed eq. 6.8).
+    const auto params = contact::material_params();
+    w.pod<std::uint64_t>(params.size());
+    for (const auto& p : params) w.str(std::string(p.key));
+    for (const auto& m : world.materials)
+      for (const auto& p : params) w.pod(m.*p.field);
     w.pod(world.gravity);
     w.pod(world.time);
     w.pod(world.step);
@@ -262,10 +267,12 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     w.pod(list.builds);
     w.vec(list.pairs.offset);
     w.vec(list.pairs.partner);
-    w.vec(list.pairs.shear);
+    // The contact history, as many doubles per contact as the contact model declares.
+    w.pod<std::uint64_t>(list.history_stride());
+    w.vec(list.pairs.history.values);
     w.vec(list.wall_pairs.particle);
     w.vec(list.wall_pairs.wall);
-    w.vec(list.wall_pairs.shear);
+    w.vec(list.wall_pairs.history.values);
     w.vec(list.built_positions());
     w.vec(list.built_wall_points());
     w.pod(d.stage);
@@ -351,11 +358,16 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world,
   read_bonds(r, world);
   if (r.pod<std::uint64_t>() != world.materials.size())
     throw std::runtime_error("checkpoint does not match the scenario (materials)");
-  for (auto& m : world.materials) {
-    m.friction = r.pod<double>();
-    m.local_damping = r.pod<double>();
-    m.density = r.pod<double>();
-  }
+  // By key: a parameter this build declares and the checkpoint lacks keeps its scenario value.
+  const auto declared = r.pod<std::uint64_t>();
+  if (declared > 4096) throw std::runtime_error("checkpoint is corrupt (material parameters)");
+  std::vector<const Param<world::Material>*> fields(declared);
+  for (auto& f : fields) f = find_param(contact::material_params(), r.str());
+  for (auto& m : world.materials)
+    for (const auto* f : fields) {
+      const double v = r.pod<double>();
+      if (f) m.*f->field = v;
+    }
   world.gravity = r.pod<Vec3>();
   world.time = r.pod<double>();
   world.step = r.pod<long long>();
@@ -373,10 +385,11 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world,
   list.builds = r.pod<long long>();
   r.vec(list.pairs.offset);
   r.vec(list.pairs.partner);
-  r.vec(list.pairs.shear);
+  list.set_history_stride(static_cast<std::size_t>(r.pod<std::uint64_t>()));
+  r.vec(list.pairs.history.values);
   r.vec(list.wall_pairs.particle);
   r.vec(list.wall_pairs.wall);
-  r.vec(list.wall_pairs.shear);
+  r.vec(list.wall_pairs.history.values);
   r.vec(list.built_positions());
   r.vec(list.built_wall_points());
   engine.restore(s);

@@ -6,6 +6,7 @@
 #include <regex>
 #include <sstream>
 
+#include "fragdem/contact/contact_model.hpp"
 #include "fragdem/core/error.hpp"
 #include "fragdem/io/scenario_overrides.hpp"
 
@@ -30,10 +31,18 @@ std::string pattern_of(const std::string& key) {
   return std::regex_replace(key, std::regex(R"(\[[0-9]+\])"), "[]");
 }
 
+// The material parameter a key names ("material[2].friction", "material.sand.friction") when
+// it may change during a run; nullptr otherwise.
+const Param<world::Material>* settable_material_param(const std::string& key) {
+  std::smatch m;
+  if (!std::regex_match(key, m, std::regex(R"(material(\[[0-9]+\]|\.[^.\[\]]+)\.([a-z_]+))")))
+    return nullptr;
+  const auto* p = find_param(contact::material_params(), m[2].str());
+  return p && p->settable ? p : nullptr;
+}
+
 bool resumable(const std::string& key) {
-  // material.<name>.friction: an entry by its name, as --set allows.
-  if (std::regex_match(key, std::regex(R"(material\.[^.\[\]]+\.(friction|local_damping))")))
-    return true;
+  if (settable_material_param(key)) return true;
   const std::string p = pattern_of(key);
   for (const auto& k : resumable_keys()) {
     if (k.ends_with(".*") ? p.starts_with(k.substr(0, k.size() - 1)) : p == k) return true;
@@ -75,12 +84,12 @@ std::string value_in_text(const std::string& text, const std::string& key) {
   }
 }
 
-// The scenario material a friction or damping change names, by index or by name; -1 if none.
+// The scenario material a settable parameter's change names, by index or by name; -1 if none.
 int material_index_of(const std::string& key, const io::Scenario& scenario) {
+  if (!settable_material_param(key)) return -1;
   std::smatch m;
-  if (std::regex_match(key, m, std::regex(R"(material\[([0-9]+)\]\.(friction|local_damping))")))
-    return std::stoi(m[1]);
-  if (std::regex_match(key, m, std::regex(R"(material\.([^.\[\]]+)\.(friction|local_damping))")))
+  if (std::regex_match(key, m, std::regex(R"(material\[([0-9]+)\]\..+)"))) return std::stoi(m[1]);
+  if (std::regex_match(key, m, std::regex(R"(material\.([^.\[\]]+)\..+)")))
     for (std::size_t k = 0; k < scenario.materials.size(); ++k)
       if (scenario.materials[k].name == m[1].str()) return static_cast<int>(k);
   return -1;
@@ -89,19 +98,16 @@ int material_index_of(const std::string& key, const io::Scenario& scenario) {
 }  // namespace
 
 const std::vector<std::string>& resumable_keys() {
-  static const std::vector<std::string> keys = {"output.*",
-                                                "run.max_wall_time",
-                                                "run.max_steps",
-                                                "run.name",
-                                                "stage[].until.*",
-                                                "material[].friction",
-                                                "material[].local_damping",
-                                                "lab.force_drop",
-                                                "lab.split_fraction",
-                                                "lab.post_peak_displacement",
-                                                "lab.max_displacement",
-                                                "lab.axial_strain",
-                                                "lab.psd_strains"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = {"output.*", "run.max_wall_time", "run.max_steps", "run.name",
+                                  "stage[].until.*"};
+    for (const auto& p : contact::material_params())
+      if (p.settable) k.push_back(fmt::format("material[].{}", p.key));
+    for (const char* lab : {"lab.force_drop", "lab.split_fraction", "lab.post_peak_displacement",
+                            "lab.max_displacement", "lab.axial_strain", "lab.psd_strains"})
+      k.emplace_back(lab);
+    return k;
+  }();
   return keys;
 }
 
@@ -146,11 +152,9 @@ void apply_resume_changes(const ResumeChanges& changes, const io::Scenario& scen
     if (k >= 0 && static_cast<std::size_t>(k) < scenario.materials.size()) {
       const auto& m = scenario.materials[static_cast<std::size_t>(k)];
       auto& target = world.materials[static_cast<std::size_t>(world.material_index(m.name))];
-      // Only the changed field: the other may have been set by a stage since the start.
-      if (c.key.ends_with(".friction"))
-        target.friction = m.friction;
-      else
-        target.local_damping = m.local_damping;
+      // Only the changed field: others may have been set by a stage since the start.
+      const auto* p = settable_material_param(c.key);
+      target.*p->field = m.*p->field;
       materials = true;
     }
     meta.changes.push_back(

@@ -408,6 +408,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         {"local_damping_dissipated", e.local_damping},
         {"replacement_energy", e.replacement},
         {"mass_scaling_energy", e.mass_scaling},
+        {"rolling_dissipated", e.rolling},
         {"spring_stiffening_energy", e.spring_stiffening},
         {"energy_residual", e.residual()},
         {"unbalanced_force_ratio", s.engine->diagnostics().unbalanced_force_ratio()}}},

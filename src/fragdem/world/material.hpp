@@ -1,6 +1,9 @@
-// A material: density and the parameters of its contact law, SI units.
-// Mixing between two materials is done once, in contact/pair_table.
+// A material: density and the parameters of its contact law, SI units.  The scenario keys,
+// defaults and documentation of these fields are declared once, by the models that use them
+// (contact/material_params.hpp); mixing between two materials is done once, in
+// contact/pair_table.
 #pragma once
+#include <limits>
 #include <string>
 
 namespace fragdem::world {
@@ -8,14 +11,16 @@ namespace fragdem::world {
 enum class LawKind { kHertzMindlin, kLinear };
 
 struct Material {
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
   std::string name;
   double density = 0;  // rho [kg/m^3]
   LawKind law = LawKind::kHertzMindlin;
-  double young = 0;          // E [Pa] (Hertz-Mindlin)
-  double shear_modulus = 0;  // G [Pa] (Hertz-Mindlin); G = E / (2 (1 + nu))
-  double poisson = 0.25;     // nu [-]
-  double kn = 0;             // linear normal stiffness [N/m]
-  double ks = 0;             // linear tangential stiffness [N/m]
+  // Elastic constants and linear stiffnesses: NaN until given or derived (complete_material).
+  double young = kUnset;          // E [Pa] (Hertz-Mindlin)
+  double shear_modulus = kUnset;  // G [Pa] (Hertz-Mindlin); G = E / (2 (1 + nu))
+  double poisson = 0.25;          // nu [-]
+  double kn = kUnset;             // linear normal stiffness [N/m]
+  double ks = kUnset;             // linear tangential stiffness [N/m]
   // Linear law from moduli (Potyondy & Cundall 2004; seed eqs. 6.6-6.7): a ball of radius R
   // has k_n = 4 R E and k_s = 4 R G, and a contact joins its two balls' springs in series.
   // True when `young` (not kn) defines the linear law; kn, ks are then unused.
