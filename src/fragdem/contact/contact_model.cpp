@@ -11,12 +11,22 @@ namespace {
 
 // The material's own parameter, and its body damping (engine.cpp, body_forces).
 constexpr Param<world::Material> kDensity[] = {
-    {"density", &world::Material::density, dimension::kDensity, interval::kPositive,
-     "Solid density.", {}, true},
+    {"density",
+     &world::Material::density,
+     dimension::kDensity,
+     interval::kPositive,
+     "Solid density.",
+     {},
+     true},
 };
 constexpr Param<world::Material> kLocalDamping[] = {
-    {"local_damping", &world::Material::local_damping, dimension::kDimensionless,
-     interval::kUnitClosedOpen, "Cundall's local non-viscous damping coefficient.", {}, false,
+    {"local_damping",
+     &world::Material::local_damping,
+     dimension::kDimensionless,
+     interval::kUnitClosedOpen,
+     "Cundall's local non-viscous damping coefficient.",
+     {},
+     false,
      true},
 };
 
@@ -80,9 +90,8 @@ LawModels choose_law(const PairTable& table, bool mixed) {
 RollingModels choose_rolling(const PairTable& table) { return first_used_rolling(table); }
 
 std::size_t history_stride(const PairTable& table) {
-  return std::visit(
-      [](auto r) { return ContactModel<MixedLaw, decltype(r)>::history_size; },
-      choose_rolling(table));
+  return std::visit([](auto r) { return ContactModel<MixedLaw, decltype(r)>::history_size; },
+                    choose_rolling(table));
 }
 
 void mix_submodels(const world::Material& a, const world::Material& b, PairParams& p) {

@@ -31,14 +31,14 @@ namespace fragdem::contact {
 // What a rolling sub-model receives (only when it is active: the force loops skip all of this
 // for NoRolling at compile time).
 struct RollingInput {
-  Vec3 normal;   // contact normal, from the first body to the second
-  Vec3 w_rel;    // w_1 - w_2 [rad/s] (the second body's spin is 0 for a wall)
-  double dt;     // the spring increment's step [s] (0 when only evaluating)
-  double fn;     // total normal force [N]
-  double r_eff;  // R* [m]
+  Vec3 normal;                     // contact normal, from the first body to the second
+  Vec3 w_rel;                      // w_1 - w_2 [rad/s] (the second body's spin is 0 for a wall)
+  double dt;                       // the spring increment's step [s] (0 when only evaluating)
+  double fn;                       // total normal force [N]
+  double r_eff;                    // R* [m]
   double normal_stiffness;         // S_n now [N/m]
   double normal_stiffness_before;  // S_n one step earlier (ledger: spring stiffening)
-  double inertia_eff;  // I_r = 1 / (1/(I_1 + m_1 r_1^2) + 1/(I_2 + m_2 r_2^2)) [kg m^2]
+  double inertia_eff;              // I_r = 1 / (1/(I_1 + m_1 r_1^2) + 1/(I_2 + m_2 r_2^2)) [kg m^2]
 };
 
 // What it returns: the moment on the first body (the second takes its opposite).
@@ -89,9 +89,8 @@ struct ContactModel {
 
   // The rolling model's moment; h is the contact's history, overlap - vn dt the last overlap.
   static RollingResult rolling_moment(const PairParams& p, double* h, const NormalResponse& nr,
-                                      double fn, double overlap, double vn, double r_eff,
-                                      double dt, const Vec3& n, const Vec3& w_rel,
-                                      double inertia_eff) {
+                                      double fn, double overlap, double vn, double r_eff, double dt,
+                                      const Vec3& n, const Vec3& w_rel, double inertia_eff) {
     const double before = overlap + vn * dt;
     const double s_before = before > 0 ? Law::elastic(p, before, r_eff).stiffness : 0.0;
     return Rolling::moment(
@@ -123,10 +122,8 @@ std::size_t history_stride(const PairTable& table);
 template <class F>
 void visit_model(const LawModels& law, const RollingModels& rolling, F&& f) {
   std::visit(
-      [&](auto l, auto r) {
-        f.template operator()<ContactModel<decltype(l), decltype(r)>>();
-      },
-      law, rolling);
+      [&](auto l, auto r) { f.template operator()<ContactModel<decltype(l), decltype(r)>>(); }, law,
+      rolling);
 }
 
 // Every numeric parameter of a [[material]], in documentation order: the density, then each
