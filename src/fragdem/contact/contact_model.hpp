@@ -23,6 +23,7 @@
 #include "fragdem/contact/contact_state.hpp"
 #include "fragdem/contact/mixed_law.hpp"
 #include "fragdem/contact/pair_table.hpp"
+#include "fragdem/contact/rolling_resistance.hpp"
 #include "fragdem/contact/rolling_slot.hpp"
 #include "fragdem/contact/viscous_damping.hpp"
 #include "fragdem/core/param_spec.hpp"
@@ -30,7 +31,7 @@
 namespace fragdem::contact {
 
 // The rolling sub-models, NoRolling first (the default when no pair asks for another).
-using RollingModels = std::variant<NoRolling>;
+using RollingModels = std::variant<NoRolling, ElasticPlasticRolling>;
 using LawModels = std::variant<HertzMindlin, Linear, MixedLaw>;
 
 template <class Law, class Rolling>

@@ -32,13 +32,15 @@ struct PairParams {
   double ks = 0;      // k_s [N/m]         (linear)
   // Linear law from moduli: the stiffness grows with the contact's effective radius,
   // k_n = kn + kn_per_radius R*, k_s = ks + ks_per_radius R* (one of each pair is zero).
-  double kn_per_radius = 0;    // [N/m^2]
-  double ks_per_radius = 0;    // [N/m^2]
-  bool undefined = false;      // no mixing rule applies: an [[interaction]] must give kn, ks
-  double friction = 0;         // mu [-]
-  double restitution = 1;      // e [-]
-  double zeta = 0;             // damping ratio that yields e for this law (contact/restitution.hpp)
-  double damping_ratio_t = 0;  // eta_t / eta_n = sqrt(k_t / k_n): sqrt(4 G*/E*) or sqrt(k_s/k_n)
+  double kn_per_radius = 0;  // [N/m^2]
+  double ks_per_radius = 0;  // [N/m^2]
+  bool undefined = false;    // no mixing rule applies: an [[interaction]] must give kn, ks
+  double friction = 0;       // mu [-]
+  double restitution = 1;    // e [-]
+  double zeta = 0;           // damping ratio that yields e for this law (contact/restitution.hpp)
+  double rolling_friction = 0;  // mu_r [-] (contact/rolling_resistance.hpp)
+  double rolling_damping = 0;   // eta_r [-]
+  double damping_ratio_t = 0;   // eta_t / eta_n = sqrt(k_t / k_n): sqrt(4 G*/E*) or sqrt(k_s/k_n)
 };
 
 class PairTable {

@@ -25,9 +25,11 @@ struct Material {
   // has k_n = 4 R E and k_s = 4 R G, and a contact joins its two balls' springs in series.
   // True when `young` (not kn) defines the linear law; kn, ks are then unused.
   bool stiffness_from_moduli = false;
-  double friction = 0.5;     // mu [-]
-  double restitution = 1.0;  // e [-]
-  double local_damping = 0;  // alpha [-] (Cundall's local non-viscous damping)
+  double friction = 0.5;        // mu [-]
+  double restitution = 1.0;     // e [-]
+  double local_damping = 0;     // alpha [-] (Cundall's local non-viscous damping)
+  double rolling_friction = 0;  // mu_r [-] (contact/rolling_resistance.hpp); 0: none
+  double rolling_damping = 0;   // eta_r [-], fraction of the critical rolling dashpot
 };
 
 }  // namespace fragdem::world
