@@ -5,6 +5,7 @@
 # Usage: bench/run_settle.sh [--100k] [--only-100k] [--repeat R] [--workers "1 2"]
 #                            [--bin PATH] [--build-dir DIR] [--json FILE] [--keep]
 #                            [--no-peers] [--settle N] [--steps N] [--steps-100k N]
+#                            [--baseline PATH]
 #   --100k        also run the 100,000-sphere problem (500 timed steps, as the reference figures)
 #   --only-100k   run only the 100k problem
 #   --repeat R    run every case R times and report the median rate (default 1)
@@ -14,12 +15,15 @@
 #   --json FILE   write all runs and the summary as JSON (default: settle_results.json in the
 #                 temporary directory, whose path is printed)
 #   --keep        keep the temporary directory (geometry, logs)
+#   --baseline    another fragdem_bench_settle (an older build) run right after the current one
+#                 on every case: the summary adds their paired rate ratio new/baseline
 set -euo pipefail
 
 root=$(git -C "$(dirname "$0")" rev-parse --show-toplevel 2>/dev/null || (cd "$(dirname "$0")/.." && pwd))
 shared="$root/../shared/bench"
 build="$root/build"
 bin=""
+baseline=""
 json=""
 keep=0
 peers=1
@@ -37,6 +41,7 @@ while [ $# -gt 0 ]; do
     --repeat) repeat=$2; shift ;;
     --workers) workers=$2; shift ;;
     --bin) bin=$2; shift ;;
+    --baseline) baseline=$2; shift ;;
     --build-dir) build=$2; shift ;;
     --json) json=$2; shift ;;
     --keep) keep=1 ;;
@@ -101,14 +106,15 @@ parse_peer() {
     }' "$1"
 }
 
-run_fragdem() {  # size threads rep steps
-  local size=$1 w=$2 rep=$3 steps=$4 log="$tmp/fragdem_${1}_t${2}_r${3}"
-  "$bin" --geom "$tmp/settle_$size" --threads "$w" --settle "$nsettle" --steps "$steps" \
+run_fragdem() {  # size threads rep steps [binary code]
+  local size=$1 w=$2 rep=$3 steps=$4 exe=${5:-$bin} code=${6:-fragdem}
+  local log="$tmp/${code}_${1}_t${2}_r${3}"
+  "$exe" --geom "$tmp/settle_$size" --threads "$w" --settle "$nsettle" --steps "$steps" \
          --json "$log.json" >"$log.out" 2>&1 || { echo "fragdem failed, see $log.out" >&2; cat "$log.out" >&2; exit 1; }
-  "$py" - "$log.json" "$size" "$rep" >>"$records" <<'EOF'
+  "$py" - "$log.json" "$size" "$rep" "$code" >>"$records" <<'EOF'
 import json, sys
 j = json.load(open(sys.argv[1]))
-print(json.dumps({"code": "fragdem", "size": sys.argv[2], "workers": j["threads"], "repeat": int(sys.argv[3]),
+print(json.dumps({"code": sys.argv[4], "size": sys.argv[2], "workers": j["threads"], "repeat": int(sys.argv[3]),
                   "atoms": j["particles"], "steps": j["timed_steps"], "timed_s": j["timed_s"],
                   "rate": j["particle_steps_per_s"], "peak_kb": j["peak_rss_bytes"] / 1024,
                   "ke_end": j["kinetic_end_J"], "ke_settled": j["kinetic_after_settle_J"],
@@ -140,6 +146,7 @@ for size in $sizes; do
     echo "== settle $size, repeat $rep/$repeat ($nsettle untimed + $steps timed steps)"
     for w in $workers; do
       run_fragdem "$size" "$w" "$rep" "$steps"
+      [ -n "$baseline" ] && run_fragdem "$size" "$w" "$rep" "$steps" "$baseline" fragdem_baseline
       if [ "$peers" = 1 ]; then
         command -v liggghts >/dev/null && run_peer liggghts liggghts "$shared/peers/liggghts_settle.in" "$size" "$w" "$rep" "$steps"
         command -v lmp >/dev/null && run_peer lammps lmp "$shared/peers/lammps_settle.in" "$size" "$w" "$rep" "$steps"
@@ -162,7 +169,7 @@ for (size, code, w), rs in groups.items():
          "rate_min": rates[0], "rate_max": rates[-1], "peak_kb": kb, "atoms": rs[0]["atoms"],
          "bytes_per_particle": kb * 1024 / rs[0]["atoms"] if kb > 0 else None,
          "ke_end": statistics.median(r["ke_end"] for r in rs)}
-    if code == "fragdem":
+    if code.startswith("fragdem"):
         s["contacts_settled"] = rs[0]["contacts_settled"]
         s["contacts_end"] = rs[0]["contacts_end"]
         s["rebuilds_timed"] = rs[0]["rebuilds_timed"]
@@ -207,6 +214,24 @@ for s in sorted(summary, key=lambda s: (s["size"], s["code"], s["workers"])):
     c = "%d / %d" % (s["contacts_settled"], s["contacts_end"]) if "contacts_end" in s else "-"
     print("| %s | %s | %d | %s | %s | %.3e | %s |" % (s["size"], s["code"], s["workers"], mb, bpp, s["ke_end"], c))
 print("(peak RSS: fragdem VmHWM of its process; peers: largest process under mpirun, i.e. per rank)")
+# New binary against the baseline, paired by repeat (they ran back to back).
+base_ratios = []
+for (size, code, w), rs in groups.items():
+    if code != "fragdem":
+        continue
+    old = {r["repeat"]: r["rate"] for r in groups.get((size, "fragdem_baseline", w), [])}
+    pairs = [r["rate"] / old[r["repeat"]] for r in rs if r["repeat"] in old]
+    if pairs:
+        base_ratios.append({"size": size, "workers": w, "new_over_baseline": statistics.median(pairs)})
+if base_ratios:
+    print()
+    print("| size | workers | fragdem | baseline | new/baseline |")
+    print("|---|---|---|---|---|")
+    for r in base_ratios:
+        n, b = by[(r["size"], "fragdem", r["workers"])], by[(r["size"], "fragdem_baseline", r["workers"])]
+        print("| %s | %d | %.3f | %.3f | %.3f |" % (r["size"], r["workers"], n["rate_median"] / 1e6,
+                                                 b["rate_median"] / 1e6, r["new_over_baseline"]))
+    ratios.extend(base_ratios)
 json.dump({"machine": {"host": sys.argv[4], "cores": int(sys.argv[3])}, "runs": recs, "summary": summary,
            "ratios": ratios}, open(sys.argv[2], "w"), indent=2)
 print("JSON:", sys.argv[2])

@@ -43,8 +43,8 @@ struct ContactModel {
   static constexpr std::size_t kRolling = 3;
   static constexpr std::size_t history_size = 3 + Rolling::history_size;
 
-  static NormalResponse normal(const PairParams& p, double overlap, double r_eff, double m_eff,
-                               double vn) {
+  [[gnu::always_inline]] static NormalResponse normal(const PairParams& p, double overlap,
+                                                      double r_eff, double m_eff, double vn) {
     const ElasticResponse e = Law::elastic(p, overlap, r_eff);
     const auto d = ViscousDamping::coefficients(p, m_eff, e.stiffness);
     return {e.force, -d.eta_n * vn, e.strain_energy, e.stiffness, e.kt, d.eta_t, d.eta_n};

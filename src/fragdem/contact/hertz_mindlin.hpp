@@ -21,13 +21,15 @@
 namespace fragdem::contact {
 
 struct HertzMindlin {
-  static ElasticResponse elastic(const PairParams& p, double overlap, double r_eff) {
+  [[gnu::always_inline]] static ElasticResponse elastic(const PairParams& p, double overlap,
+                                                        double r_eff) {
     const double a = std::sqrt(r_eff * overlap);
     const double fe = (4.0 / 3.0) * p.e_star * a * overlap;
     return {fe, 0.4 * fe * overlap, 2.0 * p.e_star * a, 8.0 * p.g_star * a};
   }
   // k_t at another overlap (the ledger's spring_stiffening term): zero out of contact.
-  static double tangential_stiffness(const PairParams& p, double overlap, double r_eff) {
+  [[gnu::always_inline]] static double tangential_stiffness(const PairParams& p, double overlap,
+                                                            double r_eff) {
     return overlap > 0.0 ? 8.0 * p.g_star * std::sqrt(r_eff * overlap) : 0.0;
   }
   // The Rayleigh-wave step of a sphere of this material: pi R sqrt(rho / G) / (0.1631 nu +

@@ -16,13 +16,15 @@
 namespace fragdem::contact {
 
 struct Linear {
-  static ElasticResponse elastic(const PairParams& p, double overlap, double r_eff) {
+  [[gnu::always_inline]] static ElasticResponse elastic(const PairParams& p, double overlap,
+                                                        double r_eff) {
     const double kn = p.kn + p.kn_per_radius * r_eff;
     const double ks = p.ks + p.ks_per_radius * r_eff;
     return {kn * overlap, 0.5 * kn * overlap * overlap, kn, ks};
   }
   // k_t does not depend on the overlap: the spring gains no energy from a change of overlap.
-  static double tangential_stiffness(const PairParams& p, double /*overlap*/, double r_eff) {
+  [[gnu::always_inline]] static double tangential_stiffness(const PairParams& p, double /*overlap*/,
+                                                            double r_eff) {
     return p.ks + p.ks_per_radius * r_eff;
   }
   // sqrt(m / k) with the larger spring; from moduli, k grows with R* <= R_i (a wall: R* = R_i).

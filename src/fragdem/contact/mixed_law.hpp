@@ -8,11 +8,13 @@
 namespace fragdem::contact {
 
 struct MixedLaw {
-  static ElasticResponse elastic(const PairParams& p, double overlap, double r_eff) {
+  [[gnu::always_inline]] static ElasticResponse elastic(const PairParams& p, double overlap,
+                                                        double r_eff) {
     return p.law == world::LawKind::kLinear ? Linear::elastic(p, overlap, r_eff)
                                             : HertzMindlin::elastic(p, overlap, r_eff);
   }
-  static double tangential_stiffness(const PairParams& p, double overlap, double r_eff) {
+  [[gnu::always_inline]] static double tangential_stiffness(const PairParams& p, double overlap,
+                                                            double r_eff) {
     return p.law == world::LawKind::kLinear ? Linear::tangential_stiffness(p, overlap, r_eff)
                                             : HertzMindlin::tangential_stiffness(p, overlap, r_eff);
   }

@@ -18,7 +18,8 @@ struct ViscousDamping {
   struct Coefficients {
     double eta_n, eta_t;  // [N s/m]
   };
-  static Coefficients coefficients(const PairParams& p, double m_eff, double normal_stiffness) {
+  [[gnu::always_inline]] static Coefficients coefficients(const PairParams& p, double m_eff,
+                                                          double normal_stiffness) {
     const double eta_n = p.zeta > 0.0 ? 2.0 * p.zeta * std::sqrt(m_eff * normal_stiffness) : 0.0;
     return {eta_n, eta_n * p.damping_ratio_t};
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -23,18 +24,22 @@ const double* KeyedHistory::find(std::uint64_t key) const {
 }
 
 void KeyedHistory::sort() {
-  std::vector<std::uint32_t> order(keys.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
-  std::vector<std::uint64_t> k(keys.size());
+  // (key, entry) pairs sorted in place, then the values gathered: the keys are compared in
+  // contiguous memory, not through an index.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(keys.size());
+  bool sorted = true;
+  for (std::size_t e = 0; e < keys.size(); ++e) {
+    order[e] = {keys[e], static_cast<std::uint32_t>(e)};
+    sorted = sorted && (e == 0 || keys[e - 1] < keys[e]);
+  }
+  if (sorted) return;
+  std::sort(order.begin(), order.end());
   std::vector<double> v(values.size());
   for (std::size_t e = 0; e < order.size(); ++e) {
-    k[e] = keys[order[e]];
-    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(order[e] * stride), stride,
+    keys[e] = order[e].first;
+    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(order[e].second * stride), stride,
                 v.begin() + static_cast<std::ptrdiff_t>(e * stride));
   }
-  keys = std::move(k);
   values = std::move(v);
 }
 
