@@ -15,6 +15,7 @@ fragdem_module(io
   read_stages.cpp
   read_bonds.cpp
   read_lab.cpp read_breakage.cpp
+  csv_table.cpp
   particle_checks.cpp
   toml_precheck.cpp
   # writers

@@ -1,32 +1,16 @@
-// The small CSV dialect of summary.csv and history.csv (RFC 4180): fields separated by
-// commas, a field holding a comma, quote or line break enclosed in double quotes with inner
-// quotes doubled.  Used by `fragdem sweep` to write summary.csv and by `fragdem plot` to read
-// it (and history.csv) back.
+// Names of a sweep's output (the CSV dialect itself: io/csv_table.hpp).
 #pragma once
 #include <string>
-#include <string_view>
-#include <vector>
+
+#include "fragdem/io/csv_table.hpp"
 
 namespace fragdem::run {
 
-// One field, quoted when it must be.
-std::string csv_field(std::string_view text);
-// Fields joined by commas, each quoted when it must be, ending in '\n'.
-std::string csv_line(const std::vector<std::string>& fields);
-
-struct CsvTable {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;  // each padded or cut to header.size()
-
-  // Index of a column, or -1.
-  [[nodiscard]] int column(std::string_view name) const;
-};
-
-// Parses CSV text; the first record is the header.  A trailing partial line (a run killed
-// mid-write) is kept if it parses.
-CsvTable parse_csv(std::string_view text);
-// Reads and parses a file; throws std::runtime_error when it cannot be read.
-CsvTable read_csv(const std::string& path);
+using io::csv_field;
+using io::csv_line;
+using io::CsvTable;
+using io::parse_csv;
+using io::read_csv;
 
 // The folder of run INDEX (summary.csv's `run` column) in a sweep's output: run_0001.
 std::string run_dir_name(int index);
