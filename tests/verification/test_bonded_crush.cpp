@@ -101,7 +101,8 @@ TEST(BondedCrush, TwoThreadsGiveTheSameLoadingCurveAsOne) {
     engine::Engine e(built.world, built.options);
     e.initialise();
     EXPECT_EQ(e.threads(), threads);
-    for (const auto& a : stages.back().set) lab::apply_set(a, built.world, e);
+    for (const auto& a : stages.back().set)
+      lab::apply_set(a, built.world, e, lab::protocol_for(scenario));
     std::vector<double> force;
     const int top = built.world.wall_index("top");
     for (int s = 0; s < 3000; ++s) {

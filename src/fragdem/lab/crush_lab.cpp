@@ -9,8 +9,6 @@
 #include <stdexcept>
 
 #include "fragdem/core/random.hpp"
-#include "fragdem/lab/concrete_lab.hpp"
-#include "fragdem/lab/oedometer_lab.hpp"
 #include "fragdem/measure/fragments.hpp"
 #include "fragdem/measure/shielding_layout.hpp"
 
@@ -76,8 +74,6 @@ GrainInfo grain_info(const io::Scenario& s, const world::World& w) {
 }
 
 void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioIssue>& issues) {
-  if (is_oedometer(s)) return add_oedometer_walls(s, w, issues);
-  if (is_concrete_test(s)) return add_concrete_walls(s, w, issues);
   if (!is_lab(s)) return;
   const auto g = grain_info(s, w);
   if (g.generator < 0) return;  // reported by the reader
@@ -135,8 +131,6 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
 }
 
 std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::World& w) {
-  if (is_oedometer(s)) return oedometer_stages(s, w);
-  if (is_concrete_test(s)) return concrete_stages(s, w);
   std::vector<io::StageConfig> out;
   if (!is_lab(s)) return out;
   const auto& lab = s.lab;
@@ -228,18 +222,47 @@ Results lab_results(const io::Scenario& s, const world::World& w, const Fragment
 }
 
 std::vector<std::string> lab_history_columns(const io::Scenario& s) {
-  if (is_concrete_test(s)) return concrete_history_columns();
   if (!is_lab(s)) return {};
   return {"lab.platen_force", "lab.platen_displacement", "lab.broken_bonds"};
 }
 
 void lab_history_values(const io::Scenario& s, const world::World& w, std::vector<double>& out) {
-  if (is_concrete_test(s)) return concrete_history_values(s, w, out);
   if (!is_lab(s)) return;
   const int a = w.wall_index("top"), b = w.wall_index("bottom");
   out.push_back(loading_force(w, a, b));
   out.push_back(wall_approach(w, a, b));
   out.push_back(static_cast<double>(w.bond_breaks.size()));
+}
+
+namespace {
+
+class GrainCrushing final : public Protocol {
+ public:
+  void add_walls(const io::Scenario& s, world::World& w,
+                 std::vector<ScenarioIssue>& issues) const override {
+    add_lab_walls(s, w, issues);
+  }
+  std::vector<io::StageConfig> stages(const io::Scenario& s, const world::World& w) const override {
+    return lab_stages(s, w);
+  }
+  std::vector<std::string> history_columns(const io::Scenario& s) const override {
+    return lab_history_columns(s);
+  }
+  void history_values(const io::Scenario& s, const world::World& w, const engine::Engine& /*e*/,
+                      std::vector<double>& out) const override {
+    lab_history_values(s, w, out);
+  }
+  Results results(const io::Scenario& s, const world::World& w, const engine::Engine& /*e*/,
+                  const FragmentationMonitor& loading) const override {
+    return lab_results(s, w, loading);
+  }
+};
+
+}  // namespace
+
+const Protocol& grain_crushing_protocol() {
+  static const GrainCrushing p;
+  return p;
 }
 
 }  // namespace fragdem::lab

@@ -18,6 +18,7 @@
 
 #include "fragdem/core/error.hpp"
 #include "fragdem/io/scenario.hpp"
+#include "fragdem/lab/protocol.hpp"
 #include "fragdem/lab/stage.hpp"
 #include "fragdem/world/world.hpp"
 
@@ -38,8 +39,6 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
 // The preset's stages, to run before the file's own.
 std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::World& w);
 
-// Flat results for run.json "results": name -> value (SI).
-using Results = std::vector<std::pair<std::string, double>>;
 Results lab_results(const io::Scenario& s, const world::World& w,
                     const FragmentationMonitor& crush);
 

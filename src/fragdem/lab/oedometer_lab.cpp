@@ -136,7 +136,7 @@ std::vector<io::StageConfig> oedometer_stages(const io::Scenario& s, const world
   place.until.value = 1;
   out.push_back(place);
   io::StageConfig compress;
-  compress.name = "compress";
+  compress.name = kCompressStage;
   compress.where = at;
   compress.set.push_back({"wall.top.velocity", io::SetValue(Vec3(0, 0, -lab.platen_velocity)), at});
   if (lab.compress_dt) compress.set.push_back({"run.dt", io::SetValue(*lab.compress_dt), at});

@@ -34,6 +34,9 @@
 
 namespace fragdem::lab {
 
+// The stage that compresses the sample (PSD snapshots are taken in it).
+inline constexpr const char* kCompressStage = "compress";
+
 bool is_oedometer(const io::Scenario& s);
 void add_oedometer_walls(const io::Scenario& s, world::World& w,
                          std::vector<ScenarioIssue>& issues);

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "fragdem/contact/contact_model.hpp"
-#include "fragdem/lab/oedometer_lab.hpp"
+#include "fragdem/lab/protocol.hpp"
 #include "fragdem/measure/fragments.hpp"
 
 namespace fragdem::lab {
@@ -191,10 +191,11 @@ ProgressView progress_view(const io::StopRule& rule, const StageOrigin& o, const
   return v;
 }
 
-void apply_set(const io::SetAction& a, world::World& w, engine::Engine& engine) {
+void apply_set(const io::SetAction& a, world::World& w, engine::Engine& engine,
+               const Protocol& protocol) {
   const std::string& key = a.key;
-  if (key.starts_with("lab.")) {  // a preset's own actions (never written in a file)
-    if (!apply_oedometer_action(a, w, engine)) throw std::logic_error("unknown lab action " + key);
+  if (key.starts_with("lab.")) {  // a test's own actions (never written in a file)
+    if (!protocol.apply_action(a, w, engine)) throw std::logic_error("unknown lab action " + key);
     return;
   }
   auto vec = [&]() { return std::get<Vec3>(a.value); };

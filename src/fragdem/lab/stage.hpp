@@ -81,7 +81,11 @@ ProgressView progress_view(const io::StopRule& rule, const StageOrigin& origin,
 double loading_force(const world::World& world, int wall, int base_wall);
 double wall_approach(const world::World& world, int wall, int base_wall);
 
-// Applies one `set` action at a stage start (keys validated by the reader).
-void apply_set(const io::SetAction& action, world::World& world, engine::Engine& engine);
+class Protocol;
+
+// Applies one `set` action at a stage start (keys validated by the reader); a "lab." action
+// goes to the test's protocol.
+void apply_set(const io::SetAction& action, world::World& world, engine::Engine& engine,
+               const Protocol& protocol);
 
 }  // namespace fragdem::lab

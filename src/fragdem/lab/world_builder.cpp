@@ -402,7 +402,7 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_gen
     }
     w.walls.push_back(wall);
   }
-  add_lab_walls(s, w, issues);
+  protocol_for(s).add_walls(s, w, issues);
   check_generated_inside_cylinders(s, w, issues);
   check_walls_clear_of_particles(s, w, issues);
   if (!issues.empty()) throw ScenarioError(issues);

@@ -292,7 +292,7 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     w.pod(d.crush);
     w.vec(d.grain_breaks);
     w.pod(d.next_cluster);
-    w.pod(d.psd_written);
+    w.pod(d.protocol.snapshots_written);
     write_specimen_reports(w, d.specimens);
     w.pod(kMagic);
     out.flush();
@@ -411,7 +411,7 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world,
   d.crush = r.pod<lab::FragmentationMonitor>();
   r.vec(d.grain_breaks);
   d.next_cluster = r.pod<std::int32_t>();
-  d.psd_written = r.pod<int>();
+  d.protocol.snapshots_written = r.pod<int>();
   d.specimens = read_specimen_reports(r);
   if (r.pod<std::uint64_t>() != kMagic)
     throw std::runtime_error("checkpoint/state.bin is corrupt (trailer)");

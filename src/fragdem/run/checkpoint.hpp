@@ -14,6 +14,7 @@
 #include "fragdem/breakage/replacement.hpp"
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/lab/bonded_specimen.hpp"
+#include "fragdem/lab/protocol.hpp"
 #include "fragdem/lab/stage.hpp"
 #include "fragdem/world/world.hpp"
 
@@ -33,7 +34,7 @@ struct DriverState {
   lab::FragmentationMonitor crush;  // the last finished fragmentation stage (lab results)
   std::vector<breakage::ReplacementEvent> grain_breaks;  // replacement breakage log
   std::int32_t next_cluster = 0;                         // first free cluster id for new fragments
-  int psd_written = 0;  // oedometer PSD snapshots written (lab.psd_strains)
+  lab::ProtocolState protocol;                           // the test's counters (lab/protocol.hpp)
   // The bonded specimens' genesis reports (run.json): a resume takes the specimen from the
   // checkpoint and does not redo its genesis, which takes tens of minutes at the seed's size.
   std::vector<lab::SpecimenReport> specimens;

@@ -27,11 +27,8 @@
 #include "fragdem/io/scenario_reader.hpp"
 #include "fragdem/io/vtk_writer.hpp"
 #include "fragdem/io/wall_mesh.hpp"
-#include "fragdem/lab/concrete_lab.hpp"
 #include "fragdem/lab/crush_lab.hpp"
 #include "fragdem/lab/grain_breakage.hpp"
-#include "fragdem/lab/oedometer_lab.hpp"
-#include "fragdem/lab/oedometer_report.hpp"
 #include "fragdem/lab/stage.hpp"
 #include "fragdem/lab/start_checks.hpp"
 #include "fragdem/lab/world_builder.hpp"
@@ -76,7 +73,7 @@ struct Session {
   double dt_critical = 0;
   Clock::time_point started = Clock::now();
   long long max_steps = -1;
-  std::vector<std::pair<std::string, double>> final_report;  // oedometer: shapes, indices
+  std::vector<std::pair<std::string, double>> final_report;  // the test's report (files)
   OutputManifest manifest;                                   // every file written into `out`
   // Provenance (run.json): this process's segment, and those before it (a resumed run).
   std::string command;
@@ -95,6 +92,7 @@ struct Session {
   long long breaks_logged = -1;    // bond breaks in bond_breaks.csv; -1: not written (write_logs)
 
   world::World& world() { return built.world; }
+  [[nodiscard]] const lab::Protocol& protocol() const { return lab::protocol_for(scenario); }
   [[nodiscard]] const nlohmann::json& changes_json() const { return meta.changes; }
   [[nodiscard]] double wall_seconds() const {
     return d.wall_seconds + std::chrono::duration<double>(Clock::now() - started).count();
@@ -131,9 +129,7 @@ bool needs_diagnostics(const Session& s, const io::StopRule& rule, double fracti
 
 std::vector<std::string> history_header(Session& s) {
   auto cols = io::history_columns(s.world(), s.scenario.output.probes);
-  for (auto& c : lab::lab_history_columns(s.scenario)) cols.push_back(std::move(c));
-  if (lab::is_oedometer(s.scenario))
-    for (auto& c : lab::oedometer_history_columns()) cols.push_back(std::move(c));
+  for (auto& c : s.protocol().history_columns(s.scenario)) cols.push_back(std::move(c));
   if (s.breakage)
     for (auto& c : lab::grain_breakage_history_columns()) cols.push_back(std::move(c));
   if (s.scenario.run.density_scaling) cols.emplace_back("scaled_mass_ratio");
@@ -143,9 +139,7 @@ std::vector<std::string> history_header(Session& s) {
 void write_history_row(Session& s) {
   if (!s.engine->diagnostics_current()) s.engine->refresh_energies();
   io::history_row(s.world(), *s.engine, s.scenario.output.probes, s.row);
-  lab::lab_history_values(s.scenario, s.world(), s.row);
-  if (lab::is_oedometer(s.scenario))
-    lab::oedometer_history_values(s.scenario, s.world(), *s.engine, s.row);
+  s.protocol().history_values(s.scenario, s.world(), *s.engine, s.row);
   if (s.breakage)
     lab::grain_breakage_history_values(*s.breakage, s.world(), s.scenario.breakage.surface_energy,
                                        s.row);
@@ -219,71 +213,10 @@ void write_logs(Session& s) {
                           lab::grain_breaks_csv(s.breakage->events()));
 }
 
-// Oedometer PSD snapshots (seed fig. 4.13): psd/psd_<k>.csv the first time the axial strain
-// reaches the k-th listed strain of lab.psd_strains.
-void write_due_psd(Session& s) {
-  const auto& strains = s.scenario.lab.psd_strains;
-  const double strain = lab::oedometer_axial_strain(s.world());
-  // The reference of the breakage indices at the end (lab/oedometer_report.hpp): the PSD when
-  // the compression starts.  A file, so that a resumed run finds it.
-  const fs::path initial = fs::path(s.out) / "psd" / "initial.csv";
-  if (!fs::exists(initial)) {
-    fs::create_directories(initial.parent_path());
-    s.manifest.add(initial);
-    io::write_file_atomic(initial.string(),
-                          fmt::format("# start of the compression, time {} s, step {}\n",
-                                      s.world().time, s.world().step) +
-                              lab::assembly_psd_csv(s.world()));
-  }
-  while (s.d.psd_written < static_cast<int>(strains.size()) &&
-         strain >= strains[static_cast<std::size_t>(s.d.psd_written)]) {
-    const fs::path dir = fs::path(s.out) / "psd";
-    fs::create_directories(dir);
-    const double target = strains[static_cast<std::size_t>(s.d.psd_written)];
-    std::string text = fmt::format("# axial strain {} (listed {}), time {} s, step {}\n", strain,
-                                   target, s.world().time, s.world().step);
-    text += lab::assembly_psd_csv(s.world());
-    io::write_file_atomic(
-        output_file(s, fs::path("psd") / fmt::format("psd_{}.csv", s.d.psd_written)), text);
-    ++s.d.psd_written;
-  }
-}
-
-// Shapes and breakage indices at the end of an oedometer test (seed sec. 4.5.2-4.5.3):
-// shape.csv, and the numbers into run.json "results".
-void write_oedometer_report(Session& s) {
-  const fs::path initial = fs::path(s.out) / "psd" / "initial.csv";
-  if (!fs::exists(initial)) return;  // the compression never started
-  std::ifstream in(initial);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const double limit = s.scenario.breakage.enabled ? s.scenario.breakage.min_diameter : 0.0;
-  auto report = lab::oedometer_report(s.world(), lab::psd_from_csv(text), limit);
-  io::write_file_atomic(output_file(s, "shape.csv"), report.shape_csv);
-  s.final_report = std::move(report.results);
-}
-
-// Strength, modulus and crack maps at the end of a Brazilian or uniaxial test (seed sec. 6.4),
-// from the loading curve of history.csv and the break log; `m` is the loading's monitor.
-void write_concrete_report(Session& s, const lab::FragmentationMonitor& m) {
-  s.history->flush();
-  const auto table = run::read_csv((fs::path(s.out) / "history.csv").string());
-  const int t = table.column("time"), e = table.column("lab.strain"),
-            st = table.column("lab.stress"), f = table.column("lab.platen_force");
-  std::vector<lab::LoadPoint> curve;
-  if (t >= 0 && e >= 0 && st >= 0 && f >= 0)
-    for (const auto& row : table.rows) {
-      try {
-        curve.push_back({std::stod(row[static_cast<std::size_t>(t)]),
-                         std::stod(row[static_cast<std::size_t>(e)]),
-                         std::stod(row[static_cast<std::size_t>(st)]),
-                         std::stod(row[static_cast<std::size_t>(f)])});
-      } catch (const std::exception&) {
-        // a partial last line of a killed run: skip it
-      }
-    }
-  s.final_report = lab::concrete_results(s.scenario, s.world(), m, curve, s.out).values;
-  for (const char* name : {"50", "90", "100", "end"})
-    s.manifest.add(fs::path(s.out) / "cracks" / fmt::format("cracks_{}.vtk", name));
+// The run directory as a test's protocol writes into it.
+lab::RunFiles run_files(Session& s) {
+  return {s.out, [&s](const fs::path& rel) { return output_file(s, rel); },
+          [&s] { s.history->flush(); }};
 }
 
 // What a run stopped early (interrupted, --max-steps) has to show so far: the break log and,
@@ -295,8 +228,10 @@ void write_concrete_report(Session& s, const lab::FragmentationMonitor& m) {
 void write_reports_so_far(Session& s, bool in_loading) {
   try {
     if (has_bonds(s)) write_bond_breaks(s);
-    if (lab::is_concrete_test(s.scenario) && in_loading)
-      write_concrete_report(s, s.d.origin.monitor);
+    if (in_loading) {
+      auto files = run_files(s);
+      s.final_report = s.protocol().report(s.scenario, s.world(), s.d.origin.monitor, files, false);
+    }
   } catch (const std::exception& e) {
     std::cerr << "fragdem: warning: could not write the reports so far: " << e.what() << "\n";
   }
@@ -431,12 +366,9 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
     const auto stage = static_cast<std::size_t>(s.d.stage);
     const bool in_crush = stage < s.scenario.stages.size() &&
                           s.scenario.stages[stage].until.kind == io::StopKind::kFragmentation;
-    for (const auto& [k, v] :
-         lab::lab_results(s.scenario, s.world(), in_crush ? s.d.origin.monitor : s.d.crush))
+    for (const auto& [k, v] : s.protocol().results(s.scenario, s.world(), *s.engine,
+                                                   in_crush ? s.d.origin.monitor : s.d.crush))
       results[k] = v;
-    if (lab::is_oedometer(s.scenario))
-      for (const auto& [k, v] : lab::oedometer_results(s.scenario, s.world(), *s.engine))
-        results[k] = v;
     for (const auto& [k, v] : s.final_report) results[k] = v;
     j["results"] = results;
     j["results_units"] = results_units(results);
@@ -514,11 +446,12 @@ int drive(Session& s, bool mid_stage) {
   auto& progress = *s.progress;
   const auto& out_cfg = s.scenario.output;
   auto& world = s.world();
+  auto files = run_files(s);
   s.phase = "stages";
   for (; s.d.stage < static_cast<int>(s.scenario.stages.size()); ++s.d.stage) {
     const auto& stage = s.scenario.stages[static_cast<std::size_t>(s.d.stage)];
     if (!mid_stage) {
-      for (const auto& a : stage.set) lab::apply_set(a, world, *s.engine);
+      for (const auto& a : stage.set) lab::apply_set(a, world, *s.engine, s.protocol());
       s.d.origin = lab::stage_origin(stage.until, world);
       s.d.stage_steps.push_back(0);
       s.d.stage_wall_seconds.push_back(0);
@@ -562,7 +495,8 @@ int drive(Session& s, bool mid_stage) {
       ++s.d.stage_steps.back();
       if (world.step % out_cfg.history_every == 0) write_history_row(s);
       if (snapshot_due(s)) write_snapshot(s);
-      if (lab::is_oedometer(s.scenario) && stage.name == "compress") write_due_psd(s);
+      lab::StepView view{s.scenario, stage, world, files, s.d.protocol};
+      s.protocol().after_step(view);
       if (out_cfg.fragments_every_steps && world.step % *out_cfg.fragments_every_steps == 0 &&
           has_bonds(s)) {
         char name[64];
@@ -591,8 +525,7 @@ int drive(Session& s, bool mid_stage) {
   if (has_bonds(s)) write_fragments(s, fs::path(s.out) / "fragments.csv");
   write_logs(s);
   if (s.d.snapshot_times.empty() || s.d.snapshot_times.back() != world.time) write_snapshot(s);
-  if (lab::is_oedometer(s.scenario)) write_oedometer_report(s);
-  if (lab::is_concrete_test(s.scenario)) write_concrete_report(s, s.d.crush);
+  s.final_report = s.protocol().report(s.scenario, world, s.d.crush, files, true);
   s.history->flush();
   write_run_json(s, "completed");
   // A completed run has nothing left to resume: its checkpoints (tens of MB at the seed's
@@ -681,7 +614,7 @@ static void open_session(Session& s, bool resuming) {
   s.built = lab::build_world(s.scenario, s.meta.threads, /*run_genesis=*/!resuming);
   s.meta.threads = s.built.options.threads;
   // A lab preset's stages run before the file's own; they are echoed in run.json.
-  auto stages = lab::lab_stages(s.scenario, s.built.world);
+  auto stages = s.protocol().stages(s.scenario, s.built.world);
   s.scenario.stages.insert(s.scenario.stages.begin(), stages.begin(), stages.end());
   if (!resuming) {
     std::vector<ScenarioIssue> issues;
