@@ -127,7 +127,7 @@ TEST(GrainReplacement, SplitsWhenMaxForceOverDSquaredReachesStrengthOnTheSeedPla
     const double fmax = std::max(rig.world.walls[0].force.norm(), rig.world.walls[1].force.norm());
     const double residual_before = rig.engine->energy().residual();
     const double stored_before = rig.engine->energy().kinetic() + rig.engine->energy().stored();
-    const std::size_t broke = gb.after_step(*rig.engine);
+    const std::size_t broke = gb.replace_broken(*rig.engine);
     if (check && broke == 0) last_checked_ratio = fmax / (d * d) / kStrength;
     if (broke == 0) continue;
 
@@ -171,7 +171,7 @@ TEST(GrainReplacement, ConserveRuleKeepsTheMassAndTheRunGoesOn) {
   for (int step = 0; step < 200000 && after < 2000; ++step) {
     gb.before_step(*rig.engine);
     rig.engine->step(true);
-    gb.after_step(*rig.engine);
+    gb.replace_broken(*rig.engine);
     if (!gb.events().empty()) ++after;
   }
   ASSERT_FALSE(gb.events().empty());

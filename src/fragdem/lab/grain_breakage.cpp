@@ -39,11 +39,11 @@ double GrainBreakage::strength_of(std::uint32_t id, double diameter) const {
   return breakage::strength_for(settings_.strength, diameter, settings_.seed, id);
 }
 
-void GrainBreakage::before_step(engine::Engine& engine) const {
+void GrainBreakage::before_step(engine::Engine& engine) {
   if (check_step(engine.world().step + 1)) engine.request_contact_forces();
 }
 
-std::size_t GrainBreakage::after_step(engine::Engine& engine) {
+std::size_t GrainBreakage::replace_broken(engine::Engine& engine) {
   auto& world = engine.world();
   if (!check_step(world.step) || !engine.contact_forces_current()) return 0;
   const auto& p = world.particles;

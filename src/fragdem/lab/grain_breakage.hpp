@@ -28,6 +28,7 @@
 #include "fragdem/breakage/strength.hpp"
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/io/scenario.hpp"
+#include "fragdem/lab/step_hook.hpp"
 
 namespace fragdem::lab {
 
@@ -50,18 +51,20 @@ struct GrainBreakageSettings {
 // run draws the same ones.
 using BondMaker = std::function<std::function<world::BondParams(double, double)>(std::uint32_t)>;
 
-class GrainBreakage {
+class GrainBreakage final : public StepHook {
  public:
   // bond_maker: for bonded templates (may be empty otherwise).  first_cluster: the first
   // cluster id not used by the World.
   GrainBreakage(GrainBreakageSettings settings, BondMaker bond_maker, std::int32_t first_cluster);
 
-  // Call before each step: asks the Engine to record contact forces when the coming step is a
+  // Before each step: asks the Engine to record contact forces when the coming step is a
   // check step.
-  void before_step(engine::Engine& engine) const;
-  // Call after each step: on a check step, finds the grains that break and replaces them.
-  // Returns the number replaced.
-  std::size_t after_step(engine::Engine& engine);
+  void before_step(engine::Engine& engine) override;
+  // After each step: on a check step, finds the grains that break and replaces them.
+  void after_step(engine::Engine& engine) override { replaced_ += replace_broken(engine); }
+  // On a check step, finds the grains that break and replaces them; returns how many.
+  std::size_t replace_broken(engine::Engine& engine);
+  [[nodiscard]] std::size_t replaced() const { return replaced_; }
 
   [[nodiscard]] const std::vector<breakage::ReplacementEvent>& events() const { return events_; }
   [[nodiscard]] const GrainBreakageSettings& settings() const { return settings_; }
@@ -78,6 +81,7 @@ class GrainBreakage {
   std::vector<std::uint8_t> material_breakable_;
   std::int32_t next_cluster_ = 0;
   std::vector<breakage::ReplacementEvent> events_;
+  std::size_t replaced_ = 0;  // by after_step, in this process
 };
 
 // Outputs (SCENARIO.md): history.csv columns, the grain-breakage log grain_breaks.csv (one row

@@ -63,6 +63,7 @@ struct Session {
   lab::BuiltWorld built;
   std::unique_ptr<engine::Engine> engine;
   std::unique_ptr<lab::GrainBreakage> breakage;  // [breakage], or null
+  std::vector<lab::StepHook*> hooks;             // acting between steps (the breakage)
   std::string out;
   DriverState d;
   CheckpointMeta meta;
@@ -489,9 +490,9 @@ int drive(Session& s, bool mid_stage) {
                   << "; checkpoint written, resume with `fragdem resume " << s.out << "`\n";
         return kExitInterrupted;
       }
-      if (s.breakage) s.breakage->before_step(*s.engine);
+      for (auto* hook : s.hooks) hook->before_step(*s.engine);
       s.engine->step(needs_diagnostics(s, stage.until, f));
-      if (s.breakage) s.breakage->after_step(*s.engine);
+      for (auto* hook : s.hooks) hook->after_step(*s.engine);
       ++s.d.stage_steps.back();
       if (world.step % out_cfg.history_every == 0) write_history_row(s);
       if (snapshot_due(s)) write_snapshot(s);
@@ -623,6 +624,7 @@ static void open_session(Session& s, bool resuming) {
   }
   s.engine = std::make_unique<engine::Engine>(s.built.world, s.built.options);
   s.breakage = lab::grain_breakage_from_scenario(s.scenario, s.built.world);
+  if (s.breakage) s.hooks.push_back(s.breakage.get());
   for (const auto& m : s.built.world.materials) s.material_names.push_back(m.name);
 }
 
