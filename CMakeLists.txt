@@ -7,6 +7,7 @@ option(FRAGDEM_OPENMP "Use OpenMP threads" ON)
 option(FRAGDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FRAGDEM_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 option(FRAGDEM_NATIVE "Optimise for the build machine (-march=native)" ON)
+option(FRAGDEM_WERROR "Treat compiler warnings as errors (scripts/test, CI)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -17,6 +18,16 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(FRAGDEM_WERROR)
+  add_compile_options(-Werror)
+endif()
+# GCC 12's own AVX-512 headers initialise a variable from itself (_mm512_undefined_pd), which
+# -Wmaybe-uninitialized reports at every Eigen packet operation inlined with -march=native on
+# an AVX-512 machine (GCC bug 105593): a compiler-header false positive, not a finding.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
+   AND FRAGDEM_NATIVE)
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 # sqrt without the errno branch: fragdem never reads errno, and NaN checks stay valid.
 add_compile_options(-fno-math-errno)
 if(FRAGDEM_NATIVE AND NOT FRAGDEM_FUZZ)

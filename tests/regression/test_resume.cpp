@@ -30,10 +30,16 @@ void run_whole_and_interrupted(const fs::path& base, long long step) {
   fs::remove_all(base);
   const fs::path file = write_scenario(base);
   run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "whole").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = file.string(),
+                               .out_dir = (base / "whole").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitCompleted);
   run::request_interrupt_at_step(step);
-  ASSERT_EQ(run::run_scenario({file.string(), {}, (base / "split").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = file.string(),
+                               .out_dir = (base / "split").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitInterrupted);
 }
 

@@ -28,7 +28,11 @@ TEST(ResumeBonds, InterruptedCrushResumesBitIdentically) {
                                         "output.history_every=50",
                                         "output.snapshot_every=1000000"};
   run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = file,
+                               .overrides = set,
+                               .out_dir = (base / "whole").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   const long long steps = whole["steps"].get<long long>();
@@ -38,7 +42,11 @@ TEST(ResumeBonds, InterruptedCrushResumesBitIdentically) {
 
   // Interrupt close to the end, when bonds are failing and the monitor has seen its peak.
   run::request_interrupt_at_step(steps - 300);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = file,
+                               .overrides = set,
+                               .out_dir = (base / "split").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitInterrupted);
   run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);

@@ -23,7 +23,11 @@ TEST(ResumeBreakage, InterruptedRunWithReplacementsResumesBitIdentically) {
   const std::vector<std::string> set = {"stage[0].until.axial_strain.value=0.025",
                                         "output.history_every=50", "output.snapshot_every=1000000"};
   run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = file,
+                               .overrides = set,
+                               .out_dir = (base / "whole").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   const long long steps = whole["steps"].get<long long>();
@@ -32,7 +36,11 @@ TEST(ResumeBreakage, InterruptedRunWithReplacementsResumesBitIdentically) {
 
   // Interrupt after the grains were replaced (the first at step ~1800, the run ends at ~18,000).
   run::request_interrupt_at_step(steps - 2000);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = file,
+                               .overrides = set,
+                               .out_dir = (base / "split").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitInterrupted);
   run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);

@@ -27,7 +27,11 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
       "generate[0].diameter=8e-3", "generate[0].length=16e-3", "generate[0].min_radius=0.5e-3",
       "generate[0].genesis_cache=\"\"", "output.history_every=20"};
   run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "whole").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = file,
+                               .overrides = set,
+                               .out_dir = (base / "whole").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   ASSERT_EQ(whole["results"]["failed"].get<double>(), 1.0);
@@ -38,7 +42,11 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
   // crack maps at 50, 90 and 100 % are final; the `end` map changes after the interrupt).
   const long long steps = whole["steps"].get<long long>();
   run::request_interrupt_at_step(steps - steps / 20);
-  ASSERT_EQ(run::run_scenario({file, set, (base / "split").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = file,
+                               .overrides = set,
+                               .out_dir = (base / "split").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitInterrupted);
   const auto interrupted = nlohmann::json::parse(slurp(base / "split" / "run.json"));
   ASSERT_LT(interrupted["final"]["bonds_broken"].get<double>(), broken);

@@ -125,7 +125,10 @@ TEST(RunDirectory, RunOnAnInterruptedFolderRefusesAndResumeGoesOn) {
   const fs::path d = fresh_dir("interrupted");
   const fs::path box = write(d / "box.toml", bead_box_scenario(500));
   run::request_interrupt_at_step(900);
-  ASSERT_EQ(run::run_scenario({box.string(), {}, (d / "out").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = box.string(),
+                               .out_dir = (d / "out").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitInterrupted);
   run::request_interrupt_at_step(-1);
   const std::string state = slurp(d / "out" / "checkpoint" / "state.bin");
@@ -219,7 +222,10 @@ TEST(RunDirectory, ACheckpointWhoseScenarioWasEditedIsRefused) {
   const fs::path d = fresh_dir("edited");
   const fs::path box = write(d / "box.toml", bead_box_scenario(500));
   run::request_interrupt_at_step(900);
-  ASSERT_EQ(run::run_scenario({box.string(), {}, (d / "out").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = box.string(),
+                               .out_dir = (d / "out").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitInterrupted);
   run::request_interrupt_at_step(-1);
   const fs::path saved = d / "out" / "checkpoint" / "scenario.toml";
@@ -239,7 +245,10 @@ TEST(RunDirectory, ResumeSetChangesTheRunFromTheCheckpointOnAndRecordsIt) {
   const fs::path box = write(d / "box.toml", bead_box_scenario(500));
   ASSERT_EQ(run_cli(quiet_run(box, d / "whole"), d).code, 0);
   run::request_interrupt_at_step(1600);
-  ASSERT_EQ(run::run_scenario({box.string(), {}, (d / "out").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = box.string(),
+                               .out_dir = (d / "out").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitInterrupted);
   run::request_interrupt_at_step(-1);
 
@@ -306,7 +315,10 @@ TEST(RunDirectory, ContinueKeepsACompletedRunResumesAnInterruptedOneAndRefusesAn
   EXPECT_EQ(run_json(d / "done")["segments"].size(), 1u);
 
   run::request_interrupt_at_step(900);
-  ASSERT_EQ(run::run_scenario({box.string(), {}, (d / "split").string(), 1, true}),
+  ASSERT_EQ(run::run_scenario({.scenario_file = box.string(),
+                               .out_dir = (d / "split").string(),
+                               .threads = 1,
+                               .quiet = true}),
             run::kExitInterrupted);
   run::request_interrupt_at_step(-1);
   const auto resumed = run_cli(quiet_run(box, d / "split", "--continue"), d);

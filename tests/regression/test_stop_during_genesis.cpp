@@ -32,7 +32,11 @@ TEST(StopDuringGenesis, InterruptedCompactionExitsWithNothingWritten) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     g_stop_requested = 1;
   });
-  const int code = run::run_scenario({file, set, (base / "out").string(), 1, true});
+  const int code = run::run_scenario({.scenario_file = file,
+                                      .overrides = set,
+                                      .out_dir = (base / "out").string(),
+                                      .threads = 1,
+                                      .quiet = true});
   signal.join();
   g_stop_requested = 0;
   EXPECT_EQ(code, run::kExitInterrupted);

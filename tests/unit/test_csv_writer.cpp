@@ -56,7 +56,11 @@ TEST(CsvWriter, RoundTripsDoublesBitForBit) {
                                       9007199254740993.0,  // above 2^53
                                       123456.789e-12};
   std::vector<std::string> cols;
-  for (std::size_t k = 0; k < values.size(); ++k) cols.push_back("c" + std::to_string(k));
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::string name = "c";  // appended: GCC 12 reports a false -Wstringop-overflow on `+`
+    name += std::to_string(k);
+    cols.push_back(name);
+  }
   const fs::path path = temp_file("roundtrip.csv");
   {
     CsvWriter csv(path.string(), cols);

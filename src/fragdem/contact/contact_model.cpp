@@ -30,20 +30,15 @@ constexpr Param<world::Material> kLocalDamping[] = {
      true},
 };
 
-template <class... Lists>
-std::vector<Param<world::Material>> concatenate(const Lists&... lists) {
-  std::vector<Param<world::Material>> out;
-  (out.insert(out.end(), std::begin(lists), std::end(lists)), ...);
-  return out;
+using ParamVector = std::vector<Param<world::Material>>;
+
+void append(ParamVector& out, ParamList<world::Material> list) {
+  for (const auto& p : list) out.push_back(p);
 }
 
 template <std::size_t... I>
-std::vector<Param<world::Material>> rolling_params(std::index_sequence<I...>) {
-  std::vector<Param<world::Material>> out;
-  (out.insert(out.end(), std::variant_alternative_t<I, RollingModels>::params.begin(),
-              std::variant_alternative_t<I, RollingModels>::params.end()),
-   ...);
-  return out;
+void append_rolling(ParamVector& out, std::index_sequence<I...>) {
+  (append(out, std::variant_alternative_t<I, RollingModels>::params), ...);
 }
 
 template <std::size_t I = 1>
@@ -68,13 +63,16 @@ void mix_rolling(const world::Material& a, const world::Material& b, PairParams&
 }  // namespace
 
 ParamList<world::Material> material_params() {
-  static const std::vector<Param<world::Material>> all = [] {
-    auto out = concatenate(kDensity, kHertzMindlinParams, kLinearParams, kCoulombSpringParams,
-                           kViscousDampingParams);
-    const auto rolling =
-        rolling_params(std::make_index_sequence<std::variant_size_v<RollingModels>>());
-    out.insert(out.end(), rolling.begin(), rolling.end());
-    out.insert(out.end(), std::begin(kLocalDamping), std::end(kLocalDamping));
+  static const ParamVector all = [] {
+    ParamVector out;
+    for (ParamList<world::Material> list :
+         {ParamList<world::Material>(kDensity), ParamList<world::Material>(kHertzMindlinParams),
+          ParamList<world::Material>(kLinearParams),
+          ParamList<world::Material>(kCoulombSpringParams),
+          ParamList<world::Material>(kViscousDampingParams)})
+      append(out, list);
+    append_rolling(out, std::make_index_sequence<std::variant_size_v<RollingModels>>());
+    append(out, kLocalDamping);
     return out;
   }();
   return all;

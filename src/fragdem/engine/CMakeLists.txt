@@ -1,4 +1,4 @@
-fragdem_module(engine engine.cpp bond_forces.cpp softening_bond_forces.cpp bond_shear_mask.cpp engine_state.cpp engine_topology.cpp time_step.cpp contact_snapshot.cpp)
+fragdem_module(engine engine.cpp contact_forces.cpp bond_forces.cpp softening_bond_forces.cpp bond_shear_mask.cpp engine_state.cpp engine_topology.cpp time_step.cpp contact_snapshot.cpp)
 target_link_libraries(fragdem_engine PUBLIC fragdem_contact fragdem_neighbor fragdem_measure)
 if(FRAGDEM_OPENMP)
   target_link_libraries(fragdem_engine PUBLIC OpenMP::OpenMP_CXX)

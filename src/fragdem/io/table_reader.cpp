@@ -14,7 +14,10 @@ namespace {
 // Long values are cut in messages: they only need to be recognisable.
 std::string shorten(std::string_view s) {
   constexpr std::size_t kMax = 48;
-  return s.size() <= kMax ? std::string(s) : std::string(s.substr(0, kMax)) + "...";
+  // Appended, not `+`: GCC 12 reports a false -Warray-bounds on the concatenation.
+  std::string out(s.substr(0, std::min(s.size(), kMax)));
+  if (s.size() > kMax) out += "...";
+  return out;
 }
 
 std::string quantity_expectation(Dimension d) {

@@ -136,7 +136,8 @@ void apply_breakage_overrides(toml::table& document, const std::vector<std::stri
       continue;
     }
     std::string key = text.substr(0, eq);
-    const std::string prefix = std::string(kTable) + ".";
+    std::string prefix(kTable);  // appended: GCC 12 reports a false -Warray-bounds on `+`
+    prefix += '.';
     if (key.starts_with(prefix)) key = key.substr(prefix.size());
     if (std::find(key_names().begin(), key_names().end(), key) == key_names().end()) {
       issues.add(at, text.substr(0, eq), unknown_key(key));

@@ -14,14 +14,15 @@
 namespace fragdem::run {
 
 struct RunRequest {
-  std::string scenario_file;
-  std::vector<std::string> overrides;  // --set key=value
-  std::string out_dir;
+  // Every member has an initialiser, so that a request may name only what it sets.
+  std::string scenario_file{};
+  std::vector<std::string> overrides{};  // --set key=value
+  std::string out_dir{};
   int threads = 0;           // --threads; 0 = from the scenario
   bool quiet = false;        // no progress output
   long long max_steps = -1;  // --max-steps: stop early with status "stopped" (smoke tests)
   bool overwrite = false;    // --overwrite: replace a run already in out_dir
-  std::string command;       // the command line, for run.json (default: a summary)
+  std::string command{};     // the command line, for run.json (default: a summary)
   // --continue: a run of the same scenario already in out_dir is kept when completed and
   // resumed when it has a checkpoint (study scripts rerun safely); another run is refused.
   bool keep_going = false;
