@@ -51,17 +51,17 @@ void read_oedometer(const TableReader& t, ReadContext& c) {
   lab.compress_dt = t.quantity("compress_dt");
   lab.deposit_friction = t.quantity("deposit_friction");
   lab.wall_friction = t.quantity("wall_friction");
-  if (t.has("psd_strains")) {
-    const auto* a = t.find("psd_strains")->as_array();
-    bool ok = a != nullptr;
+  // Read as the key table declares them (quantities: "4.4 %" works as well as 0.044).
+  if (const auto strains = t.quantity_array("psd_strains")) {
+    bool ok = true;
     double last = -1;
-    if (a)
-      for (std::size_t i = 0; i < a->size() && ok; ++i) {
-        const auto v = (*a)[i].value<double>();
-        ok = v.has_value() && *v >= 0 && *v < 1 && *v > last;
-        if (ok) lab.psd_strains.push_back(last = *v);
-      }
-    if (!ok)
+    for (double v : *strains) {
+      ok = ok && v >= 0 && v < 1 && v > last;
+      last = v;
+    }
+    if (ok)
+      lab.psd_strains = *strains;
+    else
       t.report(
           "psd_strains",
           "expected increasing axial strains in [0, 1), like [0, 0.044, 0.0712, 0.1128, 0.1548]");

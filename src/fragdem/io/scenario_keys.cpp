@@ -499,9 +499,11 @@ std::vector<KeySpec> build_keys() {
   k.push_back(quantity(
       "lab.split_fraction", kDimensionless, kUnitClosedOpen, false, "0.1",
       "... or when the largest bonded piece has lost this fraction of the mass (0: off)."));
-  k.push_back(quantity("lab.post_peak_displacement", kLength, kPositive, false, "2 % of D",
+  k.push_back(quantity("lab.post_peak_displacement", kLength, kPositive, false,
+                       "2 % of D (crushing); 0 (brazilian, uniaxial)",
                        "Further platen approach after the first fragmentation."));
-  k.push_back(quantity("lab.max_displacement", kLength, kPositive, false, "25 % of D",
+  k.push_back(quantity("lab.max_displacement", kLength, kPositive, false,
+                       "25 % of D (crushing); 2 % of the loaded length (brazilian, uniaxial)",
                        "Stop loading here if no fragmentation was seen."));
   k.push_back(quantity("lab.kappa", kDimensionless, kPositive, false, "0.9",
                        "Strength sigma = kappa F / d^2 (seed eq. 3.1)."));
