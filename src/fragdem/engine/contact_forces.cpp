@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "fragdem/bond/bond_state.hpp"
 #include "fragdem/contact/contact_model.hpp"
 #include "fragdem/contact/coulomb_spring.hpp"
 #include "fragdem/core/error.hpp"
@@ -404,7 +405,7 @@ void Engine::refresh_energies() {
                        [&]<class Model>() { ledger_.strain = contact_strain<Model>(); });
   const auto& b = world_.bonds;
   double bond_strain = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) bond_strain += b.stored_energy(k);
+  for (std::size_t k = 0; k < b.size(); ++k) bond_strain += bond::stored_energy(b, k);
   ledger_.bond_strain = bond_strain;
   compute_kinetic();
 }

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "fragdem/bond/bond_state.hpp"
+
 namespace fragdem::engine {
 
 ParticleContacts gather_particle_contacts(const Engine& engine,
@@ -64,7 +66,7 @@ ParticleContacts gather_particle_contacts(const Engine& engine,
     const Vec3 nrm = b.normal[k];
     const double dist = (p.x[j] - p.x[i]).norm();
     const Vec3 point = p.x[i] + 0.5 * (dist + p.radius[i] - p.radius[j]) * nrm;
-    const Vec3 force_b = b.force_on_b(k);
+    const Vec3 force_b = bond::force_on_b(b, k);
     if (wanted(i)) out.contacts[fill[i]++] = {point, -force_b};
     if (wanted(j)) out.contacts[fill[j]++] = {point, force_b};
   }

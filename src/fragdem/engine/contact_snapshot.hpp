@@ -5,7 +5,7 @@
 //   sphere-sphere contacts  force recorded by the force pass, at the midpoint of the overlap
 //                           x_i + (R_i - delta/2) n  (the same lever arm the torques use);
 //   sphere-wall contacts    force recorded by the force pass, at x_i - (R_i - delta/2) n;
-//   intact bonds            force from the bond's stored state (BondStore::force_on_b),
+//   intact bonds            force from the bond's stored state (bond::force_on_b),
 //                           at the bond's contact point x_a + (d + R_a - R_b)/2 n.
 // Bonds are included because a bonded ball carries load through them exactly as through a
 // contact (the bond and the contact act in parallel, Potyondy & Cundall 2004).

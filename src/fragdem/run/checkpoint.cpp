@@ -69,61 +69,35 @@ static void read_particles(BinaryReader& r, world::ParticleStore& p) {
   p.restore_slot_map(next_id);
 }
 
+// The bond store's columns by name (world/bond_store.hpp lists them once).
 static void write_bonds(BinaryWriter& w, const world::World& world) {
   const auto& b = world.bonds;
-  w.vec(b.id_a);
-  w.vec(b.id_b);
-  w.vec(b.slot_a);
-  w.vec(b.slot_b);
-  w.vec(b.radius);
-  w.vec(b.rest_length);
-  w.vec(b.kn);
-  w.vec(b.ks);
-  w.vec(b.tensile_strength);
-  w.vec(b.shear_strength);
-  w.vec(b.type);
-  w.vec(b.fn);
-  w.vec(b.mn);
-  w.vec(b.fs);
-  w.vec(b.ms);
-  w.vec(b.normal);
   w.pod(b.model);
-  w.vec(b.kn_soft);
-  w.vec(b.ks_soft);
-  w.vec(b.damage);
-  w.vec(b.shear_damage);
-  w.vec(b.opening);
-  w.vec(b.shear_displacement);
-  w.vec(b.contact_shear);
+  std::uint64_t n = 0;
+  b.for_each_column([&n](const char*, const auto&) { ++n; });
+  w.pod(n);
+  b.for_each_column([&w](const char* name, const auto& column) {
+    w.str(name);
+    w.vec(column);
+  });
   w.vec(world.bond_breaks);
 }
 
 static void read_bonds(BinaryReader& r, world::World& world) {
   auto& b = world.bonds;
-  r.vec(b.id_a);
-  r.vec(b.id_b);
-  r.vec(b.slot_a);
-  r.vec(b.slot_b);
-  r.vec(b.radius);
-  r.vec(b.rest_length);
-  r.vec(b.kn);
-  r.vec(b.ks);
-  r.vec(b.tensile_strength);
-  r.vec(b.shear_strength);
-  r.vec(b.type);
-  r.vec(b.fn);
-  r.vec(b.mn);
-  r.vec(b.fs);
-  r.vec(b.ms);
-  r.vec(b.normal);
   b.model = r.pod<world::BondModel>();
-  r.vec(b.kn_soft);
-  r.vec(b.ks_soft);
-  r.vec(b.damage);
-  r.vec(b.shear_damage);
-  r.vec(b.opening);
-  r.vec(b.shear_displacement);
-  r.vec(b.contact_shear);
+  const auto n = r.pod<std::uint64_t>();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const std::string name = r.str();
+    bool found = false;
+    b.for_each_column([&](const char* column_name, auto& column) {
+      if (!found && name == column_name) {
+        r.vec(column);
+        found = true;
+      }
+    });
+    if (!found) throw std::runtime_error("checkpoint has a bond column this build lacks: " + name);
+  }
   r.vec(world.bond_breaks);
 }
 

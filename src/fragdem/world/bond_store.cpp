@@ -4,13 +4,12 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "fragdem/bond/parallel_bond.hpp"
 #include "fragdem/world/particle_store.hpp"
 
 namespace fragdem::world {
 
 void BondStore::reserve(std::size_t n) {
-  for_each_array([n](auto& v) { v.reserve(n); });
+  for_each_column([n](const char*, auto& v) { v.reserve(n); });
 }
 
 void BondStore::add(std::uint32_t a, std::uint32_t b, const BondParams& p, const Vec3& d) {
@@ -67,7 +66,7 @@ void BondStore::remove(std::span<const std::uint8_t> flag) {
     if (!flag[k]) keep.push_back(k);
   if (keep.size() == size()) return;
   ++revision_;
-  for_each_array([&keep](auto& v) { gather(v, keep); });
+  for_each_column([&keep](const char*, auto& v) { gather(v, keep); });
 }
 
 void BondStore::refresh_slots(const ParticleStore& p) {
@@ -101,22 +100,7 @@ void BondStore::refresh_slots(const ParticleStore& p) {
   std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
     return slot_a[x] != slot_a[y] ? slot_a[x] < slot_a[y] : slot_b[x] < slot_b[y];
   });
-  for_each_array([&order](auto& v) { gather(v, order); });
-}
-
-Vec3 BondStore::force_on_b(std::size_t k) const {
-  if (model == BondModel::kParallel) return fs[k] - fn[k] * normal[k];
-  return -((1.0 - shear_damage[k]) * ks[k] * shear_displacement[k] +
-           (1.0 - damage[k]) * kn[k] * std::max(opening[k], 0.0) * normal[k]);
-}
-
-double BondStore::stored_energy(std::size_t k) const {
-  if (model == BondModel::kParallel)
-    return bond::parallel_bond_energy(kn[k], ks[k], bond::ParallelBondSection::of(radius[k]), fn[k],
-                                      fs[k], mn[k], ms[k]);
-  const double u = std::max(opening[k], 0.0);
-  return 0.5 * ((1.0 - damage[k]) * kn[k] * u * u +
-                (1.0 - shear_damage[k]) * ks[k] * shear_displacement[k].squaredNorm());
+  for_each_column([&order](const char*, auto& v) { gather(v, order); });
 }
 
 BondParams BondStore::params(std::size_t k) const {

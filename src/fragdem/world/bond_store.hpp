@@ -1,4 +1,5 @@
-// Bonds between pairs of particles, as structure-of-arrays.  A bond names its two particles by
+// Bonds between pairs of particles, as structure-of-arrays: data only (what the state means is
+// bond/bond_state.hpp).  A bond names its two particles by
 // stable id (which survive spatial sorting) and caches their current slots; the Engine refreshes
 // the slots after every reordering and keeps the bonds sorted by the lower slot so that each
 // thread owns a contiguous run of them.  Bonds are added (genesis, replacement breakage) and
@@ -75,10 +76,6 @@ class BondStore {
   void remove(std::span<const std::uint8_t> flag);
   // Re-derives the slots from the stable ids and sorts by (lower slot, upper slot).
   void refresh_slots(const ParticleStore& particles);
-  // The force bond k exerts on its particle b as its stored state stands (a gets the
-  // opposite) [N], and the elastic energy it stores [J]; either model.
-  [[nodiscard]] Vec3 force_on_b(std::size_t k) const;
-  [[nodiscard]] double stored_energy(std::size_t k) const;
   // Counts the changes to which bonds exist and where they sit (add, add_copy, remove,
   // refresh_slots), so that what is built from the bonds (the engine's contact-shear mask)
   // can tell that it is stale even when as many bonds were added as removed.
@@ -107,16 +104,29 @@ class BondStore {
   std::vector<Vec3> shear_displacement;
   std::vector<std::uint8_t> contact_shear;  // BondParams::contact_shear (1: on)
 
+  // Applies f(name, column) to every per-bond column, so that removal, sorting, reserving and
+  // the checkpoint cannot forget one.
+  template <class F>
+  void for_each_column(F&& f) {
+    columns(*this, f);
+  }
+  template <class F>
+  void for_each_column(F&& f) const {
+    columns(*this, f);
+  }
+
  private:
   std::uint64_t revision_ = 0;
-  // Applies f to every per-bond array, so that removal, sorting and reserving cannot forget one.
-  template <class F>
-  void for_each_array(F&& f) {
-    f(id_a), f(id_b), f(slot_a), f(slot_b), f(radius), f(kn), f(ks), f(tensile_strength),
-        f(shear_strength);
-    f(rest_length), f(type), f(fn), f(mn), f(fs), f(ms), f(normal);
-    f(kn_soft), f(ks_soft), f(damage), f(shear_damage), f(opening), f(shear_displacement),
-        f(contact_shear);
+  template <class Self, class F>
+  static void columns(Self& s, F& f) {
+    f("id_a", s.id_a), f("id_b", s.id_b), f("slot_a", s.slot_a), f("slot_b", s.slot_b);
+    f("radius", s.radius), f("kn", s.kn), f("ks", s.ks);
+    f("tensile_strength", s.tensile_strength), f("shear_strength", s.shear_strength);
+    f("rest_length", s.rest_length), f("type", s.type), f("fn", s.fn), f("mn", s.mn);
+    f("fs", s.fs), f("ms", s.ms), f("normal", s.normal);
+    f("kn_soft", s.kn_soft), f("ks_soft", s.ks_soft), f("damage", s.damage);
+    f("shear_damage", s.shear_damage), f("opening", s.opening);
+    f("shear_displacement", s.shear_displacement), f("contact_shear", s.contact_shear);
   }
 };
 
