@@ -12,6 +12,11 @@ add_executable(fuzz_scenario_reader
   toml_implementation.cpp
   ${fragdem_src}/fragdem/core/error.cpp
   ${fragdem_src}/fragdem/core/units.cpp
+  ${fragdem_src}/fragdem/core/interval.cpp
+  # the material keys are the contact sub-models' declarations
+  ${fragdem_src}/fragdem/contact/contact_model.cpp
+  ${fragdem_src}/fragdem/contact/pair_table.cpp
+  ${fragdem_src}/fragdem/contact/restitution.cpp
   ${io}/scenario_reader.cpp
   ${io}/scenario_keys.cpp
   ${io}/scenario_json.cpp
