@@ -9,6 +9,7 @@
 
 #include "fragdem/run/run_driver.hpp"
 #include "support/bead_box.hpp"
+#include "support/quiet_run.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
@@ -29,17 +30,8 @@ fs::path write_scenario(const fs::path& dir) {
 void run_whole_and_interrupted(const fs::path& base, long long step) {
   fs::remove_all(base);
   const fs::path file = write_scenario(base);
-  run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file.string(),
-                               .out_dir = (base / "whole").string(),
-                               .threads = 1,
-                               .quiet = true}),
-            run::kExitCompleted);
-  run::request_interrupt_at_step(step);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file.string(),
-                               .out_dir = (base / "split").string(),
-                               .threads = 1,
-                               .quiet = true}),
+  ASSERT_EQ(test_support::run_quietly(file.string(), {}, base / "whole"), run::kExitCompleted);
+  ASSERT_EQ(test_support::run_quietly(file.string(), {}, base / "split", step),
             run::kExitInterrupted);
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fragdem/run/run_driver.hpp"
+#include "support/quiet_run.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
@@ -27,13 +28,7 @@ TEST(ResumeBonds, InterruptedCrushResumesBitIdentically) {
                                         "bond_type[0].strength_cv=0.2",
                                         "output.history_every=50",
                                         "output.snapshot_every=1000000"};
-  run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file,
-                               .overrides = set,
-                               .out_dir = (base / "whole").string(),
-                               .threads = 1,
-                               .quiet = true}),
-            run::kExitCompleted);
+  ASSERT_EQ(test_support::run_quietly(file, set, base / "whole"), run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   const long long steps = whole["steps"].get<long long>();
   const long long peak_bonds =
@@ -41,14 +36,8 @@ TEST(ResumeBonds, InterruptedCrushResumesBitIdentically) {
   ASSERT_GT(whole["results"]["bonds_broken"].get<double>(), 50.0);
 
   // Interrupt close to the end, when bonds are failing and the monitor has seen its peak.
-  run::request_interrupt_at_step(steps - 300);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file,
-                               .overrides = set,
-                               .out_dir = (base / "split").string(),
-                               .threads = 1,
-                               .quiet = true}),
+  ASSERT_EQ(test_support::run_quietly(file, set, base / "split", steps - 300),
             run::kExitInterrupted);
-  run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
 
   EXPECT_EQ(slurp(base / "whole" / "history.csv"), slurp(base / "split" / "history.csv"));

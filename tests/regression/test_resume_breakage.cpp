@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "fragdem/run/run_driver.hpp"
+#include "support/quiet_run.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
@@ -22,27 +23,15 @@ TEST(ResumeBreakage, InterruptedRunWithReplacementsResumesBitIdentically) {
   const std::string file = std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter4/grain_column.toml";
   const std::vector<std::string> set = {"stage[0].until.axial_strain.value=0.025",
                                         "output.history_every=50", "output.snapshot_every=1000000"};
-  run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file,
-                               .overrides = set,
-                               .out_dir = (base / "whole").string(),
-                               .threads = 1,
-                               .quiet = true}),
-            run::kExitCompleted);
+  ASSERT_EQ(test_support::run_quietly(file, set, base / "whole"), run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   const long long steps = whole["steps"].get<long long>();
   ASSERT_GE(whole["breakage"]["grains_broken"].get<double>(), 2.0)
       << "the test must exercise replacement";
 
   // Interrupt after the grains were replaced (the first at step ~1800, the run ends at ~18,000).
-  run::request_interrupt_at_step(steps - 2000);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file,
-                               .overrides = set,
-                               .out_dir = (base / "split").string(),
-                               .threads = 1,
-                               .quiet = true}),
+  ASSERT_EQ(test_support::run_quietly(file, set, base / "split", steps - 2000),
             run::kExitInterrupted);
-  run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
 
   EXPECT_EQ(slurp(base / "whole" / "history.csv"), slurp(base / "split" / "history.csv"));

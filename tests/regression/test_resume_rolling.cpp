@@ -9,6 +9,7 @@
 
 #include "fragdem/run/run_driver.hpp"
 #include "support/bead_box.hpp"
+#include "support/quiet_run.hpp"
 #include "support/slurp.hpp"
 #include "support/temp_dir.hpp"
 
@@ -22,24 +23,13 @@ TEST(ResumeRolling, InterruptedRunWithRollingResistanceResumesBitIdentically) {
   const std::vector<std::string> set = {"material[0].rolling_friction=0.2",
                                         "material[0].rolling_damping=0.3",
                                         "output.history_every=50"};
-  run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file.string(),
-                               .overrides = set,
-                               .out_dir = (base / "whole").string(),
-                               .threads = 1,
-                               .quiet = true}),
-            run::kExitCompleted);
+  ASSERT_EQ(test_support::run_quietly(file.string(), set, base / "whole"), run::kExitCompleted);
   const auto whole = nlohmann::json::parse(test_support::slurp(base / "whole" / "run.json"));
   // The rolling model acted: its limit dissipated energy.
   ASSERT_GT(whole["final"]["rolling_dissipated"].get<double>(), 0.0);
-  run::request_interrupt_at_step(whole["steps"].get<long long>() / 2);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file.string(),
-                               .overrides = set,
-                               .out_dir = (base / "split").string(),
-                               .threads = 1,
-                               .quiet = true}),
+  ASSERT_EQ(test_support::run_quietly(file.string(), set, base / "split",
+                                      whole["steps"].get<long long>() / 2),
             run::kExitInterrupted);
-  run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
   EXPECT_EQ(test_support::slurp(base / "whole" / "history.csv"),
             test_support::slurp(base / "split" / "history.csv"));

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fragdem/run/run_driver.hpp"
+#include "support/quiet_run.hpp"
 #include "support/slurp.hpp"
 
 namespace fs = std::filesystem;
@@ -26,13 +27,7 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
   const std::vector<std::string> set = {
       "generate[0].diameter=8e-3", "generate[0].length=16e-3", "generate[0].min_radius=0.5e-3",
       "generate[0].genesis_cache=\"\"", "output.history_every=20"};
-  run::request_interrupt_at_step(-1);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file,
-                               .overrides = set,
-                               .out_dir = (base / "whole").string(),
-                               .threads = 1,
-                               .quiet = true}),
-            run::kExitCompleted);
+  ASSERT_EQ(test_support::run_quietly(file, set, base / "whole"), run::kExitCompleted);
   const auto whole = nlohmann::json::parse(slurp(base / "whole" / "run.json"));
   ASSERT_EQ(whole["results"]["failed"].get<double>(), 1.0);
   const double broken = whole["results"]["bonds_broken"].get<double>();
@@ -41,12 +36,7 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
   // Interrupt past the peak, in the last 5 % of the steps, while bonds still break (the
   // crack maps at 50, 90 and 100 % are final; the `end` map changes after the interrupt).
   const long long steps = whole["steps"].get<long long>();
-  run::request_interrupt_at_step(steps - steps / 20);
-  ASSERT_EQ(run::run_scenario({.scenario_file = file,
-                               .overrides = set,
-                               .out_dir = (base / "split").string(),
-                               .threads = 1,
-                               .quiet = true}),
+  ASSERT_EQ(test_support::run_quietly(file, set, base / "split", steps - steps / 20),
             run::kExitInterrupted);
   const auto interrupted = nlohmann::json::parse(slurp(base / "split" / "run.json"));
   ASSERT_LT(interrupted["final"]["bonds_broken"].get<double>(), broken);
@@ -63,7 +53,6 @@ TEST(ResumeSpecimen, InterruptedUniaxialTestResumesWithoutARedoneGenesis) {
       EXPECT_EQ(slurp(base / "whole" / "cracks" / map), slurp(base / "split" / "cracks" / map))
           << map;
   }
-  run::request_interrupt_at_step(-1);
   ASSERT_EQ(run::resume_run((base / "split").string(), true), run::kExitCompleted);
 
   const auto split = nlohmann::json::parse(slurp(base / "split" / "run.json"));
