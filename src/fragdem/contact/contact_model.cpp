@@ -87,9 +87,9 @@ LawModels choose_law(const PairTable& table, bool mixed) {
 
 RollingModels choose_rolling(const PairTable& table) { return first_used_rolling(table); }
 
-std::size_t history_stride(const PairTable& table) {
+std::size_t history_stride(const RollingModels& rolling) {
   return std::visit([](auto r) { return ContactModel<MixedLaw, decltype(r)>::history_size; },
-                    choose_rolling(table));
+                    rolling);
 }
 
 void mix_submodels(const world::Material& a, const world::Material& b, PairParams& p) {

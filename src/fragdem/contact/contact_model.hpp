@@ -78,8 +78,8 @@ LawModels choose_law(const PairTable& table, bool mixed);
 // The first rolling model after NoRolling that some pair of the table uses, else NoRolling.
 RollingModels choose_rolling(const PairTable& table);
 
-// Doubles of per-contact history the table's model keeps.
-std::size_t history_stride(const PairTable& table);
+// Doubles of per-contact history a contact model with this rolling model keeps.
+std::size_t history_stride(const RollingModels& rolling);
 
 // Calls f.template operator()<ContactModel<Law, Rolling>>() for the chosen combination.
 template <class F>

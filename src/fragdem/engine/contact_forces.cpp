@@ -27,19 +27,18 @@ void Engine::compute_forces() {
   // The contact model is chosen once here, so each force loop is compiled for one combination
   // of sub-models (STYLE.md, contact/contact_model.hpp); density scaling uses the mixed law.
   const bool diag = want_diagnostics_;
-  const auto rolling = contact::choose_rolling(table_);
-  contact::visit_model(
-      contact::choose_law(table_, opt_.density_scaling), rolling, [&]<class Model>() {
-        if constexpr (std::is_same_v<typename Model::law, contact::MixedLaw>) {
-          if (opt_.density_scaling) {
-            diag ? pair_forces<Model, true, true>() : pair_forces<Model, true, false>();
-            return;
-          }
-        }
-        diag ? pair_forces<Model, false, true>() : pair_forces<Model, false, false>();
-      });
+
+  contact::visit_model(law_, rolling_, [&]<class Model>() {
+    if constexpr (std::is_same_v<typename Model::law, contact::MixedLaw>) {
+      if (opt_.density_scaling) {
+        diag ? pair_forces<Model, true, true>() : pair_forces<Model, true, false>();
+        return;
+      }
+    }
+    diag ? pair_forces<Model, false, true>() : pair_forces<Model, false, false>();
+  });
   bond_forces();
-  contact::visit_model(contact::MixedLaw{}, rolling, [&]<class Model>() { wall_forces<Model>(); });
+  contact::visit_model(contact::MixedLaw{}, rolling_, [&]<class Model>() { wall_forces<Model>(); });
   // Fictitious masses first: they depend only on this step's stiffness sums, and local
   // damping's energy estimate needs the masses the integrator is about to use.
   if (opt_.density_scaling) update_density_scaling();
@@ -401,7 +400,7 @@ double Engine::contact_strain() const {
 }
 
 void Engine::refresh_energies() {
-  contact::visit_model(contact::MixedLaw{}, contact::choose_rolling(table_),
+  contact::visit_model(contact::MixedLaw{}, rolling_,
                        [&]<class Model>() { ledger_.strain = contact_strain<Model>(); });
   const auto& b = world_.bonds;
   double bond_strain = 0;

@@ -34,17 +34,20 @@ int effective_threads(const EngineOptions& o, std::size_t particles) {
 
 Engine::Engine(world::World& world, const EngineOptions& options) : world_(world), opt_(options) {}
 
-void Engine::refresh_materials() {
+void Engine::set_pair_table() {
   table_ = contact::PairTable(world_);
-  list_.set_history_stride(contact::history_stride(table_));
+  law_ = contact::choose_law(table_, opt_.density_scaling);
+  rolling_ = contact::choose_rolling(table_);
+  list_.set_history_stride(contact::history_stride(rolling_));
 }
+
+void Engine::refresh_materials() { set_pair_table(); }
 
 double Engine::critical_time_step() const { return critical_step(world_, table_); }
 
 void Engine::initialise() {
   auto& p = world_.particles;
-  table_ = contact::PairTable(world_);
-  list_.set_history_stride(contact::history_stride(table_));
+  set_pair_table();
   threads_ = effective_threads(opt_, p.size());
   rmin_ = std::numeric_limits<double>::max();
   double rmax = 0;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "fragdem/contact/contact_model.hpp"
 #include "fragdem/contact/pair_table.hpp"
 #include "fragdem/engine/dissipative_forces.hpp"
 #include "fragdem/engine/energy_ledger.hpp"
@@ -147,6 +148,9 @@ class Engine {
   ParticleChange begin_particle_change();
   double end_particle_change(const ParticleChange& saved);
 
+  // Mixes the pair table from the World's materials, chooses the contact model once for it and
+  // sizes the contact history to that model.
+  void set_pair_table();
   void compute_forces();
   template <class Model, bool kScaled, bool kDiag>
   void pair_forces();
@@ -180,6 +184,9 @@ class Engine {
   world::World& world_;
   EngineOptions opt_;
   contact::PairTable table_;
+  // The contact model of the table, chosen when the table is built (set_pair_table).
+  contact::LawModels law_;
+  contact::RollingModels rolling_;
   neighbor::VerletList list_;
   EnergyLedger ledger_;
   StepDiagnostics diag_;

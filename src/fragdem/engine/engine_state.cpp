@@ -13,7 +13,7 @@ Engine::State Engine::state() const {
 }
 
 void Engine::restore(const State& s) {
-  table_ = contact::PairTable(world_);
+  set_pair_table();
   threads_ = effective_threads(opt_, world_.particles.size());
   rmin_ = std::numeric_limits<double>::max();
   for (double r : world_.particles.radius) rmin_ = std::min(rmin_, r);
