@@ -7,6 +7,7 @@ endif()
 
 set(fragdem_src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 set(io ${fragdem_src}/fragdem/io)
+file(GLOB lab_test_sources CONFIGURE_DEPENDS ${io}/lab_tests/*.cpp)
 add_executable(fuzz_scenario_reader
   fuzz_scenario_reader.cpp
   toml_implementation.cpp
@@ -29,7 +30,8 @@ add_executable(fuzz_scenario_reader
   ${io}/read_walls.cpp
   ${io}/read_stages.cpp
   ${io}/read_bonds.cpp
-  ${io}/read_lab.cpp
+  ${io}/lab_catalogue.cpp
+  ${lab_test_sources}
   ${io}/read_breakage.cpp
   ${io}/read_random_fill.cpp
   ${io}/read_bonded_specimen.cpp

@@ -50,9 +50,11 @@ TEST(ScenarioBonds, GrainAndLabReadToSiValues) {
   EXPECT_DOUBLE_EQ(*s.bond_types[0].kn, 1.6e13);
   EXPECT_FALSE(s.bond_types[0].ks.has_value());  // defaults to kn when bonds are made
   EXPECT_DOUBLE_EQ(s.bond_types[0].tensile_strength, 1.3e8);
-  EXPECT_EQ(s.lab.test, LabTest::kSingleGrainCrush);
-  EXPECT_DOUBLE_EQ(s.lab.platen_velocity, 5e-10);
-  EXPECT_DOUBLE_EQ(s.lab.kappa, 0.9);
+  const auto* crush = s.lab.as<SingleGrainCrushTest>();
+  ASSERT_NE(crush, nullptr);
+  EXPECT_EQ(s.lab.name(), "single_grain_crush");
+  EXPECT_DOUBLE_EQ(crush->platen_velocity, 5e-10);
+  EXPECT_DOUBLE_EQ(crush->kappa, 0.9);
   EXPECT_TRUE(s.stages.empty()) << "a lab preset brings its own stages";
 }
 

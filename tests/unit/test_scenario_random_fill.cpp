@@ -321,8 +321,10 @@ TEST(ScenarioRandomFill, SharedKeyPathsAreSplitByKind) {
       for (const auto& k : s->applies_to) EXPECT_EQ(find_key_spec(path, k), s) << path << " " << k;
   }
   // generate[].center, radius, count (random_fill); diameter, porosity, bond, bond_gap
-  // (bonded_specimen, like hcp_cluster's but with other meanings or defaults).
-  EXPECT_EQ(shared, 7);
+  // (bonded_specimen, like hcp_cluster's but with other meanings or defaults); lab.
+  // platen_material, post_peak_displacement, max_displacement, wall_friction (each lab test
+  // declares its own default or meaning: io/lab_tests/).
+  EXPECT_EQ(shared, 11);
 }
 
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }

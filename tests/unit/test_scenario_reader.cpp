@@ -1074,8 +1074,10 @@ TEST(ScenarioReader, OedometerPsdStrainsAreQuantities) {
   // lab.psd_strains is declared as a list of dimensionless quantities: "4.4 %" is 0.044.
   const std::string file = std::string(FRAGDEM_SOURCE_DIR) + "/examples/chapter4/oedometer.toml";
   const auto s = fragdem::io::read_scenario_file(file, {"lab.psd_strains=[0, \"4.4 %\", 0.1]"});
-  ASSERT_EQ(s.lab.psd_strains.size(), 3u);
-  EXPECT_DOUBLE_EQ(s.lab.psd_strains[1], 0.044);
+  const auto* oedometer = s.lab.as<fragdem::io::OedometerTest>();
+  ASSERT_NE(oedometer, nullptr);
+  ASSERT_EQ(oedometer->psd_strains.size(), 3u);
+  EXPECT_DOUBLE_EQ(oedometer->psd_strains[1], 0.044);
   EXPECT_THROW(fragdem::io::read_scenario_file(file, {"lab.psd_strains=[0.1, \"4.4 %\"]"}),
                fragdem::ScenarioError);
 }

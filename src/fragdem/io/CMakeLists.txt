@@ -1,3 +1,4 @@
+file(GLOB lab_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lab_tests/*.cpp)
 fragdem_module(io
   scenario_reader.cpp
   scenario_keys.cpp
@@ -14,7 +15,9 @@ fragdem_module(io
   read_walls.cpp
   read_stages.cpp
   read_bonds.cpp
-  read_lab.cpp read_breakage.cpp
+  read_breakage.cpp
+  # the laboratory tests: each declares its [lab] keys in lab_tests/ (lab_tests.hpp lists them)
+  lab_catalogue.cpp ${lab_test_sources}
   csv_table.cpp
   particle_checks.cpp
   toml_precheck.cpp

@@ -14,6 +14,7 @@
 #include "fragdem/genesis/random_fill.hpp"
 #include "fragdem/genesis/size_distribution.hpp"
 #include "fragdem/genesis/void_spheres.hpp"
+#include "fragdem/io/lab_tests.hpp"
 #include "fragdem/world/bond_store.hpp"
 #include "fragdem/world/material.hpp"
 #include "fragdem/world/wall.hpp"
@@ -203,42 +204,6 @@ struct BondTypeConfig {
 struct BondConfig {
   int a = 0, b = 0;  // particle indices
   std::string type;
-  SourcePosition where;
-};
-
-enum class LabTest { kNone, kSingleGrainCrush, kShielding, kOedometer, kBrazilian, kUniaxial };
-
-// [lab]: a laboratory preset that adds walls, stages and results (seed ch. 3).
-struct LabConfig {
-  LabTest test = LabTest::kNone;
-  std::string platen_material;  // default: the grain's material
-  double platen_velocity = 0;   // approach speed of each moving platen [m/s]
-  bool bottom_fixed = false;    // true: only the top platen moves
-  double force_drop = 0.3;      // first fragmentation: force below (1 - drop) x peak
-  double split_fraction = 0.1;  // ... or the largest piece lost this fraction of the mass
-  std::optional<double> post_peak_displacement;  // [m]; default 2 % of D
-  std::optional<double> max_displacement;        // [m]; default 25 % of D
-  double kappa = 0.9;                            // sigma = kappa F / d^2 (seed eq. 3.1)
-  int settle_steps = 0;                          // steps under gravity before loading
-  // shielding
-  std::string shield_layout;                // "N1xN2" of seed table 3.2, or "random"
-  int shield_count = 0;                     // walls (N1 x N2 for symmetric layouts)
-  int shield_n1 = 0, shield_n2 = 0;         // symmetric layouts: walls per circle, circles
-  double shield_radius = 0.05e-3;           // [m]
-  std::string shield_material;              // default: platen material
-  std::optional<double> shield_velocity;    // [m/s]; default: platen velocity
-  std::optional<double> shield_max_travel;  // [m]; default: half a ball radius
-  // oedometer (seed sec. 4.5.1; lab/oedometer_lab.hpp)
-  double cell_diameter = 0;      // [m] (seed: 15 mm)
-  double cell_height = 0;        // [m] (seed: the 30 mm fill region)
-  std::string cell_material;     // walls of the cell and the platens; default platen_material
-  double axial_strain = 0.1548;  // compress to this strain (seed: 15.48 %)
-  std::optional<double> sample_height;     // trim the deposit to this height [m] (seed: 12.25 mm)
-  double deposit_ratio = 1e-3;             // deposition ends below this unbalanced-force ratio
-  std::optional<double> compress_dt;       // [s] time step of the compression stage (default: kept)
-  std::optional<double> deposit_friction;  // grain friction while depositing (default: kept)
-  std::optional<double> wall_friction;     // grain-cell friction (default: the mixing rule)
-  std::vector<double> psd_strains;         // PSD snapshots at these axial strains
   SourcePosition where;
 };
 

@@ -6,6 +6,7 @@
 
 #include "fragdem/contact/contact_model.hpp"
 #include "fragdem/core/digest.hpp"
+#include "fragdem/io/lab_catalogue.hpp"
 
 namespace fragdem::io {
 namespace {
@@ -301,48 +302,6 @@ json breakage_json(const BreakageConfig& b) {
 }
 
 json bond_json(const BondConfig& b) { return {{"particles", {b.a, b.b}}, {"type", b.type}}; }
-
-json lab_json(const LabConfig& l) {
-  if (l.test == LabTest::kNone) return nullptr;
-  const char* test = l.test == LabTest::kShielding   ? "shielding"
-                     : l.test == LabTest::kOedometer ? "oedometer"
-                     : l.test == LabTest::kBrazilian ? "brazilian"
-                     : l.test == LabTest::kUniaxial  ? "uniaxial"
-                                                     : "single_grain_crush";
-  json j = {{"test", test},
-            {"platen_material", l.platen_material},
-            {"platen_velocity", l.platen_velocity},
-            {"bottom_fixed", l.bottom_fixed},
-            {"force_drop", l.force_drop},
-            {"split_fraction", l.split_fraction},
-            {"post_peak_displacement", optional(l.post_peak_displacement)},
-            {"max_displacement", optional(l.max_displacement)},
-            {"kappa", l.kappa},
-            {"settle_steps", l.settle_steps}};
-  if (l.test == LabTest::kShielding) {
-    j["shield_layout"] = l.shield_layout;
-    j["shield_count"] = l.shield_count;
-    j["shield_radius"] = l.shield_radius;
-    j["shield_material"] = l.shield_material;
-    j["shield_velocity"] = optional(l.shield_velocity);
-    j["shield_max_travel"] = optional(l.shield_max_travel);
-  }
-  if (l.test == LabTest::kBrazilian || l.test == LabTest::kUniaxial)
-    j["wall_friction"] = optional(l.wall_friction);
-  if (l.test == LabTest::kOedometer) {
-    j["cell_diameter"] = l.cell_diameter;
-    j["cell_height"] = l.cell_height;
-    j["cell_material"] = l.cell_material;
-    j["axial_strain"] = l.axial_strain;
-    j["sample_height"] = optional(l.sample_height);
-    j["deposit_ratio"] = l.deposit_ratio;
-    j["compress_dt"] = optional(l.compress_dt);
-    j["deposit_friction"] = optional(l.deposit_friction);
-    j["wall_friction"] = optional(l.wall_friction);
-    j["psd_strains"] = l.psd_strains;
-  }
-  return j;
-}
 
 template <class T, class F>
 json list(const std::vector<T>& items, F to_json) {

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "fragdem/contact/contact_model.hpp"
+#include "fragdem/io/lab_catalogue.hpp"
 
 namespace fragdem::io {
 namespace {
@@ -479,99 +480,8 @@ std::vector<KeySpec> build_keys() {
               VT::kIntegerArray));
   k.push_back(text("bond[].type", true, "", "Bond type name."));
 
-  // [lab]
-  const std::vector<std::string> shield{"shielding"};
-  k.push_back(table("lab", "Laboratory preset: adds walls, stages and results (seed ch. 3)."));
-  k.push_back(choice(
-      "lab.test", true, "",
-      {"single_grain_crush", "shielding", "oedometer", "brazilian", "uniaxial"},
-      "The test; single_grain_crush and shielding crush the first hcp_cluster generator's grain; "
-      "brazilian and uniaxial load the first bonded_specimen (seed sec. 6.2, "
-      "lab/concrete_lab.hpp)."));
-  k.push_back(
-      text("lab.platen_material", false, "the grain's material", "Material of the platens."));
-  k.push_back(quantity("lab.platen_velocity", kVelocity, kPositive, true, "",
-                       "Approach speed of each moving platen."));
-  k.push_back(boolean("lab.bottom_fixed", "false", "Only the top platen moves."));
-  k.push_back(
-      quantity("lab.force_drop", kDimensionless, kUnitOpen, false, "0.3",
-               "First fragmentation: the platen force falls below (1 - drop) x its running peak."));
-  k.push_back(quantity(
-      "lab.split_fraction", kDimensionless, kUnitClosedOpen, false, "0.1",
-      "... or when the largest bonded piece has lost this fraction of the mass (0: off)."));
-  k.push_back(quantity("lab.post_peak_displacement", kLength, kPositive, false,
-                       "2 % of D (crushing); 0 (brazilian, uniaxial)",
-                       "Further platen approach after the first fragmentation."));
-  k.push_back(quantity("lab.max_displacement", kLength, kPositive, false,
-                       "25 % of D (crushing); 2 % of the loaded length (brazilian, uniaxial)",
-                       "Stop loading here if no fragmentation was seen."));
-  k.push_back(quantity("lab.kappa", kDimensionless, kPositive, false, "0.9",
-                       "Strength sigma = kappa F / d^2 (seed eq. 3.1)."));
-  k.push_back(
-      integer("lab.settle_steps", kNonNegative, "0", "Steps under gravity before loading."));
-  k.push_back(only_for(text("lab.shield_layout", true, "",
-                            "\"N1xN2\" of seed table 3.2 (e.g. \"10x3\") or \"random\"."),
-                       shield));
-  k.push_back(
-      only_for(integer("lab.shield_count", kAtLeastOne, "", "Walls of a random layout."), shield));
-  k.push_back(only_for(quantity("lab.shield_radius", kLength, kPositive, false, "0.05 mm",
-                                "Radius of the shielding disks."),
-                       shield));
-  k.push_back(only_for(
-      text("lab.shield_material", false, "platen_material", "Material of the shielding walls."),
-      shield));
-  k.push_back(
-      only_for(quantity("lab.shield_velocity", kVelocity, kPositive, false, "platen_velocity",
-                        "Approach speed of the shielding walls until the first bond breaks."),
-               shield));
-  k.push_back(
-      only_for(quantity("lab.shield_max_travel", kLength, kPositive, false, "0.5 x ball radius",
-                        "The shielding walls also stop after moving this far (no bond broke)."),
-               shield));
-
-  // [lab] test = "oedometer"
-  const std::vector<std::string> oedo{"oedometer"};
-  k.push_back(only_for(quantity("lab.cell_diameter", kLength, kPositive, true, "",
-                                "Inner diameter of the cylindrical cell (seed: 15 mm)."),
-                       oedo));
-  k.push_back(only_for(
-      quantity("lab.cell_height", kLength, kPositive, true, "",
-               "Height of the cell; the grains must lie inside it (seed fill region: 30 mm)."),
-      oedo));
-  k.push_back(only_for(
-      text("lab.cell_material", false, "platen_material", "Material of the cell wall and platens."),
-      oedo));
-  k.push_back(only_for(quantity("lab.axial_strain", kDimensionless, kUnitOpen, false, "0.1548",
-                                "Compress to this axial strain (seed: 15.48 %)."),
-                       oedo));
-  k.push_back(
-      only_for(quantity("lab.sample_height", kLength, kPositive, false, "",
-                        "After deposition, grains centred above it are removed (seed: 12.25 mm)."),
-               oedo));
-  k.push_back(only_for(quantity("lab.deposit_ratio", kDimensionless, kPositive, false, "1e-3",
-                                "Deposition ends when the unbalanced-force ratio falls below it."),
-                       oedo));
-  k.push_back(only_for(
-      quantity("lab.deposit_friction", kDimensionless, kNonNegative, false, "the materials'",
-               "Friction of the grain materials (all but cell_material) during the deposit, "
-               "restored for the compression: lower gives a denser specimen."),
-      oedo));
-  k.push_back(only_for(
-      quantity("lab.compress_dt", kTime, kPositive, false, "the run's step",
-               "Time step of the compression stage.  With run.density_scaling the balls of "
-               "fragment clusters then get the inertia this step needs (docs/user-guide.md)."),
-      oedo));
-  k.push_back(only_for(
-      quantity("lab.wall_friction", kDimensionless, kNonNegative, false, "mixing rule",
-               "Friction coefficient between the grains and the cell and platens (brazilian, "
-               "uniaxial: the platens; a large value makes the seed's fixed ends)."),
-      {"oedometer", "brazilian", "uniaxial"}));
-  k.push_back(
-      only_for(of_type(quantity("lab.psd_strains", kDimensionless, kAny, false, "",
-                                "Axial strains at which psd/psd_<k>.csv is written (seed: 0, 4.40, "
-                                "7.12, 11.28, 15.48 %)."),
-                       VT::kQuantityArray),
-               oedo));
+  // [lab]: declared by the tests (io/lab_tests.hpp)
+  for (auto& spec : lab_key_specs()) k.push_back(std::move(spec));
 
   // [breakage]
   k.push_back(table("breakage",

@@ -13,7 +13,7 @@ namespace fragdem::lab {
 
 namespace {
 
-bool brazilian(const io::Scenario& s) { return s.lab.test == io::LabTest::kBrazilian; }
+bool brazilian(const io::Scenario& s) { return s.lab.as<io::BrazilianTest>() != nullptr; }
 
 // The loaded length: the disc's diameter (loaded across it; between its flats' planes), the
 // cylinder's height.
@@ -43,9 +43,7 @@ double slope(const std::vector<LoadPoint>& pts) {
 
 }  // namespace
 
-bool is_concrete_test(const io::Scenario& s) {
-  return s.lab.test == io::LabTest::kBrazilian || s.lab.test == io::LabTest::kUniaxial;
-}
+bool is_concrete_test(const io::Scenario& s) { return s.lab.as<io::ConcreteTest>() != nullptr; }
 
 const io::BondedSpecimenGenerator* concrete_specimen(const io::Scenario& s) {
   for (const auto& g : s.generators)
@@ -57,7 +55,7 @@ void add_concrete_walls(const io::Scenario& s, world::World& w,
                         std::vector<ScenarioIssue>& issues) {
   const auto* g = concrete_specimen(s);
   if (!g) return;  // reported by the reader
-  const auto& lab = s.lab;
+  const auto& lab = *s.lab.as<io::ConcreteTest>();
   // The specimen's balls: mortar, and in concrete the aggregates' own material.
   std::vector<int> spec_mats{w.material_index(g->material)};
   if (const int a = aggregate_material(*g, w); a != spec_mats[0]) spec_mats.push_back(a);
@@ -69,7 +67,7 @@ void add_concrete_walls(const io::Scenario& s, world::World& w,
   if (lab.wall_friction) {
     if (of_specimen(mat)) {
       issues.push_back(
-          {lab.where, "lab.wall_friction",
+          {s.lab.where, "lab.wall_friction",
            "wall_friction needs a platen_material of its own (the specimen's material would change "
            "the friction between its balls too)"});
     } else {
@@ -113,8 +111,8 @@ std::vector<io::StageConfig> concrete_stages(const io::Scenario& s, const world:
   std::vector<io::StageConfig> out;
   const auto* g = concrete_specimen(s);
   if (!g) return out;
-  const auto& lab = s.lab;
-  const SourcePosition at = lab.where;
+  const auto& lab = *s.lab.as<io::ConcreteTest>();
+  const SourcePosition at = s.lab.where;
   if (lab.settle_steps > 0) {
     io::StageConfig st;
     st.name = "settle";

@@ -26,9 +26,7 @@ const io::HcpClusterGenerator* grain_generator(const io::Scenario& s, int* index
 }
 
 // The grain-crushing presets of this file (the oedometer has its own, oedometer_lab.cpp).
-bool is_lab(const io::Scenario& s) {
-  return s.lab.test == io::LabTest::kSingleGrainCrush || s.lab.test == io::LabTest::kShielding;
-}
+bool is_lab(const io::Scenario& s) { return s.lab.as<io::SingleGrainCrushTest>() != nullptr; }
 
 std::string shield_name(std::size_t k) { return fmt::format("shield_{:03d}", k); }
 
@@ -36,7 +34,7 @@ std::string shield_name(std::size_t k) { return fmt::format("shield_{:03d}", k);
 std::vector<measure::ShieldingWall> shield_layout(const io::Scenario& s, const GrainInfo& g,
                                                   double z_limit,
                                                   std::vector<ScenarioIssue>& issues) {
-  const auto& lab = s.lab;
+  const auto& lab = *s.lab.as<io::ShieldingTest>();
   const double radius = 0.5 * g.diameter;
   try {
     if (lab.shield_layout == "random")
@@ -49,7 +47,7 @@ std::vector<measure::ShieldingWall> shield_layout(const io::Scenario& s, const G
     auto walls = measure::symmetric_shielding(lab.shield_n1, lab.shield_n2, radius, g.center);
     return walls;
   } catch (const std::exception& e) {
-    issues.push_back({lab.where, "lab.shield_layout", e.what()});
+    issues.push_back({s.lab.where, "lab.shield_layout", e.what()});
     return {};
   }
 }
@@ -77,13 +75,13 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
   if (!is_lab(s)) return;
   const auto g = grain_info(s, w);
   if (g.generator < 0) return;  // reported by the reader
-  const auto& lab = s.lab;
+  const auto& lab = *s.lab.as<io::SingleGrainCrushTest>();
   const auto* h =
       std::get_if<io::HcpClusterGenerator>(&s.generators[static_cast<std::size_t>(g.generator)]);
   for (const auto& wall : w.walls)
     if (wall.name == "top" || wall.name == "bottom" || wall.name.starts_with("shield_"))
       issues.push_back(
-          {lab.where, "lab",
+          {s.lab.where, "lab",
            fmt::format("the lab preset adds a wall named \"{}\", which the file defines too; "
                        "rename the file's wall",
                        wall.name)});
@@ -109,20 +107,22 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
   };
   platen("top", zmax, -1.0);
   platen("bottom", zmin, 1.0);
-  if (lab.test != io::LabTest::kShielding) return;
+  const auto* shielding = s.lab.as<io::ShieldingTest>();
+  if (!shielding) return;
   // Random shields start clear of the platens (one ball radius below them).  Walls do not
   // interact with walls, so a platen later passing a shield's rim changes nothing; the
   // symmetric layouts of table 3.2 are taken as they are.
   const double z_limit = 0.5 * (zmax - zmin) - h->radius;
   const auto layout = shield_layout(s, g, std::max(z_limit, 0.0), issues);
-  const std::string mat = lab.shield_material.empty() ? platen_mat : lab.shield_material;
+  const std::string mat =
+      shielding->shield_material.empty() ? platen_mat : shielding->shield_material;
   for (std::size_t k = 0; k < layout.size(); ++k) {
     world::Wall d;
     d.name = shield_name(k);
     d.shape = world::WallShape::kDisk;
     d.point = d.start_point = layout[k].center;
     d.normal = layout[k].normal;
-    d.radius = lab.shield_radius;
+    d.radius = shielding->shield_radius;
     // Two-sided: a ball squeezed past the rim of a small shield touches the rim, whereas a
     // one-sided disk would push it back across the whole disk at once.
     d.material = w.material_index(mat);
@@ -133,9 +133,9 @@ void add_lab_walls(const io::Scenario& s, world::World& w, std::vector<ScenarioI
 std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::World& w) {
   std::vector<io::StageConfig> out;
   if (!is_lab(s)) return out;
-  const auto& lab = s.lab;
+  const auto& lab = *s.lab.as<io::SingleGrainCrushTest>();
   const auto g = grain_info(s, w);
-  const SourcePosition at = lab.where;
+  const SourcePosition at = s.lab.where;
   if (lab.settle_steps > 0) {
     io::StageConfig st;
     st.name = "settle";
@@ -147,7 +147,7 @@ std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::Worl
   std::vector<std::string> shields;
   for (const auto& wall : w.walls)
     if (wall.name.starts_with("shield_")) shields.push_back(wall.name);
-  if (lab.test == io::LabTest::kShielding) {
+  if (const auto* shielding = s.lab.as<io::ShieldingTest>()) {
     io::StageConfig st;
     st.name = "shield";
     st.where = at;
@@ -158,8 +158,8 @@ std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::Worl
     const auto* h =
         std::get_if<io::HcpClusterGenerator>(&s.generators[static_cast<std::size_t>(g.generator)]);
     if (!shields.empty()) st.until.wall = shields.front();
-    st.until.max_displacement = lab.shield_max_travel.value_or(0.5 * h->radius);
-    const double v = lab.shield_velocity.value_or(lab.platen_velocity);
+    st.until.max_displacement = shielding->shield_max_travel.value_or(0.5 * h->radius);
+    const double v = shielding->shield_velocity.value_or(lab.platen_velocity);
     for (const auto& name : shields) {
       const auto& wall = w.walls[static_cast<std::size_t>(w.wall_index(name))];
       st.set.push_back({"wall." + name + ".velocity", io::SetValue(Vec3(v * wall.normal)), at});
@@ -197,9 +197,9 @@ Results lab_results(const io::Scenario& s, const world::World& w, const Fragment
   r.emplace_back("first_peak_force", m.peak_force);
   r.emplace_back("displacement_at_peak", m.peak_displacement);
   r.emplace_back("broken_bonds_at_peak", static_cast<double>(m.peak_bonds_broken));
-  r.emplace_back("kappa", s.lab.kappa);
-  r.emplace_back("tensile_strength",
-                 d > 0 ? s.lab.kappa * m.peak_force / (d * d) : 0.0);  // seed eq. 3.1
+  const double kappa = s.lab.as<io::SingleGrainCrushTest>()->kappa;
+  r.emplace_back("kappa", kappa);
+  r.emplace_back("tensile_strength", d > 0 ? kappa * m.peak_force / (d * d) : 0.0);  // seed eq. 3.1
   // Bonds are only ever removed, so intact + broken is the count the grain started with.
   r.emplace_back("bonds_initial", static_cast<double>(w.bonds.size() + w.bond_breaks.size()));
   r.emplace_back("bonds_broken", static_cast<double>(w.bond_breaks.size()));
@@ -213,7 +213,7 @@ Results lab_results(const io::Scenario& s, const world::World& w, const Fragment
   r.emplace_back("fragment_count", static_cast<double>(f.fragments.size()));
   r.emplace_back("fragments_of_10_balls_or_more", static_cast<double>(big));
   r.emplace_back("largest_fragment_mass_fraction", f.largest_mass_fraction());
-  if (s.lab.test == io::LabTest::kShielding) {
+  if (s.lab.as<io::ShieldingTest>()) {
     double n = 0;
     for (const auto& wall : w.walls) n += wall.name.starts_with("shield_");
     r.emplace_back("shielding_walls", n);

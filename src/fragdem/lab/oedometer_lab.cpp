@@ -14,7 +14,9 @@ namespace fragdem::lab {
 
 namespace {
 
-double cell_radius(const io::Scenario& s) { return 0.5 * s.lab.cell_diameter; }
+double cell_radius(const io::Scenario& s) {
+  return 0.5 * s.lab.as<io::OedometerTest>()->cell_diameter;
+}
 
 // Highest grain top [m].
 double top_of_grains(const world::World& w) {
@@ -32,16 +34,16 @@ double platen_gap(const world::World& w) {
 
 }  // namespace
 
-bool is_oedometer(const io::Scenario& s) { return s.lab.test == io::LabTest::kOedometer; }
+bool is_oedometer(const io::Scenario& s) { return s.lab.as<io::OedometerTest>() != nullptr; }
 
 void add_oedometer_walls(const io::Scenario& s, world::World& w,
                          std::vector<ScenarioIssue>& issues) {
   if (!is_oedometer(s)) return;
-  const auto& lab = s.lab;
+  const auto& lab = *s.lab.as<io::OedometerTest>();
   for (const auto& wall : w.walls)
     if (wall.name == "top" || wall.name == "bottom" || wall.name == "cell")
       issues.push_back(
-          {lab.where, "lab",
+          {s.lab.where, "lab",
            fmt::format("the oedometer preset adds a wall named \"{}\", which the file defines too; "
                        "rename the file's wall",
                        wall.name)});
@@ -56,7 +58,7 @@ void add_oedometer_walls(const io::Scenario& s, world::World& w,
   }
   if (outside > 0)
     issues.push_back(
-        {lab.where, "lab.cell_diameter",
+        {s.lab.where, "lab.cell_diameter",
          fmt::format(
              "{} of {} particles are not inside the cell (a cylinder of diameter {} m and "
              "height {} m standing on z = 0 around the z axis); place the grains inside it, "
@@ -98,8 +100,8 @@ void add_oedometer_walls(const io::Scenario& s, world::World& w,
 std::vector<io::StageConfig> oedometer_stages(const io::Scenario& s, const world::World& w) {
   std::vector<io::StageConfig> out;
   if (!is_oedometer(s)) return out;
-  const auto& lab = s.lab;
-  const SourcePosition at = lab.where;
+  const auto& lab = *s.lab.as<io::OedometerTest>();
+  const SourcePosition at = s.lab.where;
   io::StageConfig deposit;
   deposit.name = "deposit";
   deposit.where = at;

@@ -42,7 +42,7 @@ class Oedometer final : public Protocol {
   // breakage indices at the end; a file, so that a resumed run finds it).
   void after_step(StepView& v) const override {
     if (v.stage.name != kCompressStage) return;
-    const auto& strains = v.scenario.lab.psd_strains;
+    const auto& strains = v.scenario.lab.as<io::OedometerTest>()->psd_strains;
     const double strain = oedometer_axial_strain(v.world);
     const fs::path initial = fs::path(v.files.dir) / "psd" / "initial.csv";
     if (!fs::exists(initial)) {

@@ -1,5 +1,7 @@
-// The registration table of the laboratory tests: `[lab] test` -> its Protocol.
-#include <stdexcept>
+// The registration table of the laboratory tests: each test's configuration type
+// (io/lab_tests.hpp) -> its Protocol.  A test in that list without an entry here does not
+// compile.
+#include <variant>
 
 #include "fragdem/lab/protocol.hpp"
 
@@ -15,31 +17,23 @@ namespace {
 // A scenario without [lab]: no walls, stages, columns or results of a test.
 class NoTest final : public Protocol {};
 
-struct Entry {
-  io::LabTest test;
-  const Protocol& (*protocol)();
-};
-
-const Protocol& no_test() {
+const Protocol& protocol_of(const io::NoLabTest& /*test*/) {
   static const NoTest p;
   return p;
 }
-
-constexpr Entry kProtocols[] = {
-    {io::LabTest::kNone, no_test},
-    {io::LabTest::kSingleGrainCrush, grain_crushing_protocol},
-    {io::LabTest::kShielding, grain_crushing_protocol},
-    {io::LabTest::kOedometer, oedometer_protocol},
-    {io::LabTest::kBrazilian, concrete_protocol},
-    {io::LabTest::kUniaxial, concrete_protocol},
-};
+const Protocol& protocol_of(const io::SingleGrainCrushTest& /*test, or shielding*/) {
+  return grain_crushing_protocol();
+}
+const Protocol& protocol_of(const io::OedometerTest& /*test*/) { return oedometer_protocol(); }
+const Protocol& protocol_of(const io::ConcreteTest& /*brazilian or uniaxial*/) {
+  return concrete_protocol();
+}
 
 }  // namespace
 
 const Protocol& protocol_for(const io::Scenario& s) {
-  for (const auto& e : kProtocols)
-    if (e.test == s.lab.test) return e.protocol();
-  throw std::logic_error("a [lab] test without a protocol");
+  return std::visit([](const auto& test) -> const Protocol& { return protocol_of(test); },
+                    s.lab.test);
 }
 
 }  // namespace fragdem::lab

@@ -360,7 +360,7 @@ nlohmann::json run_json(Session& s, const std::string& status, const std::string
         "masses are fictitious (seed ch. 3 density scaling): dynamics and kinetic energy are not "
         "physical";
   if (!s.changes_json().empty()) j["changes"] = s.changes_json();
-  if (s.scenario.lab.test != io::LabTest::kNone) {
+  if (s.scenario.lab.active()) {
     nlohmann::json results = nlohmann::json::object();
     // A run that stopped inside its fragmentation stage (failed, interrupted, --max-steps)
     // reports that stage's monitor: the peak so far.
