@@ -439,7 +439,8 @@ void Engine::wall_forces() {
     const double m_eff = p.inv_mass[i] > 0 ? 1.0 / p.inv_mass[i] : 0.0;
     const double ai = ri - 0.5 * overlap;
     // The sphere's contact point is at -ai n from its centre: v_c = v + w x (-ai n) - v_wall.
-    const Vec3 v_c = p.v[i] - ai * p.w[i].cross(nrm) - w.velocity;
+    const Vec3 v_wall = w.surface_velocity(nrm);
+    const Vec3 v_c = p.v[i] - ai * p.w[i].cross(nrm) - v_wall;
     const double vn = v_c.dot(nrm);
     const Vec3 vt = v_c - vn * nrm;
     const auto& pp = table_(p.material[i], w.material);
@@ -457,7 +458,7 @@ void Engine::wall_forces() {
     w.force -= fs;
     w.normal_force_sum += fn;
     w.torque += (geo->point - w.point).cross(-fs);
-    boundary_power += fs.dot(w.velocity);
+    boundary_power += fs.dot(v_wall);
     tally.strain += nr.strain_energy + tr.strain;
     // The dashpots dissipate -F_d . (v_c - v_wall): the sphere's share is taken in
     // body_forces with the other dashpot forces on it, the wall's (exact) share here.
@@ -465,7 +466,7 @@ void Engine::wall_forces() {
     if (opt_.exact_dissipation) {
       dis[DissipativeForces::kDashpotForce][i] += fd;
       dis[DissipativeForces::kDashpotTorque][i] += (-ai * nrm).cross(tr.damping_force);
-      wall_dashpot_power += fd.dot(w.velocity);
+      wall_dashpot_power += fd.dot(v_wall);
     } else {
       wall_dashpot_power -=
           nr.force_damping * vn + tr.damping_force.dot(vt);  // half-step, v_c relative

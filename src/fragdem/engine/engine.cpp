@@ -199,16 +199,20 @@ void Engine::compute_kinetic() {
 
 void Engine::update_walls() {
   for (auto& w : world_.walls) {
+    const bool cylinder = w.shape == world::WallShape::kCylinder;
     if (w.servo && w.servo_active) {
       // Servo (PFC style): v = gain x (target - measured) along the inward normal, capped.
-      const double measured = -w.force.dot(w.normal);  // compressive force on the wall [N]
-      double target = w.servo->target_force;
-      if (w.servo_target_stress) target = *w.servo_target_stress * w.servo_area;
-      const double speed = std::clamp(w.servo->gain * (target - measured), -w.servo->max_velocity,
-                                      w.servo->max_velocity);
-      w.velocity = speed * w.normal;
+      // A cylinder's inward direction is its radius shrinking.
+      const double error = w.servo_target_force() - w.servo_measured_force();
+      const double speed =
+          std::clamp(w.servo->gain * error, -w.servo->max_velocity, w.servo->max_velocity);
+      if (cylinder)
+        w.radial_velocity = -speed;
+      else
+        w.velocity = speed * w.normal;
     }
     w.point += dt_ * w.velocity;
+    if (cylinder) w.radius += dt_ * w.radial_velocity;
   }
 }
 

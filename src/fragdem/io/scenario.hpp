@@ -269,11 +269,13 @@ struct StopRule {
   std::string base_wall;  // axial_strain: the opposite wall (gap = sample height)
   // fragmentation: the force is the mean compressive force on wall and base_wall, the
   // displacement their approach since the stage start.
-  double drop = 0.3;            // fraction of the peak force lost
-  double split = 0.1;           // or: a bonded piece of this mass fraction broke off
-  long long min_breaks = 0;     // a drop counts once this many bonds broke (a drop
-                                // before is seating, or the specimen shifting)
-  double then = 0;              // further approach after the drop [m]
+  double drop = 0.3;         // fraction of the peak force lost
+  double split = 0.1;        // or: a bonded piece of this mass fraction broke off
+  long long min_breaks = 0;  // a drop counts once this many bonds broke (a drop
+                             // before is seating, or the specimen shifting)
+  double then = 0;           // further approach after the drop [m]
+  // equilibrium: also every active servo within this fraction of its target (0: not checked)
+  double servo_tolerance = 0;
   double max_displacement = 0;  // give up (status still completed) [m]; 0 = never
                                 // bonds_broken: also stop once `wall` moved this far
 };

@@ -38,7 +38,7 @@ struct ProtocolState {
 struct StepView {
   const io::Scenario& scenario;
   const io::StageConfig& stage;
-  const world::World& world;
+  world::World& world;  // a protocol may steer its walls for the next step
   RunFiles& files;
   ProtocolState& state;
 };

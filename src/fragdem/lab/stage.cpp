@@ -108,6 +108,17 @@ static double equilibrium_ratio(const engine::Engine& engine) {
   return std::max(d.unbalanced_force_ratio(), d.unbalanced_to_weight_ratio());
 }
 
+// Every active servo exerts its target force within `tolerance` of it.
+static bool servos_on_target(const world::World& w, double tolerance) {
+  for (const auto& wall : w.walls)
+    if (wall.servo && wall.servo_active) {
+      const double target = wall.servo_target_force();
+      if (std::abs(wall.servo_measured_force() - target) > tolerance * std::abs(target))
+        return false;
+    }
+  return true;
+}
+
 double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::World& w,
                      const engine::Engine& engine) {
   double f = 0;
@@ -148,6 +159,8 @@ double stop_progress(const io::StopRule& rule, StageOrigin& o, const world::Worl
       if (w.step - o.step < 10) return 0.0;
       const double r = equilibrium_ratio(engine);
       f = r <= rule.value ? 1.0 : rule.value / r;
+      if (rule.servo_tolerance > 0 && !servos_on_target(w, rule.servo_tolerance))
+        f = std::min(f, 0.999);
       break;
     }
   }

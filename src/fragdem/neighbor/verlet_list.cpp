@@ -106,7 +106,9 @@ void VerletList::set_pending_history(KeyedHistory pairs_in, KeyedHistory walls_i
 bool VerletList::needs_rebuild(const world::ParticleStore& p,
                                const std::vector<world::Wall>& walls) const {
   const std::size_t n = p.size();
-  if (x_at_build_.size() != n || wall_at_build_.size() != walls.size()) return true;
+  if (x_at_build_.size() != n || wall_at_build_.size() != walls.size() ||
+      wall_radius_at_build_.size() != walls.size())
+    return true;
   const double half2 = 0.25 * skin * skin;
   double max2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -116,7 +118,10 @@ bool VerletList::needs_rebuild(const world::ParticleStore& p,
   }
   const double max_particle = std::sqrt(max2);
   for (std::size_t w = 0; w < walls.size(); ++w)
-    if ((walls[w].point - wall_at_build_[w]).norm() + max_particle > skin) return true;
+    if ((walls[w].point - wall_at_build_[w]).norm() +
+            std::abs(walls[w].radius - wall_radius_at_build_[w]) + max_particle >
+        skin)
+      return true;
   return false;
 }
 
@@ -161,7 +166,11 @@ void VerletList::rebuild(world::ParticleStore& p, const std::vector<world::Wall>
         std::copy_n(h, stride, wall_pairs.history.of(k));
   x_at_build_ = p.x;
   wall_at_build_.resize(walls.size());
-  for (std::size_t w = 0; w < walls.size(); ++w) wall_at_build_[w] = walls[w].point;
+  wall_radius_at_build_.resize(walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    wall_at_build_[w] = walls[w].point;
+    wall_radius_at_build_[w] = walls[w].radius;
+  }
   ++builds;
 }
 

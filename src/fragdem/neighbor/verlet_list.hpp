@@ -85,6 +85,7 @@ class VerletList {
   // Checkpoint access: the positions the current lists were built at.
   std::vector<Vec3>& built_positions() { return x_at_build_; }
   std::vector<Vec3>& built_wall_points() { return wall_at_build_; }
+  std::vector<double>& built_wall_radii() { return wall_radius_at_build_; }
   // Installs history read from a checkpoint; the next rebuild distributes it.
   void set_pending_history(KeyedHistory pairs, KeyedHistory walls);
 
@@ -95,6 +96,7 @@ class VerletList {
   CellGrid grid_;
   std::vector<Vec3> x_at_build_;
   std::vector<Vec3> wall_at_build_;
+  std::vector<double> wall_radius_at_build_;  // a cylinder's radius may change (a servo)
   KeyedHistory pending_pairs_, pending_walls_;
   bool has_pending_ = false;
 };

@@ -14,7 +14,7 @@ namespace fragdem::run {
 
 namespace fs = std::filesystem;
 static constexpr std::uint64_t kMagic = 0x4652414744454d31ULL;  // "FRAGDEM1"
-static constexpr std::uint32_t kVersion = 10;  // 2: bonds and the break log; 3: grain replacement;
+static constexpr std::uint32_t kVersion = 11;  // 2: bonds and the break log; 3: grain replacement;
                                                // 4: scaled_mass_ratio in the diagnostics
                                                // 5: ledger terms, bond break areas
                                                // 6: softening bonds (model, damage, openings)
@@ -23,6 +23,7 @@ static constexpr std::uint32_t kVersion = 10;  // 2: bonds and the break log; 3:
                                                // 9: softening bonds: contact_shear per bond
                                                // 10: material parameters by key, contact
                                                //     history of the model's size
+                                               // 11: wall radii (a cylinder's servo)
 
 static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
   w.pod<std::uint32_t>(p.next_id());
@@ -107,6 +108,8 @@ static void write_walls(BinaryWriter& w, const std::vector<world::Wall>& walls) 
     w.pod(wall.point);
     w.pod(wall.normal);
     w.pod(wall.velocity);
+    w.pod(wall.radius);
+    w.pod(wall.radial_velocity);
     w.pod(wall.start_point);
     w.pod(wall.force);
     w.pod(wall.torque);
@@ -127,6 +130,8 @@ static void read_walls(BinaryReader& r, std::vector<world::Wall>& walls) {
     wall.point = r.pod<Vec3>();
     wall.normal = r.pod<Vec3>();
     wall.velocity = r.pod<Vec3>();
+    wall.radius = r.pod<double>();
+    wall.radial_velocity = r.pod<double>();
     wall.start_point = r.pod<Vec3>();
     wall.force = r.pod<Vec3>();
     wall.torque = r.pod<Vec3>();
@@ -249,6 +254,7 @@ void write_checkpoint(const std::string& dir, const world::World& world, engine:
     w.vec(list.wall_pairs.history.values);
     w.vec(list.built_positions());
     w.vec(list.built_wall_points());
+    w.vec(list.built_wall_radii());
     w.pod(d.stage);
     w.pod(d.origin.step);
     w.pod(d.origin.time);
@@ -366,6 +372,7 @@ DriverState read_checkpoint_state(const std::string& dir, world::World& world,
   r.vec(list.wall_pairs.history.values);
   r.vec(list.built_positions());
   r.vec(list.built_wall_points());
+  r.vec(list.built_wall_radii());
   engine.restore(s);
   DriverState d;
   d.stage = r.pod<int>();

@@ -11,6 +11,8 @@ namespace fragdem::world {
 
 enum class WallShape { kPlane, kDisk, kCylinder };
 
+// A plane or disk servo moves the wall along its normal; a cylinder's servo moves its radius
+// (a confining membrane, lab/triaxial): the force is then the sum of the normal contact forces.
 struct WallServo {
   double target_force = 0;  // [N] compressive force the wall should exert, along -normal
   double gain = 0;          // [m/(s N)]
@@ -36,6 +38,7 @@ struct Wall {
   bool one_sided = false;
   int material = 0;
   Vec3 velocity = Vec3::Zero();  // current translation velocity [m/s]
+  double radial_velocity = 0;    // cylinder: rate of change of the radius [m/s]
   std::optional<WallServo> servo;
   bool servo_active = true;  // false: velocity-controlled until a `set` re-targets the servo
   double servo_area = 0;     // [m^2] area used to turn a target stress into a force
@@ -49,6 +52,23 @@ struct Wall {
   Vec3 torque = Vec3::Zero();  // torque about `point` exerted by particles [N m]
 
   [[nodiscard]] Vec3 displacement() const { return point - start_point; }
+
+  // The compressive force the servo controls: along -normal, or for a cylinder (whose
+  // resultant cancels around the axis) the sum of the normal contact forces [N].
+  [[nodiscard]] double servo_measured_force() const {
+    return shape == WallShape::kCylinder ? normal_force_sum : -force.dot(normal);
+  }
+  // The force the servo aims at now [N] (a target stress over the current area).
+  [[nodiscard]] double servo_target_force() const {
+    if (!servo) return 0;
+    return servo_target_stress ? *servo_target_stress * servo_area : servo->target_force;
+  }
+
+  // Velocity of the wall's surface at a contact whose normal (wall -> sphere) is `n`: the
+  // translation, and for a cylinder the growth of its radius (outward, along -n).
+  [[nodiscard]] Vec3 surface_velocity(const Vec3& n) const {
+    return shape == WallShape::kCylinder ? Vec3(velocity - radial_velocity * n) : velocity;
+  }
 
   // Signed separation test for a sphere (centre c, radius r).  Returns the contact geometry
   // when the sphere surface is within `reach` of the wall surface (reach = 0: touching only).
