@@ -7,7 +7,7 @@
 #include "fragdem/engine/engine.hpp"
 #include "fragdem/io/scenario_keys.hpp"
 #include "fragdem/io/scenario_reader.hpp"
-#include "fragdem/lab/crush_lab.hpp"
+#include "fragdem/lab/protocols/crush_lab.hpp"
 #include "fragdem/lab/start_checks.hpp"
 #include "fragdem/lab/world_builder.hpp"
 #include "fragdem/run/aggregate_command.hpp"

@@ -1,11 +1,11 @@
-// The end-of-test report of the oedometer (lab/oedometer_report.hpp) on assemblies whose shapes
-// and size changes are known by hand.
+// The end-of-test report of the oedometer (lab/protocols/oedometer_report.hpp) on assemblies whose
+// shapes and size changes are known by hand.
 #include <gtest/gtest.h>
 
 #include <map>
 #include <string>
 
-#include "fragdem/lab/oedometer_report.hpp"
+#include "fragdem/lab/protocols/oedometer_report.hpp"
 
 using namespace fragdem;
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fragdem/io/scenario_reader.hpp"
-#include "fragdem/lab/crush_lab.hpp"
+#include "fragdem/lab/protocols/crush_lab.hpp"
 #include "fragdem/lab/world_builder.hpp"
 #include "fragdem/run/run_driver.hpp"
 #include "support/run_json_units.hpp"

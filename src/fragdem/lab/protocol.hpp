@@ -1,8 +1,8 @@
 // A laboratory test behind one interface (`[lab] test = ...`): the walls it adds, the stages it
 // runs before the file's own, the actions those stages take, what it measures every row of
 // history.csv, what it does after each step, and what it reports at the end.  The run driver
-// calls this interface and never asks which test it runs; lab/protocols.cpp holds the one table
-// from a test to its protocol.  How to add a test: docs/architecture.md.
+// calls this interface and never asks which test it runs; lab/protocols/protocols.cpp holds the one
+// table from a test to its protocol.  How to add a test: docs/architecture.md.
 #pragma once
 #include <filesystem>
 #include <functional>

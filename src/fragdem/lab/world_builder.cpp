@@ -19,7 +19,7 @@
 #include "fragdem/lab/bond_factory.hpp"
 #include "fragdem/lab/bonded_specimen.hpp"
 #include "fragdem/lab/concrete_aggregates.hpp"
-#include "fragdem/lab/crush_lab.hpp"
+#include "fragdem/lab/protocols/crush_lab.hpp"
 #include "fragdem/lab/random_fill_generator.hpp"
 #include "fragdem/lab/start_checks.hpp"
 

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "fragdem/lab/oedometer_report.hpp"
+#include "fragdem/lab/protocols/oedometer_report.hpp"
 #include "fragdem/measure/breakage_indices.hpp"
 #include "fragdem/run/plot_gnuplot.hpp"
 #include "fragdem/run/plot_quantities.hpp"

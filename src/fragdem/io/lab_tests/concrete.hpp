@@ -1,5 +1,6 @@
 // [lab] test = "brazilian" | "uniaxial" (seed sec. 6.2): the first bonded_specimen generator's
-// disc split, or cylinder compressed, between two platens.  The protocol: lab/concrete_lab.hpp.
+// disc split, or cylinder compressed, between two platens.  The protocol:
+// lab/protocols/concrete_lab.hpp.
 #pragma once
 #include <optional>
 #include <string_view>

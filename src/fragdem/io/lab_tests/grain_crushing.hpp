@@ -1,6 +1,6 @@
 // [lab] test = "single_grain_crush" | "shielding": a grain, the first hcp_cluster generator's,
 // crushed between two platens (seed sec. 3.3), optionally shielded by small walls that touch it
-// first (seed sec. 3.4, table 3.2).  The protocol: lab/crush_lab.hpp.
+// first (seed sec. 3.4, table 3.2).  The protocol: lab/protocols/crush_lab.hpp.
 #pragma once
 #include <optional>
 #include <string>

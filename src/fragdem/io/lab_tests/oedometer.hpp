@@ -1,5 +1,6 @@
 // [lab] test = "oedometer" (seed sec. 4.5.1): grains deposited in a cylindrical cell, trimmed
-// to a sample height and compressed by the top platen.  The protocol: lab/oedometer_lab.hpp.
+// to a sample height and compressed by the top platen.  The protocol:
+// lab/protocols/oedometer_lab.hpp.
 #pragma once
 #include <optional>
 #include <string>

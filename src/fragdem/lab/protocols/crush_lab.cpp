@@ -1,4 +1,4 @@
-#include "fragdem/lab/crush_lab.hpp"
+#include "fragdem/lab/protocols/crush_lab.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "fragdem/lab/oedometer_lab.hpp"
+#include "fragdem/lab/protocols/oedometer_lab.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
-// The oedometer test (lab/oedometer_lab.hpp) as a Protocol: its stages, its history columns,
-// the PSD snapshots of its compression (seed fig. 4.13) and its report of shapes and breakage
-// indices (seed sec. 4.5.2-4.5.3).
+// The oedometer test (lab/protocols/oedometer_lab.hpp) as a Protocol: its stages, its history
+// columns, the PSD snapshots of its compression (seed fig. 4.13) and its report of shapes and
+// breakage indices (seed sec. 4.5.2-4.5.3).
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -8,9 +8,9 @@
 #include <iterator>
 
 #include "fragdem/io/atomic_file.hpp"
-#include "fragdem/lab/oedometer_lab.hpp"
-#include "fragdem/lab/oedometer_report.hpp"
 #include "fragdem/lab/protocol.hpp"
+#include "fragdem/lab/protocols/oedometer_lab.hpp"
+#include "fragdem/lab/protocols/oedometer_report.hpp"
 
 namespace fragdem::lab {
 

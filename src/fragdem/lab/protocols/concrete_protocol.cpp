@@ -1,12 +1,12 @@
-// The Brazilian and uniaxial tests (lab/concrete_lab.hpp) as a Protocol: strength, modulus and
-// crack maps (seed sec. 6.4) from the loading curve of history.csv and the break log.
+// The Brazilian and uniaxial tests (lab/protocols/concrete_lab.hpp) as a Protocol: strength,
+// modulus and crack maps (seed sec. 6.4) from the loading curve of history.csv and the break log.
 #include <fmt/format.h>
 
 #include <filesystem>
 
 #include "fragdem/io/csv_table.hpp"
-#include "fragdem/lab/concrete_lab.hpp"
 #include "fragdem/lab/protocol.hpp"
+#include "fragdem/lab/protocols/concrete_lab.hpp"
 
 namespace fragdem::lab {
 

@@ -1,4 +1,4 @@
-#include "fragdem/lab/concrete_lab.hpp"
+#include "fragdem/lab/protocols/concrete_lab.hpp"
 
 #include <algorithm>
 #include <cmath>

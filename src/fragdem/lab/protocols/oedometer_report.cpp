@@ -1,4 +1,4 @@
-#include "fragdem/lab/oedometer_report.hpp"
+#include "fragdem/lab/protocols/oedometer_report.hpp"
 
 #include <fmt/format.h>
 
