@@ -57,6 +57,7 @@ KeySpec key_spec(const LabKey<Test>& k) {
   s.range = k.range;
   s.required = k.required;
   s.applies_to = {std::string(Test::kName)};
+  for (auto c : k.choices) s.choices.emplace_back(c);
   s.description = std::string(k.description);
   return s;
 }
@@ -84,7 +85,7 @@ void read_key(const TableReader& t, ReadContext& c, const LabKey<Test>& k, Test&
         } else if constexpr (std::is_same_v<V, bool>) {
           if (auto b = t.boolean(k.key)) v = *b;
         } else if constexpr (std::is_same_v<V, std::string>) {
-          if (auto s = t.string(k.key)) {
+          if (auto s = k.choices.empty() ? t.string(k.key) : t.choice(k.key)) {
             if (k.names_material) c.materials.check(t, k.key, *s);
             v = *s;
           }

@@ -6,6 +6,7 @@
 // counts and lists.
 #pragma once
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -34,7 +35,8 @@ struct LabKey {
   // derived default such as "2 % of D").  Empty: Test{}'s value, or none if it has none.
   std::string_view default_text = {};
   bool required = false;
-  bool names_material = false;  // a string naming a [[material]]
+  bool names_material = false;                     // a string naming a [[material]]
+  std::span<const std::string_view> choices = {};  // a string from this closed set
 };
 
 template <class Test>
@@ -77,6 +79,12 @@ template <class Test>
 LabKey<Test> text_key(std::string_view key, std::string Test::*f, std::string_view description,
                       bool required) {
   return {key, f, description, dimension::kDimensionless, interval::kAny, {}, required};
+}
+template <class Test>
+LabKey<Test> choice_key(std::string_view key, std::string Test::*f,
+                        std::span<const std::string_view> choices, std::string_view description) {
+  return {key,   f,     description, dimension::kDimensionless, interval::kAny, {},
+          false, false, choices};
 }
 template <class Test>
 LabKey<Test> quantities_key(std::string_view key, std::vector<double> Test::*f, Dimension d,

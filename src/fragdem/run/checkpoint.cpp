@@ -110,6 +110,7 @@ static void write_walls(BinaryWriter& w, const std::vector<world::Wall>& walls) 
     w.pod(wall.velocity);
     w.pod(wall.radius);
     w.pod(wall.radial_velocity);
+    w.pod(wall.start_radius);
     w.pod(wall.start_point);
     w.pod(wall.force);
     w.pod(wall.torque);
@@ -132,6 +133,7 @@ static void read_walls(BinaryReader& r, std::vector<world::Wall>& walls) {
     wall.velocity = r.pod<Vec3>();
     wall.radius = r.pod<double>();
     wall.radial_velocity = r.pod<double>();
+    wall.start_radius = r.pod<double>();
     wall.start_point = r.pod<Vec3>();
     wall.force = r.pod<Vec3>();
     wall.torque = r.pod<Vec3>();

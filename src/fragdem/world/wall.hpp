@@ -45,6 +45,7 @@ struct Wall {
   std::optional<double> servo_target_stress;  // [Pa], kept to report and re-evaluate area
 
   Vec3 start_point = Vec3::Zero();  // for the displacement columns
+  double start_radius = 0;          // cylinder: the radius its strain is measured from [m]
   Vec3 force = Vec3::Zero();        // force exerted by particles on the wall this step [N]
   // Sum of the normal contact forces pressing on the wall this step [N]: for a cylinder the
   // resultant `force` cancels around the axis, this sum gives its radial pressure.
