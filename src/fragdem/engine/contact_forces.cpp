@@ -419,6 +419,7 @@ void Engine::wall_forces() {
     w.force.setZero();
     w.torque.setZero();
     w.normal_force_sum = 0;
+    w.normal_stiffness_sum = 0;
   }
   ThreadTally& tally = tally_[0];
   double boundary_power = 0, wall_dashpot_power = 0;
@@ -457,6 +458,7 @@ void Engine::wall_forces() {
     p.torque[i] += (-ai * nrm).cross(fs);
     w.force -= fs;
     w.normal_force_sum += fn;
+    w.normal_stiffness_sum += nr.stiffness;
     w.torque += (geo->point - w.point).cross(-fs);
     boundary_power += fs.dot(v_wall);
     tally.strain += nr.strain_energy + tr.strain;

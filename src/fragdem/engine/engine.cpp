@@ -204,8 +204,16 @@ void Engine::update_walls() {
       // Servo (PFC style): v = gain x (target - measured) along the inward normal, capped.
       // A cylinder's inward direction is its radius shrinking.
       const double error = w.servo_target_force() - w.servo_measured_force();
-      const double speed =
-          std::clamp(w.servo->gain * error, -w.servo->max_velocity, w.servo->max_velocity);
+      const double vmax = w.servo->max_velocity;
+      double speed = 0;
+      if (w.servo->step_fraction > 0 && !(w.normal_stiffness_sum > 0))
+        speed = error > 0 ? vmax : (error < 0 ? -vmax : 0.0);  // no contact yet: approach
+      else {
+        const double gain = w.servo->step_fraction > 0
+                                ? w.servo->step_fraction / (w.normal_stiffness_sum * dt_)
+                                : w.servo->gain;
+        speed = std::clamp(gain * error, -vmax, vmax);
+      }
       if (cylinder)
         w.radial_velocity = -speed;
       else

@@ -23,7 +23,8 @@ static constexpr std::uint32_t kVersion = 11;  // 2: bonds and the break log; 3:
                                                // 9: softening bonds: contact_shear per bond
                                                // 10: material parameters by key, contact
                                                //     history of the model's size
-                                               // 11: wall radii (a cylinder's servo)
+                                               // 11: wall radii (a cylinder's servo), wall
+                                               //     contact stiffness (the servo's gain)
 
 static void write_particles(BinaryWriter& w, const world::ParticleStore& p) {
   w.pod<std::uint32_t>(p.next_id());
@@ -115,6 +116,7 @@ static void write_walls(BinaryWriter& w, const std::vector<world::Wall>& walls) 
     w.pod(wall.force);
     w.pod(wall.torque);
     w.pod(wall.normal_force_sum);
+    w.pod(wall.normal_stiffness_sum);
     w.pod<std::uint8_t>(wall.servo ? 1 : 0);
     if (wall.servo) w.pod(*wall.servo);
     w.pod<std::uint8_t>(wall.servo_target_stress ? 1 : 0);
@@ -138,6 +140,7 @@ static void read_walls(BinaryReader& r, std::vector<world::Wall>& walls) {
     wall.force = r.pod<Vec3>();
     wall.torque = r.pod<Vec3>();
     wall.normal_force_sum = r.pod<double>();
+    wall.normal_stiffness_sum = r.pod<double>();
     if (r.pod<std::uint8_t>())
       wall.servo = r.pod<world::WallServo>();
     else

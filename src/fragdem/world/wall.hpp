@@ -17,6 +17,10 @@ struct WallServo {
   double target_force = 0;  // [N] compressive force the wall should exert, along -normal
   double gain = 0;          // [m/(s N)]
   double max_velocity = 0;  // [m/s]
+  // > 0: the gain is this fraction over (the wall's contact stiffness x dt), so that a step
+  // closes this fraction of the force error whatever the specimen's stiffness (PFC's servo,
+  // Itasca 2008, "servo-control"); before any contact the wall moves at max_velocity.
+  double step_fraction = 0;
 };
 
 // Geometry of a sphere-wall contact: overlap delta > 0 when touching.
@@ -50,7 +54,8 @@ struct Wall {
   // Sum of the normal contact forces pressing on the wall this step [N]: for a cylinder the
   // resultant `force` cancels around the axis, this sum gives its radial pressure.
   double normal_force_sum = 0;
-  Vec3 torque = Vec3::Zero();  // torque about `point` exerted by particles [N m]
+  double normal_stiffness_sum = 0;  // of the same contacts: their tangent stiffness [N/m]
+  Vec3 torque = Vec3::Zero();       // torque about `point` exerted by particles [N m]
 
   [[nodiscard]] Vec3 displacement() const { return point - start_point; }
 
