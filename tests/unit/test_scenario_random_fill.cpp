@@ -322,9 +322,9 @@ TEST(ScenarioRandomFill, SharedKeyPathsAreSplitByKind) {
   }
   // generate[].center, radius, count (random_fill); diameter, porosity, bond, bond_gap
   // (bonded_specimen, like hcp_cluster's but with other meanings or defaults); lab.
-  // platen_material, post_peak_displacement, max_displacement, wall_friction (each lab test
-  // declares its own default or meaning: io/lab_tests/).
-  EXPECT_EQ(shared, 11);
+  // platen_material, post_peak_displacement, max_displacement, wall_friction, axial_strain
+  // (each lab test declares its own default or meaning: io/lab_tests/).
+  EXPECT_EQ(shared, 12);
 }
 
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }

@@ -11,6 +11,7 @@
 #include "fragdem/io/lab_tests/concrete.hpp"
 #include "fragdem/io/lab_tests/grain_crushing.hpp"
 #include "fragdem/io/lab_tests/oedometer.hpp"
+#include "fragdem/io/lab_tests/triaxial.hpp"
 
 namespace fragdem::io {
 
@@ -20,7 +21,7 @@ struct NoLabTest {
 };
 
 using LabTestConfig = std::variant<NoLabTest, SingleGrainCrushTest, ShieldingTest, OedometerTest,
-                                   BrazilianTest, UniaxialTest>;
+                                   BrazilianTest, UniaxialTest, TriaxialTest>;
 
 // [lab]: a laboratory test that adds walls, stages, history columns and results.
 struct LabConfig {

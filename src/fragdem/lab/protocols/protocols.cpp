@@ -11,6 +11,7 @@ namespace fragdem::lab {
 const Protocol& grain_crushing_protocol();  // crush_lab.cpp
 const Protocol& oedometer_protocol();       // oedometer_protocol.cpp
 const Protocol& concrete_protocol();        // concrete_protocol.cpp
+const Protocol& triaxial_protocol();        // triaxial_protocol.cpp
 
 namespace {
 
@@ -28,6 +29,7 @@ const Protocol& protocol_of(const io::OedometerTest& /*test*/) { return oedomete
 const Protocol& protocol_of(const io::ConcreteTest& /*brazilian or uniaxial*/) {
   return concrete_protocol();
 }
+const Protocol& protocol_of(const io::TriaxialTest& /*test*/) { return triaxial_protocol(); }
 
 }  // namespace
 
