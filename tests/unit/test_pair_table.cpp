@@ -65,6 +65,7 @@ TEST(PairTable, LinearSeriesAndOverride) {
   o.material_b = 0;
   o.kn = 5e7;
   o.restitution = 0.8;
+  o.rolling_friction = 0.3;
   w.overrides.push_back(o);
   const PairTable t(w);
   for (const auto* p : {&t(0, 1), &t(1, 0)}) {  // both orders
@@ -72,8 +73,11 @@ TEST(PairTable, LinearSeriesAndOverride) {
     EXPECT_NEAR(p->ks, 2e6 / 3, 1e-6);  // not overridden
     EXPECT_EQ(p->restitution, 0.8);
     EXPECT_NEAR(p->zeta, linear_damping_ratio(0.8), 1e-15);
+    EXPECT_EQ(p->rolling_friction, 0.3);  // the materials have none: the pair alone rolls hard
+    EXPECT_EQ(p->rolling_damping, 0.0);   // not overridden: mixed
   }
   EXPECT_EQ(t(0, 0).kn, 1.5e6);  // other pairs untouched
+  EXPECT_EQ(t(0, 0).rolling_friction, 0.0);
 }
 
 }  // namespace

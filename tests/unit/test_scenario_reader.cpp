@@ -68,6 +68,7 @@ friction = 0.2
 restitution = 0.8
 kn = "2e5 N/m"
 ks = "1e5 N/m"
+rolling_friction = 0.15
 
 [[particle]]
 material = "glass"
@@ -180,6 +181,8 @@ checkpoint_every = 1000
   EXPECT_EQ(s.interactions[0].material_b, "steel");
   EXPECT_DOUBLE_EQ(*s.interactions[0].friction, 0.2);
   EXPECT_DOUBLE_EQ(*s.interactions[0].kn, 2e5);
+  EXPECT_DOUBLE_EQ(*s.interactions[0].rolling_friction, 0.15);
+  EXPECT_FALSE(s.interactions[0].rolling_damping);
 
   ASSERT_EQ(s.particles.size(), 1u);
   EXPECT_DOUBLE_EQ(s.particles[0].radius, 1.36e-3);

@@ -62,6 +62,8 @@ PairTable::PairTable(const world::World& world) : n_(world.materials.size()) {
       if (o.kn >= 0) p.kn = o.kn, p.kn_per_radius = 0;  // < 0: not overridden
       if (o.ks >= 0) p.ks = o.ks, p.ks_per_radius = 0;
       if (o.kn >= 0 && o.ks >= 0) p.undefined = false;
+      if (o.rolling_friction >= 0) p.rolling_friction = o.rolling_friction;
+      if (o.rolling_damping >= 0) p.rolling_damping = o.rolling_damping;
       ViscousDamping::mix(p);
     }
   }

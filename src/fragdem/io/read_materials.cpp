@@ -71,6 +71,8 @@ void read_interactions(const TableReader& root, ReadContext& c) {
     x.restitution = r.quantity("restitution");
     x.kn = r.quantity("kn");
     x.ks = r.quantity("ks");
+    x.rolling_friction = r.quantity("rolling_friction");
+    x.rolling_damping = r.quantity("rolling_damping");
     c.scenario.interactions.push_back(std::move(x));
   }
 }

@@ -50,7 +50,8 @@ struct InteractionConfig {
   std::string material_a, material_b;
   std::optional<double> friction;
   std::optional<double> restitution;
-  std::optional<double> kn, ks;  // linear law override [N/m]
+  std::optional<double> kn, ks;                             // linear law override [N/m]
+  std::optional<double> rolling_friction, rolling_damping;  // contact/rolling_resistance.hpp
   SourcePosition where;
 };
 

@@ -59,11 +59,15 @@ json material_json(const MaterialConfig& m) {
 }
 
 json interaction_json(const InteractionConfig& x) {
-  return {{"materials", {x.material_a, x.material_b}},
-          {"friction", optional(x.friction)},
-          {"restitution", optional(x.restitution)},
-          {"kn", optional(x.kn)},
-          {"ks", optional(x.ks)}};
+  json j = {{"materials", {x.material_a, x.material_b}},
+            {"friction", optional(x.friction)},
+            {"restitution", optional(x.restitution)},
+            {"kn", optional(x.kn)},
+            {"ks", optional(x.ks)}};
+  // Only when given: the scenario identity of a file without them stays the same.
+  if (x.rolling_friction) j["rolling_friction"] = *x.rolling_friction;
+  if (x.rolling_damping) j["rolling_damping"] = *x.rolling_damping;
+  return j;
 }
 
 json particle_json(const ParticleConfig& p) {

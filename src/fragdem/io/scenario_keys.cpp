@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "fragdem/contact/contact_model.hpp"
+#include "fragdem/contact/rolling_resistance.hpp"
 #include "fragdem/io/lab_catalogue.hpp"
 
 namespace fragdem::io {
@@ -134,6 +135,9 @@ std::vector<KeySpec> build_keys() {
                        "Normal stiffness of the pair (linear law)."));
   k.push_back(quantity("interaction[].ks", kStiffness, kNonNegative, false, "mixed",
                        "Tangential stiffness of the pair (linear law)."));
+  for (const auto& p : contact::kRollingResistanceParams)
+    k.push_back(quantity(fmt::format("interaction[].{}", p.key), p.dimension, p.range, false,
+                         "mixed", fmt::format("Of the pair: {}", p.description)));
 
   // [[particle]]
   k.push_back(entries("particle", "Explicit spheres, particle index 0, 1, ... in file order."));

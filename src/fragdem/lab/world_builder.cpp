@@ -323,6 +323,8 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_gen
     o.restitution = ic.restitution.value_or(-1);
     o.kn = ic.kn.value_or(-1);
     o.ks = ic.ks.value_or(-1);
+    o.rolling_friction = ic.rolling_friction.value_or(-1);
+    o.rolling_damping = ic.rolling_damping.value_or(-1);
     w.overrides.push_back(o);
   }
   {

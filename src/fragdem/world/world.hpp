@@ -15,9 +15,10 @@ namespace fragdem::world {
 // Per material pair overrides of the mixing rules ([[interaction]] in the scenario).
 struct InteractionOverride {
   int material_a = 0, material_b = 0;
-  double friction = -1;     // < 0: use the mixing rule
-  double restitution = -1;  // < 0: use the mixing rule
-  double kn = -1, ks = -1;  // linear law only; < 0: use the mixing rule
+  double friction = -1;                                // < 0: use the mixing rule
+  double restitution = -1;                             // < 0: use the mixing rule
+  double kn = -1, ks = -1;                             // linear law only; < 0: use the mixing rule
+  double rolling_friction = -1, rolling_damping = -1;  // < 0: use the mixing rule
 };
 
 struct World {
