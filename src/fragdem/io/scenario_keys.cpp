@@ -80,8 +80,7 @@ KeySpec of_type(KeySpec spec, ValueType type) {
   return spec;
 }
 
-std::vector<KeySpec> build_keys() {
-  std::vector<KeySpec> k;
+void add_run_keys(std::vector<KeySpec>& k) {
   // [run]
   k.push_back(table("run", "Global settings."));
   k.push_back(text("run.name", false, "\"fragdem\"", "Free text, echoed in outputs."));
@@ -113,7 +112,9 @@ std::vector<KeySpec> build_keys() {
       integer("run.max_steps", kAtLeastOne, "",
               "Guard: after this many steps the run ends as \"stopped\", with a checkpoint; "
               "none if absent."));
+}
 
+void add_materials_keys(std::vector<KeySpec>& k) {
   // [[material]]
   k.push_back(entries("material", "Materials: density and contact-law parameters."));
   k.push_back(text("material[].name", true, "", "Unique name, referenced by particles and walls."));
@@ -138,7 +139,9 @@ std::vector<KeySpec> build_keys() {
   for (const auto& p : contact::kRollingResistanceParams)
     k.push_back(quantity(fmt::format("interaction[].{}", p.key), p.dimension, p.range, false,
                          "mixed", fmt::format("Of the pair: {}", p.description)));
+}
 
+void add_particles_keys(std::vector<KeySpec>& k) {
   // [[particle]]
   k.push_back(entries("particle", "Explicit spheres, particle index 0, 1, ... in file order."));
   k.push_back(text("particle[].material", true, "", "Material name."));
@@ -148,7 +151,9 @@ std::vector<KeySpec> build_keys() {
   k.push_back(vector("particle[].angular_velocity", kAngularVelocity, false, "[0, 0, 0]",
                      "Initial angular velocity."));
   k.push_back(boolean("particle[].fixed", "false", "Velocity imposed, never integrated."));
+}
 
+void add_lattice_and_grain_generators_keys(std::vector<KeySpec>& k) {
   // [[generate]]
   const std::vector<std::string> lattice{"lattice"};
   k.push_back(entries("generate", "Particle generators, appended after explicit particles."));
@@ -206,6 +211,9 @@ std::vector<KeySpec> build_keys() {
   k.push_back(only_for(quantity("generate[].jitter", kDimensionless, kJitter, false, "0",
                                 "Random offset, fraction of spacing, drawn from run.seed."),
                        lattice));
+}
+
+void add_bonded_specimen_generator_keys(std::vector<KeySpec>& k) {
   // bonded_specimen (seed sec. 6.3.2; lab/bonded_specimen.hpp).  diameter, center and porosity
   // are listed again: their meaning differs from the grain's.
   const std::vector<std::string> specimen{"bonded_specimen"};
@@ -273,6 +281,10 @@ std::vector<KeySpec> build_keys() {
           "generate[].relax_ratio", kDimensionless, kPositive, false, "1e-3",
           "The bonded box relaxes without walls until the unbalanced-force ratio is below this."),
       specimen));
+}
+
+void add_aggregates_keys(std::vector<KeySpec>& k) {
+  const std::vector<std::string> specimen{"bonded_specimen"};
   // [generate.aggregates]: concrete (seed sec. 6.3.3; lab/concrete_aggregates.hpp).
   k.push_back(only_for(
       table("generate[].aggregates",
@@ -335,6 +347,9 @@ std::vector<KeySpec> build_keys() {
       "generate[].aggregates.seed", Interval{0, kInf, false, true}, "from run.seed",
       "Own seed of the placement, ITZ and voids: other aggregates in the same compacted packing "
       "(which a genesis_cache then reuses)."));
+}
+
+void add_file_and_random_fill_generators_keys(std::vector<KeySpec>& k) {
   k.push_back(
       only_for(text("generate[].path", true, "",
                     "Text file of \"id x y z r\" rows (SI), relative to the scenario file."),
@@ -413,7 +428,9 @@ std::vector<KeySpec> build_keys() {
                                "(an error)."),
                        fill));
   k.push_back(vector("generate[].velocity", kVelocity, false, "[0, 0, 0]", "Initial velocity."));
+}
 
+void add_bonds_keys(std::vector<KeySpec>& k) {
   // [[bond_type]], [[bond]]
   k.push_back(
       entries("bond_type",
@@ -483,7 +500,9 @@ std::vector<KeySpec> build_keys() {
       of_type(integer("bond[].particles", kNonNegative, "", "The two particle indices (required)."),
               VT::kIntegerArray));
   k.push_back(text("bond[].type", true, "", "Bond type name."));
+}
 
+void add_lab_and_breakage_keys(std::vector<KeySpec>& k) {
   // [lab]: declared by the tests (io/lab_tests.hpp)
   for (auto& spec : lab_key_specs()) k.push_back(std::move(spec));
 
@@ -528,7 +547,9 @@ std::vector<KeySpec> build_keys() {
                    "[[bond_type]] joining the balls of a bonded fragment."));
   k.push_back(
       of_type(text("breakage.materials", false, "all", "Breakable materials."), VT::kStringArray));
+}
 
+void add_walls_keys(std::vector<KeySpec>& k) {
   // [[wall]]
   const std::vector<std::string> flat{"plane", "disk"};
   const std::vector<std::string> round{"disk", "cylinder"};
@@ -566,7 +587,10 @@ std::vector<KeySpec> build_keys() {
   k.push_back(quantity("wall[].servo.area", kArea, kPositive, false, "disk area / cell section",
                        "Loaded area for stress targets (default: the disk's area, or the "
                        "cylinder cell's cross-section for a plane)."));
+}
 
+void add_stages_keys(std::vector<KeySpec>& k) {
+  const auto params = contact::material_params();
   // [[stage]]
   k.push_back(entries(
       "stage", "Stages, run in order; at least one unless [lab] adds its own (they run first).",
@@ -640,7 +664,9 @@ std::vector<KeySpec> build_keys() {
       k.push_back(from_param("stage[].set.\"material.<name>.", p, "\""));
       k.back().default_value.clear();  // a `set` has a value, not a default
     }
+}
 
+void add_output_and_sweep_keys(std::vector<KeySpec>& k) {
   // [output]
   k.push_back(table("output", "What is written, and how often."));
   k.push_back(integer("output.history_every", kAtLeastOne, "10", "Steps between history rows."));
@@ -681,6 +707,23 @@ std::vector<KeySpec> build_keys() {
                       "Runs per combination, with seeds run.seed, run.seed + 1, ..."));
   k.push_back(integer("sweep.jobs", kNonNegative, "0", "Runs at once (processes); 0 = all cores."));
   k.push_back(integer("sweep.threads_per_run", kAtLeastOne, "1", "Threads of each run."));
+}
+
+// The table in documentation order, one function per section.
+std::vector<KeySpec> build_keys() {
+  std::vector<KeySpec> k;
+  add_run_keys(k);
+  add_materials_keys(k);
+  add_particles_keys(k);
+  add_lattice_and_grain_generators_keys(k);
+  add_bonded_specimen_generator_keys(k);
+  add_aggregates_keys(k);
+  add_file_and_random_fill_generators_keys(k);
+  add_bonds_keys(k);
+  add_lab_and_breakage_keys(k);
+  add_walls_keys(k);
+  add_stages_keys(k);
+  add_output_and_sweep_keys(k);
   return k;
 }
 
