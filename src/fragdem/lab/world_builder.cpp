@@ -311,10 +311,10 @@ static void check_bonded_specimen(const io::Scenario& s, const io::BondedSpecime
   }
 }
 
-BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_genesis) {
-  BuiltWorld out;
-  world::World& w = out.world;
-  for (const auto& m : s.materials) w.materials.push_back(to_material(m));
+namespace {
+
+// The [[interaction]] overrides, by material index (< 0: the mixing rule).
+void add_interactions(const io::Scenario& s, world::World& w) {
   for (const auto& ic : s.interactions) {
     world::InteractionOverride o;
     o.material_a = w.material_index(ic.material_a);
@@ -327,6 +327,15 @@ BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_gen
     o.rolling_damping = ic.rolling_damping.value_or(-1);
     w.overrides.push_back(o);
   }
+}
+
+}  // namespace
+
+BuiltWorld build_world(const io::Scenario& s, int threads_override, bool run_genesis) {
+  BuiltWorld out;
+  world::World& w = out.world;
+  for (const auto& m : s.materials) w.materials.push_back(to_material(m));
+  add_interactions(s, w);
   {
     // Before anything is allocated: a lattice of 300^3 would otherwise end in bad_alloc.
     std::vector<ScenarioIssue> memory;
