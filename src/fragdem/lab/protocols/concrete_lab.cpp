@@ -8,6 +8,7 @@
 
 #include "fragdem/io/crack_vtk.hpp"
 #include "fragdem/lab/concrete_aggregates.hpp"
+#include "fragdem/lab/protocols/platen_stage.hpp"
 
 namespace fragdem::lab {
 
@@ -132,13 +133,7 @@ std::vector<io::StageConfig> concrete_stages(const io::Scenario& s, const world:
   io::StageConfig load;
   load.name = "load";
   load.where = at;
-  load.set.push_back({"wall.top.velocity", io::SetValue(Vec3(0, 0, -lab.platen_velocity)), at});
-  load.set.push_back({"wall.bottom.velocity",
-                      io::SetValue(Vec3(0, 0, lab.bottom_fixed ? 0.0 : lab.platen_velocity)), at});
-  load.until.kind = io::StopKind::kFragmentation;
-  load.until.wall = "top";
-  load.until.base_wall = "bottom";
-  load.until.drop = lab.force_drop;
+  load_until_fragmentation(load, lab, lab, at);
   // A bonded specimen fails by breaking bonds: a drop of the load while all bonds hold is the
   // platens seating or the specimen shifting between them (a 40 mm disc of 1 mm balls, loaded
   // at 0.01 m/s on its rough rim, tipped over at 117 N with no bond broken).

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "fragdem/core/random.hpp"
+#include "fragdem/lab/protocols/platen_stage.hpp"
 #include "fragdem/measure/fragments.hpp"
 #include "fragdem/measure/shielding_layout.hpp"
 
@@ -171,13 +172,7 @@ std::vector<io::StageConfig> lab_stages(const io::Scenario& s, const world::Worl
   crush.where = at;
   for (const auto& name : shields)
     crush.set.push_back({"wall." + name + ".velocity", io::SetValue(Vec3(Vec3::Zero())), at});
-  crush.set.push_back({"wall.top.velocity", io::SetValue(Vec3(0, 0, -lab.platen_velocity)), at});
-  crush.set.push_back({"wall.bottom.velocity",
-                       io::SetValue(Vec3(0, 0, lab.bottom_fixed ? 0.0 : lab.platen_velocity)), at});
-  crush.until.kind = io::StopKind::kFragmentation;
-  crush.until.wall = "top";
-  crush.until.base_wall = "bottom";
-  crush.until.drop = lab.force_drop;
+  load_until_fragmentation(crush, lab, lab, at);
   crush.until.split = lab.split_fraction;
   crush.until.then = lab.post_peak_displacement.value_or(0.02 * g.diameter);
   crush.until.max_displacement = lab.max_displacement.value_or(0.25 * g.diameter);
