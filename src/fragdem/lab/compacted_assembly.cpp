@@ -698,9 +698,7 @@ CompactedAssembly Compactor::run() {
   out.wall_stress = wall_stress();
   out.mean_stress = mean_wall_stress();
   const Vec3 e = out.box_hi - out.box_lo;
-  double solid = 0;
-  for (double r : p.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  out.porosity = 1.0 - solid / (e.x() * e.y() * e.z());
+  out.porosity = 1.0 - p.solid_volume() / (e.x() * e.y() * e.z());
   out.coordination =
       p.size() ? 2.0 * static_cast<double>(pairs) / static_cast<double>(p.size()) : 0.0;
   out.wall_contacts = wall_contacts;

@@ -6,6 +6,12 @@
 
 namespace fragdem::world {
 
+double ParticleStore::solid_volume() const {
+  double v = 0;
+  for (double r : radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return v;
+}
+
 void ParticleStore::reserve(std::size_t n) {
   id.reserve(n);
   x.reserve(n);

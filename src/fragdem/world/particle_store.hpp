@@ -25,6 +25,8 @@ class ParticleStore {
   // Appends one sphere; returns its stable id (ids are never reused).
   std::uint32_t add(const ParticleInit& p);
   [[nodiscard]] std::size_t size() const { return x.size(); }
+  // The spheres' total volume, sum of 4/3 pi r^3 [m^3] (porosities of specimens).
+  [[nodiscard]] double solid_volume() const;
   void reserve(std::size_t n);
 
   // Removes the slots whose flag is non-zero (replacement breakage), keeping the order of the

@@ -81,12 +81,6 @@ struct Measures {
   double sigma_a = 0, sigma_r = 0, q = 0, p = 0, eps_a = 0, eps_v = 0, porosity = 0;
 };
 
-double solid_volume(const world::World& w) {
-  double v = 0;
-  for (double r : w.particles.radius) v += 4.0 / 3.0 * kPi * r * r * r;
-  return v;
-}
-
 Measures measure(const world::World& w) {
   const auto k = walls_of(w);
   Measures m;
@@ -104,7 +98,7 @@ Measures measure(const world::World& w) {
     m.eps_a = 1 - h / h0;
     m.eps_v = 1 - R * R * h / (R0 * R0 * h0);
   }
-  m.porosity = 1 - solid_volume(w) / (area * h);
+  m.porosity = 1 - w.particles.solid_volume() / (area * h);
   return m;
 }
 
